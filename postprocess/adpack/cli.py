@@ -1,0 +1,43 @@
+"""The ``adpack`` command line: a thin layer over the library.
+
+Each sub-command lives in its own module, which provides ``add_arguments(parser)``
+and ``main(args) -> int``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from typing import Sequence
+
+#: sub-command name -> (module implementing it, one-line help)
+SUBCOMMANDS: dict[str, tuple[str, str]] = {
+    "run": ("adpack.runner", "run a scene (deposition, collision, pulloff) in LAMMPS"),
+    "analyze": ("adpack.analyze_cmd", "analyse a run folder or dumps: numbers and figures"),
+}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Return the top-level parser with one sub-parser per sub-command."""
+    parser = argparse.ArgumentParser(prog="adpack", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    for name, (module_name, help_text) in SUBCOMMANDS.items():
+        module = importlib.import_module(module_name)
+        module.add_arguments(sub.add_parser(name, help=help_text, description=help_text))
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``adpack`` command; returns the process exit code."""
+    args, extra = build_parser().parse_known_args(argv)
+    module = importlib.import_module(SUBCOMMANDS[args.command][0])
+    if extra and not getattr(module, "ACCEPTS_EXTRA", False):
+        print(f"adpack {args.command}: unknown arguments: {' '.join(extra)}", file=sys.stderr)
+        return 2
+    args.extra = extra
+    return int(module.main(args) or 0)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

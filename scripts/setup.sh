@@ -110,18 +110,18 @@ if [ ! -f "$lammps_build/.complete" ]; then
   touch "$lammps_build/.complete"
 fi
 
-# 4. adpack plugin and core tests ------------------------------------------------
+# 4. Python package ----------------------------------------------------------------
+step="python venv"
+if [ ! -x "$here/.venv/bin/python" ]; then python3 -m venv "$here/.venv"; fi
+"$here/.venv/bin/pip" install -q --upgrade pip >/dev/null
+"$here/.venv/bin/pip" install -q -e "$here/postprocess[test]"
+
+# 5. adpack plugin and core tests ------------------------------------------------
 step="adpack build"
 cmake -S "$here" -B "$here/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DLAMMPS_SOURCE_DIR="$lammps_src" -DLAMMPS_BINARY_DIR="$lammps_build" > "$here/build.log" 2>&1 \
   || { cat "$here/build.log" >&2; false; }
 cmake --build "$here/build" -j "$jobs" >> "$here/build.log" 2>&1 || { tail -40 "$here/build.log" >&2; false; }
 ln -sfn "$lammps_build/lmp" "$here/build/lmp"
-
-# 5. Python package ----------------------------------------------------------------
-step="python venv"
-if [ ! -x "$here/.venv/bin/python" ]; then python3 -m venv "$here/.venv"; fi
-"$here/.venv/bin/pip" install -q --upgrade pip >/dev/null
-"$here/.venv/bin/pip" install -q -e "$here/postprocess[test]"
 
 echo "adpack setup: done (lmp: build/lmp, plugin: build/adpackplugin.so, venv: .venv)"

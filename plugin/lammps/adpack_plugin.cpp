@@ -1,0 +1,40 @@
+/* adpack LAMMPS adapter: registration of the plugin's styles with `plugin load adpackplugin.so`. */
+#include "lammpsplugin.h"
+
+#include "version.h"
+
+#include "fix_wall_jkr_marshall.h"
+#include "pair_jkr_marshall.h"
+
+using namespace LAMMPS_NS;
+
+static Pair *create_pair_jkr_marshall(LAMMPS *lmp)
+{
+  return new PairJkrMarshall(lmp);
+}
+
+static Fix *create_fix_wall_jkr_marshall(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixWallJkrMarshall(lmp, argc, argv);
+}
+
+extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
+{
+  auto register_plugin = (lammpsplugin_regfunc) regfunc;
+  lammpsplugin_t plugin;
+
+  plugin.version = LAMMPS_VERSION;
+  plugin.style = "pair";
+  plugin.name = "jkr/marshall";
+  plugin.info = "adpack Marshall-Li adhesive DEM contact (JKR with necking, sliding, rolling, twisting)";
+  plugin.author = "adpack";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &create_pair_jkr_marshall;
+  plugin.handle = handle;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "wall/jkr/marshall";
+  plugin.info = "adpack flat z walls with the Marshall-Li adhesive DEM contact";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &create_fix_wall_jkr_marshall;
+  (*register_plugin)(&plugin, lmp);
+}

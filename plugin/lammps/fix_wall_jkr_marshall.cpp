@@ -1,0 +1,197 @@
+/* adpack LAMMPS adapter: fix wall/jkr/marshall (see fix_wall_jkr_marshall.h). No physics here: the force
+   and torque of each wall contact come from core::compute_contact (physics.md §8). */
+#include "fix_wall_jkr_marshall.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "memory.h"
+#include "update.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+namespace core = adpack::core;
+namespace keywords = adpack::lammps_adapter;
+
+/* ---------------------------------------------------------------------- */
+
+FixWallJkrMarshall::FixWallJkrMarshall(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), has_lo(false), has_hi(false), lo(0.0), hi(0.0), size_history(0), history(nullptr)
+{
+  const std::string command = "fix wall/jkr/marshall";
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "{} requires atom_style sphere (per-atom radius, rmass, omega, torque); "
+               "atom_style {} lacks them", command, atom->atom_style);
+  if (narg < 6 || strcmp(arg[3], "zplane") != 0)
+    error->all(FLERR, "{}: expected 'zplane <lo|NULL> <hi|NULL>' after the style, found '{}'", command,
+               narg > 3 ? arg[3] : "");
+  if (strcmp(arg[4], "NULL") != 0) has_lo = true, lo = utils::numeric(FLERR, arg[4], false, lmp);
+  if (strcmp(arg[5], "NULL") != 0) has_hi = true, hi = utils::numeric(FLERR, arg[5], false, lmp);
+  if (!has_lo && !has_hi) error->all(FLERR, "{}: zplane needs lo or hi (both are NULL)", command);
+  if (has_lo && has_hi && !(lo < hi)) error->all(FLERR, "{}: zplane lo = {} must be below hi = {}", command, lo, hi);
+  if (domain->zperiodic) error->all(FLERR, "{}: the box is periodic in z, a zplane wall needs z non-periodic", command);
+
+  keywords::MaterialInput input;
+  int iarg = 6;
+  while (iarg < narg) {
+    int used = keywords::parse_model_keyword(lmp, command, narg, arg, iarg, model);
+    if (!used) used = keywords::parse_material_keyword(lmp, command, narg, arg, iarg, input);
+    if (!used) error->all(FLERR, "{}: unknown keyword '{}'", command, arg[iarg]);
+    iarg += used;
+  }
+  keywords::require_valid_material(lmp, command, input);
+  wall_parameters = core::same_material(input.material(), model.damping_rule);
+  size_history = core::history_size(model.effects);
+
+  restart_peratom = 1;
+  create_attribute = 1;
+  FixWallJkrMarshall::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+}
+
+FixWallJkrMarshall::~FixWallJkrMarshall()
+{
+  if (copymode) return;
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(history);
+}
+
+int FixWallJkrMarshall::setmask()
+{
+  return POST_FORCE;
+}
+
+void FixWallJkrMarshall::init()
+{
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "fix wall/jkr/marshall does not support run_style respa");
+}
+
+void FixWallJkrMarshall::setup(int vflag)
+{
+  post_force(vflag);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallJkrMarshall::post_force(int /*vflag*/)
+{
+  // one instantiation per effect combination, chosen once per force computation
+  core::dispatch_effects(model.effects, [this](auto effects) { this->apply_walls<decltype(effects)>(); });
+}
+
+template <class Fx> void FixWallJkrMarshall::apply_walls()
+{
+  const double *const *x = atom->x;
+  const double *const *v = atom->v;
+  const double *const *omega = atom->omega;
+  double **f = atom->f;
+  double **torque = atom->torque;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  // as in the pair style: setup does not advance the history, and then takes the stored springs as they
+  // are (zero increment), so that split and restarted runs follow one trajectory
+  const bool update_history = update->setupflag == 0;
+  const double dt = update_history ? update->dt : 0.0;
+
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    // the nearer wall is the partner; the normal points from the sphere into the wall (1.1)
+    const double gap_lo = has_lo ? x[i][2] - lo : HUGE_VAL;
+    const double gap_hi = has_hi ? hi - x[i][2] : HUGE_VAL;
+    const bool lower = gap_lo <= gap_hi;
+    double *h = history[i];
+
+    core::ContactInput in;
+    in.normal = core::Vec3{0.0, 0.0, lower ? -1.0 : 1.0};
+    in.overlap = radius[i] - (lower ? gap_lo : gap_hi);    // (1.2) with r_j = 0 at the wall plane
+    if (h[0] == 0.0 && in.overlap < 0.0) continue;    // not touching (3.1): nothing to do
+    in.radius_i = radius[i];
+    in.radius_j = radius[i];    // unused: the wall does not rotate (Ω_j = 0)
+    in.effective_radius = radius[i];
+    in.effective_mass = rmass[i];
+    in.relative_velocity = core::Vec3{v[i][0], v[i][1], v[i][2]};
+    in.omega_i = core::Vec3{omega[i][0], omega[i][1], omega[i][2]};
+    in.omega_j = core::Vec3{0.0, 0.0, 0.0};
+    in.dt = dt;
+
+    const core::ContactOutput out = core::compute_contact<Fx>(in, wall_parameters, model.rules, h, update_history);
+    if (!out.touching) {
+      for (int k = 0; k < size_history; k++) h[k] = 0.0;
+      continue;
+    }
+    f[i][0] += out.force_i.x;
+    f[i][1] += out.force_i.y;
+    f[i][2] += out.force_i.z;
+    torque[i][0] += out.torque_i.x;
+    torque[i][1] += out.torque_i.y;
+    torque[i][2] += out.torque_i.z;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixWallJkrMarshall::memory_usage()
+{
+  return static_cast<double>(atom->nmax) * size_history * sizeof(double);
+}
+
+void FixWallJkrMarshall::grow_arrays(int nmax)
+{
+  memory->grow(history, nmax, size_history, "wall/jkr/marshall:history");
+}
+
+void FixWallJkrMarshall::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < size_history; k++) history[j][k] = history[i][k];
+}
+
+void FixWallJkrMarshall::set_arrays(int i)
+{
+  for (int k = 0; k < size_history; k++) history[i][k] = 0.0;
+}
+
+int FixWallJkrMarshall::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < size_history; k++) buf[k] = history[i][k];
+  return size_history;
+}
+
+int FixWallJkrMarshall::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < size_history; k++) history[nlocal][k] = buf[k];
+  return size_history;
+}
+
+// Restart record of one atom: its length (read by Modify to step over other fixes' records), then the history.
+int FixWallJkrMarshall::pack_restart(int i, double *buf)
+{
+  buf[0] = size_history + 1;
+  for (int k = 0; k < size_history; k++) buf[k + 1] = history[i][k];
+  return size_history + 1;
+}
+
+void FixWallJkrMarshall::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < size_history; k++) history[nlocal][k] = extra[nlocal][m++];
+}
+
+int FixWallJkrMarshall::size_restart(int /*nlocal*/)
+{
+  return size_history + 1;
+}
+
+int FixWallJkrMarshall::maxsize_restart()
+{
+  return size_history + 1;
+}

@@ -1,0 +1,51 @@
+/* adpack LAMMPS adapter: fix wall/jkr/marshall, flat walls normal to z with the Marshall–Li contact law
+   of plugin/core. A sphere i meets the wall as a pair with R = r_i and m* = m_i (the limit r_j, m_j -> inf),
+   the wall's material paired with itself (core::same_material of the fix's keywords).
+
+   fix ID group wall/jkr/marshall zplane <lo|NULL> <hi|NULL> E <Pa> nu <-> w <J/m^2> e <-> mu <-> theta <rad>
+       [adhesion on|off] [damping on|off|marshall] [sliding on|off] [rolling on|off] [twisting on|off]
+       [break neck|pulloff] [twist_limit c_t]
+
+   Each atom carries the history of its one wall contact; it migrates with the atom and is written to
+   restart files (restart_peratom). */
+#pragma once
+
+#include "fix.h"
+
+#include "core/contact.hpp"
+#include "jkr_marshall_keywords.h"
+
+namespace LAMMPS_NS {
+
+class FixWallJkrMarshall : public Fix {
+ public:
+  FixWallJkrMarshall(class LAMMPS *, int, char **);
+  ~FixWallJkrMarshall() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+ private:
+  adpack::lammps_adapter::ModelSettings model;
+  adpack::core::PairParameters wall_parameters;
+  bool has_lo, has_hi;
+  double lo, hi;    // wall positions along z
+  int size_history;
+  double **history;    // per atom: the history of its wall contact
+
+  template <class Fx> void apply_walls();
+};
+
+}    // namespace LAMMPS_NS

@@ -1,0 +1,67 @@
+"""Fixtures for the integration tests: the real LAMMPS (build/lmp) with the real plugin (build/adpackplugin.so).
+
+Both are located relative to this checkout; if they are missing the tests fail (never skip) with a message
+saying how to build them.
+"""
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+BUILD = Path(os.environ.get("ADPACK_BUILD_DIR", REPO / "build"))
+
+
+@dataclass
+class LammpsResult:
+    returncode: int
+    output: str  # screen output (stdout + stderr)
+    workdir: Path
+
+    def log(self) -> str:
+        path = self.workdir / "log.lammps"
+        return path.read_text() if path.exists() else ""
+
+
+class Lammps:
+    """Runs build/lmp on an input string in a directory, serially or under mpirun."""
+
+    def __init__(self, lmp: Path, plugin: Path):
+        self.lmp = lmp
+        self.plugin = plugin
+
+    def run(self, script: str, workdir: Path, np: int = 1, check: bool = True,
+            variables: dict[str, object] | None = None, timeout: float = 600) -> LammpsResult:
+        workdir.mkdir(parents=True, exist_ok=True)
+        (workdir / "in.lmp").write_text(script)
+        cmd = [str(self.lmp), "-in", "in.lmp", "-var", "plugin", str(self.plugin)]
+        for name, value in (variables or {}).items():
+            cmd += ["-var", name, str(value)]
+        if np > 1:
+            mpirun = shutil.which("mpirun")
+            if mpirun is None:
+                pytest.fail("mpirun not found: install openmpi-bin (scripts/setup.sh does)")
+            cmd = [mpirun, "--oversubscribe", "-np", str(np)] + cmd
+        env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+                   OMPI_MCA_rmaps_base_oversubscribe="1")
+        proc = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=timeout)
+        result = LammpsResult(proc.returncode, proc.stdout + proc.stderr, workdir)
+        if check and proc.returncode != 0:
+            tail = "\n".join(result.output.splitlines()[-40:])
+            pytest.fail(f"lmp failed (exit {proc.returncode}) in {workdir}:\n{tail}")
+        return result
+
+
+@pytest.fixture(scope="session")
+def lammps() -> Lammps:
+    lmp = BUILD / "lmp"
+    plugin = BUILD / "adpackplugin.so"
+    missing = [str(p) for p in (lmp, plugin) if not p.exists()]
+    if missing:
+        pytest.fail("missing " + ", ".join(missing) + ": run `bash scripts/setup.sh` to build LAMMPS and the plugin")
+    return Lammps(lmp.resolve(), plugin.resolve())

@@ -1,0 +1,167 @@
+// adpack core: one contact, one time step — the assembly of physics.md §8 (everything an adapter needs).
+// Pure function of the contact's geometry, velocities, pair constants and history; no heap, no virtuals.
+#pragma once
+
+#include <cmath>
+
+#include "core/constants.hpp"
+#include "core/damping.hpp"
+#include "core/effects.hpp"
+#include "core/jkr.hpp"
+#include "core/material.hpp"
+#include "core/rolling.hpp"
+#include "core/sliding.hpp"
+#include "core/twisting.hpp"
+#include "core/vec3.hpp"
+
+namespace adpack {
+namespace core {
+
+// The rules of D1 and D3 that are not material constants.
+struct ContactRules {
+  BreakRule break_rule = BreakRule::neck;  // D1
+  double twist_coeff = 3.0 * pi / 16.0;    // D3: c_t of M_t,crit = c_t a F_crit
+};
+
+struct ContactInput {
+  Vec3 normal;                 // unit, from i to j (1.1)
+  double overlap;              // δ (1.2), > 0 compressed
+  double radius_i, radius_j;   // lever arms are radius - δ/2 (D6); wall: radius_j any finite value (Ω_j = 0)
+  double effective_radius;     // R (1.3); wall: r_i
+  double effective_mass;       // m* (1.6); wall: m_i
+  Vec3 relative_velocity;      // v_i - v_j
+  Vec3 omega_i, omega_j;       // wall: omega_j = 0
+  double dt;
+};
+
+struct ContactOutput {
+  bool touching;                // contact alive after this call (false: history was zeroed)
+  Vec3 force_i;                 // total force on i; force on j is -force_i
+  Vec3 torque_i, torque_j;      // torques on i and on j (j's includes the D6 lever arm)
+  double normal_force;          // F_N = F_ne + F_nd, positive = repulsive (D10)
+  double elastic_normal_force;  // F_ne
+  double tangential_force;      // |F_S|
+  double rolling_torque;        // |M_R|
+  double twisting_torque;       // |M_t|
+  double contact_radius;        // a (0 if not touching)
+  double overlap;               // δ
+  int state;                    // 0 no contact, 1 compressed (δ >= 0), 2 necked (δ < 0)
+};
+
+namespace detail {
+inline Vec3 load_vec3(const double* h) { return {h[0], h[1], h[2]}; }
+inline void store_vec3(double* h, const Vec3& v) { h[0] = v.x; h[1] = v.y; h[2] = v.z; }
+}  // namespace detail
+
+// One contact, one step (§8). `history` holds Fx::history_size doubles, all zero for a new pair.
+// - not touching and δ < 0: all-zero output, history untouched (the cheap early out, (3.1));
+// - touching and δ <= break_overlap: history zeroed, zero force, touching = false ((3.2), D1);
+// - Fx::adhesion false or w == 0: Hertz branch D7, contact only for δ > 0;
+// - update_history = false: same force, history left as it was (for a host's single()).
+template <class Fx>
+ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, const ContactRules& rules,
+                              double* history, bool update_history = true) {
+  ContactOutput out{};
+  const double delta = in.overlap;
+  const bool was_touching = history[Fx::touch_slot] != 0.0;
+  if (!was_touching && delta < 0.0) return out;  // (3.1): no force before first touch
+
+  const double R = in.effective_radius;
+  bool jkr = false;
+  if constexpr (Fx::adhesion) jkr = p.w > 0.0;
+
+  // §2 / D7: contact radius a, elastic normal force F_ne, sliding limit F_crit (5.5), and for
+  // rolling the factor x^{3/2} of (6.4) and F_C.
+  double a = 0.0, F_ne = 0.0, F_crit = 0.0, F_C = 0.0, x_pow_three_halves = 0.0;
+  bool alive;
+  if (jkr) {
+    const JkrScales s = jkr_scales(p.E_eff, p.w, R);
+    const double break_at =
+        rules.break_rule == BreakRule::neck ? -s.delta_C : -three_pow_minus_two_thirds * s.delta_C;  // D1
+    alive = delta > break_at;
+    if (alive) {
+      const double x = contact_radius_ratio(delta / s.delta_C);  // (2.7), clamps ov >= -1
+      x_pow_three_halves = x * std::sqrt(x);
+      F_C = s.F_C;
+      F_ne = F_C * (4.0 * x * x * x - 4.0 * x_pow_three_halves);  // (2.1)
+      a = x * s.a0;
+      F_crit = critical_sliding_force(p.mu, F_ne, F_C);  // (5.5)
+    }
+  } else {
+    alive = delta > 0.0;  // D7
+    if (alive) {
+      a = hertz_contact_radius(R, delta);
+      F_ne = hertz_force(p.E_eff, a, delta);
+      F_crit = critical_sliding_force_hertz(p.mu, F_ne);
+    }
+  }
+  if (!alive) {  // (3.2): the contact is deleted with all its history
+    if (was_touching && update_history)
+      for (int k = 0; k < Fx::history_size; ++k) history[k] = 0.0;
+    return out;
+  }
+  if (update_history) history[Fx::touch_slot] = 1.0;
+
+  const Vec3& n = in.normal;
+  // §4: η_N = α sqrt(m* k_N), k_N = (4/3) E a (D2); η = 0 everywhere when damping is off.
+  double eta_N = 0.0;
+  double F_N = F_ne;
+  if constexpr (Fx::damping) {
+    eta_N = normal_damping_coefficient(p.alpha, in.effective_mass, normal_stiffness(p.E_eff, a));
+    F_N += normal_damping_force(eta_N, dot(in.relative_velocity, n));  // (1.9), (4.1)
+  }
+  Vec3 force = n * (-F_N);  // (1.9): force on i = -F_N n
+  Vec3 torque_i{0.0, 0.0, 0.0}, torque_j{0.0, 0.0, 0.0};
+
+  if constexpr (Fx::sliding) {
+    const double lever_i = in.radius_i - 0.5 * delta;  // D6
+    const double lever_j = in.radius_j - 0.5 * delta;
+    const Vec3 slip = sliding_velocity(in.relative_velocity, n, lever_i, lever_j, in.omega_i, in.omega_j);
+    Vec3 spring = detail::load_vec3(history + Fx::sliding_slot);
+    const Vec3 F_S = sliding_force(spring, slip, n, tangential_stiffness(p.G_eff, a),
+                                   tangential_damping_coefficient(eta_N), F_crit, in.dt);
+    if (update_history) detail::store_vec3(history + Fx::sliding_slot, spring);
+    force += F_S;
+    const Vec3 n_cross_F = cross(n, F_S);  // §5: M_i = l_i n × F_S, M_j = l_j n × F_S (force on j is -F_S)
+    torque_i += n_cross_F * lever_i;
+    torque_j += n_cross_F * lever_j;
+    out.tangential_force = norm(F_S);
+  }
+
+  if constexpr (Fx::rolling) {
+    const double k_R = rolling_stiffness(F_C, x_pow_three_halves);  // (6.4); 0 in the Hertz branch (F_C = 0)
+    Vec3 spring = detail::load_vec3(history + Fx::rolling_slot);
+    const Vec3 M_R = rolling_torque(spring, rolling_velocity(R, in.omega_i, in.omega_j, n), n, k_R,
+                                    critical_rolling_displacement(p.theta, R), in.dt);
+    if (update_history) detail::store_vec3(history + Fx::rolling_slot, spring);
+    torque_i += M_R;  // (6.7): M_R,j = -M_R,i
+    torque_j -= M_R;
+    out.rolling_torque = norm(M_R);
+  }
+
+  if constexpr (Fx::twisting) {
+    const double eta_Q = twisting_damping_coefficient(tangential_damping_coefficient(eta_N), a);  // (7.3)
+    double spring = history[Fx::twisting_slot];
+    const double M_t = twisting_torque(spring, twisting_rate(in.omega_i, in.omega_j, n),
+                                       twisting_stiffness(p.G_eff, a), eta_Q,
+                                       critical_twisting_torque(rules.twist_coeff, a, F_crit), in.dt);
+    if (update_history) history[Fx::twisting_slot] = spring;
+    torque_i += n * M_t;  // (7.2): torque on i = M_t n, on j = -M_t n
+    torque_j -= n * M_t;
+    out.twisting_torque = std::fabs(M_t);
+  }
+
+  out.touching = true;
+  out.force_i = force;
+  out.torque_i = torque_i;
+  out.torque_j = torque_j;
+  out.normal_force = F_N;
+  out.elastic_normal_force = F_ne;
+  out.contact_radius = a;
+  out.overlap = delta;
+  out.state = delta >= 0.0 ? 1 : 2;
+  return out;
+}
+
+}  // namespace core
+}  // namespace adpack

@@ -1,0 +1,57 @@
+// adpack core: the effects of the contact law as compile-time policies, the per-pair history layout
+// they imply, and the one runtime -> compile-time switch a host makes per force computation.
+#pragma once
+
+#include <utility>
+
+namespace adpack {
+namespace core {
+
+// Which parts of the law are compiled in. An effect that is off has no history slot and no code in
+// the contact loop (`if constexpr` on these flags in compute_contact).
+template <bool Adhesion, bool Damping, bool Sliding, bool Rolling, bool Twisting>
+struct Effects {
+  static constexpr bool adhesion = Adhesion;  // JKR (§2) vs Hertz only (D7)
+  static constexpr bool damping = Damping;    // §4
+  static constexpr bool sliding = Sliding;    // §5
+  static constexpr bool rolling = Rolling;    // §6
+  static constexpr bool twisting = Twisting;  // §7
+  static constexpr int touch_slot = 0;        // 1.0 while the contact is alive, else 0.0 (§3)
+  static constexpr int sliding_slot = 1;      // ξ_S, 3 doubles if Sliding
+  static constexpr int rolling_slot = 1 + 3 * Sliding;              // ξ_R, 3 doubles if Rolling
+  static constexpr int twisting_slot = rolling_slot + 3 * Rolling;  // ξ_Q, 1 double if Twisting
+  static constexpr int history_size = twisting_slot + Twisting;
+};
+
+// The same choice at run time (from the host's keywords).
+struct EffectFlags {
+  bool adhesion, damping, sliding, rolling, twisting;
+};
+
+constexpr int history_size(EffectFlags f) {
+  return 1 + 3 * (f.sliding ? 1 : 0) + 3 * (f.rolling ? 1 : 0) + (f.twisting ? 1 : 0);
+}
+
+namespace detail {
+// Chooses one flag per recursion level, in the order of Effects' parameters.
+template <bool... Chosen, class F>
+decltype(auto) dispatch_effects_from(const bool (&flags)[5], F&& f) {
+  if constexpr (sizeof...(Chosen) == 5) {
+    return std::forward<F>(f)(Effects<Chosen...>{});
+  } else {
+    if (flags[sizeof...(Chosen)]) return dispatch_effects_from<Chosen..., true>(flags, std::forward<F>(f));
+    return dispatch_effects_from<Chosen..., false>(flags, std::forward<F>(f));
+  }
+}
+}  // namespace detail
+
+// Calls f(Effects<...>{}) with the instantiation that matches `flags` (one of 32). Do this once per
+// force computation, outside the neighbour loop; f must return the same type for every instantiation.
+template <class F>
+decltype(auto) dispatch_effects(EffectFlags flags, F&& f) {
+  const bool ordered[5] = {flags.adhesion, flags.damping, flags.sliding, flags.rolling, flags.twisting};
+  return detail::dispatch_effects_from<>(ordered, std::forward<F>(f));
+}
+
+}  // namespace core
+}  // namespace adpack

@@ -1,0 +1,79 @@
+// adpack core: the JKR normal elastic-adhesive force (physics.md §2), its closed-form inversion (2.7),
+// the Hertz branch for w = 0 (D7) and the break overlap of the contact hysteresis (§3, D1).
+#pragma once
+
+#include <cmath>
+
+#include "core/constants.hpp"
+#include "core/material.hpp"
+
+namespace adpack {
+namespace core {
+
+// (2.3): critical force, equilibrium contact radius and critical (separation) overlap.
+struct JkrScales {
+  double F_C;      // (3/2) pi w R
+  double a0;       // (9 pi w R^2 / (2E))^{1/3}
+  double delta_C;  // a0^2 / (2 6^{1/3} R)
+};
+
+inline JkrScales jkr_scales(double E_eff, double w, double R) {
+  JkrScales s;
+  s.F_C = 1.5 * pi * w * R;
+  s.a0 = std::cbrt(4.5 * pi * w * R * R / E_eff);
+  s.delta_C = s.a0 * s.a0 / (2.0 * cbrt_6 * R);
+  return s;
+}
+
+// Beyond this ov = δ/δ_C the adhesive correction to x is below double precision (relative size
+// ov^{-3/4} < 1e-22), and ov³ in (2.7) would overflow for ov > 5e102: use the Hertz limit of (2.2).
+constexpr double jkr_asymptotic_overlap_ratio = 1e30;
+
+// x = a/a0 as a function of ov = δ/δ_C: the physical root of (2.2), closed form (2.7) (M2009 eq 41).
+// ov is clamped to >= -1 (the minimum of (2.2); below it (2.7) has no real root).
+// One cancellation of (2.7) is removed algebraically: 2 ov - K2 - K = -(K - ov)²/K with
+// K - ov = 2(1 + s)/(K² + K ov + ov²) (from K³ - ov³ = 2 + 2s), so the result keeps full relative
+// precision for large ov, where the literal form loses ~ov^{1/2} ulps and can even take sqrt(<0).
+inline double contact_radius_ratio(double ov) {
+  if (ov < -1.0) ov = -1.0;
+  if (ov > jkr_asymptotic_overlap_ratio) return std::sqrt(ov / (2.0 * cbrt_6));
+  const double ov2 = ov * ov;
+  const double ov3 = ov2 * ov;
+  const double s = std::sqrt(1.0 + ov3);
+  const double K = std::cbrt(2.0 + ov3 + 2.0 * s);
+  const double K2 = ov2 / K;
+  const double K3 = std::sqrt(ov + K2 + K);
+  const double K_minus_ov = 2.0 * (1.0 + s) / (K * K + K * ov + ov2);
+  const double inner = 4.0 / K3 - K_minus_ov * K_minus_ov / K;  // = 2 ov - K2 - K + 4/K3
+  return six_pow_minus_two_thirds * (K3 + std::sqrt(inner > 0.0 ? inner : 0.0));
+}
+
+// (2.2): δ/δ_C as a function of x (the forward relation the inversion solves).
+inline double overlap_ratio(double x) { return cbrt_6 * (2.0 * x * x - (4.0 / 3.0) * std::sqrt(x)); }
+
+// (2.1): F_ne / F_C as a function of x.
+inline double jkr_force_ratio(double x) { return 4.0 * x * x * x - 4.0 * x * std::sqrt(x); }
+
+// D7 Hertz branch (w = 0 or adhesion off), only for δ > 0; no a0 or δ_C involved.
+inline double hertz_contact_radius(double R, double overlap) { return std::sqrt(R * overlap); }
+// F = (4/3) E R^{1/2} δ^{3/2} written as (4/3) E a δ with a = sqrt(R δ).
+inline double hertz_force(double E_eff, double contact_radius, double overlap) {
+  return (4.0 / 3.0) * E_eff * contact_radius * overlap;
+}
+
+// δ at and below which a touching contact breaks (§3, D1): -δ_C (neck, F = -5/9 F_C),
+// -3^{-2/3} δ_C (pulloff, F = -F_C), 0 for w == 0 (Hertz: contact only for δ > 0).
+inline double break_overlap(double E_eff, double w, double R, BreakRule rule) {
+  if (!(w > 0.0)) return 0.0;
+  const double delta_C = jkr_scales(E_eff, w, R).delta_C;
+  return rule == BreakRule::neck ? -delta_C : -three_pow_minus_two_thirds * delta_C;
+}
+
+// Largest distance beyond contact (r_i + r_j) at which a contact can still be alive: what a host must
+// add to its neighbour cutoff (§3, 12.9). Non-negative.
+inline double max_separation(double E_eff, double w, double R, BreakRule rule) {
+  return -break_overlap(E_eff, w, R, rule);
+}
+
+}  // namespace core
+}  // namespace adpack

@@ -1,0 +1,89 @@
+// adpack core: material input of one atom type, pair mixing (physics.md (1.4), (1.5), D9) and the
+// damping-ratio rules of D2 ((4.3) and (4.4)).
+#pragma once
+
+#include <cmath>
+
+#include "core/constants.hpp"
+
+namespace adpack {
+namespace core {
+
+// One type's user input (pair_coeff / wall keywords of the same names).
+struct Material {
+  double E;      // Young's modulus [Pa]
+  double nu;     // Poisson ratio [-]
+  double w;      // work of adhesion w = 2 gamma [J/m^2] (1.7)
+  double e;      // normal restitution coefficient of the non-adhesive collision, (0, 1]
+  double mu;     // sliding friction coefficient mu_f (5.5)
+  double theta;  // critical rolling angle theta_crit [rad] (6.5)
+};
+
+// D2: how the damping ratio alpha follows from e.
+enum class DampingRule { exact, marshall };
+// D1: where a necked contact breaks.
+enum class BreakRule { neck, pulloff };
+
+// The constants of one pair of types, after mixing (D9).
+struct PairParameters {
+  double E_eff;  // effective modulus E of (1.4): "E" in all JKR formulas
+  double G_eff;  // effective shear modulus G of (1.5)
+  double w;      // work of adhesion of the pair
+  double e;      // restitution coefficient of the pair
+  double alpha;  // damping ratio alpha(e) of (4.2), by the DampingRule
+  double mu;     // sliding friction coefficient
+  double theta;  // critical rolling angle
+};
+
+// (4.4), D2 default: the alpha for which a damped Hertz collision with m* returns exactly e.
+// e == 1 gives exactly 0 (no damping).
+inline double alpha_exact(double e) {
+  if (e >= 1.0) return 0.0;
+  const double log_e = std::log(e);
+  return -std::sqrt(5.0) * log_e / std::sqrt(log_e * log_e + pi * pi);
+}
+
+// (4.3), D2 option `marshall`: Tsuji's polynomial fit as used with m* in the 2018 prototype.
+// e == 1 gives exactly 0 (the polynomial itself leaves 3e-4 there).
+inline double alpha_marshall(double e) {
+  if (e >= 1.0) return 0.0;
+  return 1.2728 + e * (-4.2783 + e * (11.087 + e * (-22.348 + e * (27.467 + e * (-18.022 + e * 4.8218)))));
+}
+
+inline double damping_ratio(double e, DampingRule rule) {
+  return rule == DampingRule::exact ? alpha_exact(e) : alpha_marshall(e);
+}
+
+inline double shear_modulus(double E, double nu) { return E / (2.0 * (1.0 + nu)); }
+
+// D9 mixing: E by (1.4), G by (1.5), every other constant by its geometric mean.
+inline PairParameters mix(const Material& i, const Material& j, DampingRule rule) {
+  PairParameters p;
+  p.E_eff = 1.0 / ((1.0 - i.nu * i.nu) / i.E + (1.0 - j.nu * j.nu) / j.E);  // (1.4)
+  p.G_eff = 1.0 / ((2.0 - i.nu) / shear_modulus(i.E, i.nu)
+                   + (2.0 - j.nu) / shear_modulus(j.E, j.nu));            // (1.5)
+  p.w = std::sqrt(i.w * j.w);
+  p.e = std::sqrt(i.e * j.e);
+  p.mu = std::sqrt(i.mu * j.mu);
+  p.theta = std::sqrt(i.theta * j.theta);
+  p.alpha = damping_ratio(p.e, rule);
+  return p;
+}
+
+// A pair of one material (pair_coeff I J given explicitly, or a particle against a wall of its own material).
+inline PairParameters same_material(const Material& m, DampingRule rule) { return mix(m, m, rule); }
+
+// nullptr if m is acceptable, else the keyword whose value is out of range. Written with negated
+// comparisons so that NaN is rejected too.
+inline const char* validate(const Material& m) {
+  if (!(m.E > 0.0) || !std::isfinite(m.E)) return "E";
+  if (!(m.nu > -1.0 && m.nu < 0.5)) return "nu";
+  if (!(m.w >= 0.0) || !std::isfinite(m.w)) return "w";
+  if (!(m.e > 0.0 && m.e <= 1.0)) return "e";
+  if (!(m.mu >= 0.0) || !std::isfinite(m.mu)) return "mu";
+  if (!(m.theta >= 0.0) || !std::isfinite(m.theta)) return "theta";
+  return nullptr;
+}
+
+}  // namespace core
+}  // namespace adpack

@@ -1,0 +1,241 @@
+// JKR normal force (physics.md §2), the closed-form inversion (2.7), the Hertz branch (D7) and the
+// formation/break hysteresis (§3, D1).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/contact.hpp"
+#include "test_support.hpp"
+
+using namespace adpack::core;
+using namespace adpack::core::testing;
+
+namespace {
+using NormalOnly = Effects<true, false, false, false, false>;
+
+// Residual of (2.2) relative to the size of its two terms (the scale on which x is determined).
+double relative_residual(double ov) {
+  const double x = contact_radius_ratio(ov);
+  const double t1 = cbrt_6 * 2.0 * x * x, t2 = cbrt_6 * (4.0 / 3.0) * std::sqrt(x);
+  return std::fabs(t1 - t2 - ov) / (t1 + t2);
+}
+}  // namespace
+
+TEST(JkrCharacteristicPoints, TableOfSection2) {
+  struct Point { const char* name; double ov, x, force_ratio; };
+  const Point points[] = {
+      {"separation", -1.0, std::pow(6.0, -2.0 / 3.0), -5.0 / 9.0},
+      {"max tension", -std::pow(3.0, -2.0 / 3.0), std::pow(2.0, -2.0 / 3.0), -1.0},
+      {"first touch", 0.0, std::pow(2.0 / 3.0, 2.0 / 3.0), -8.0 / 9.0},
+      {"equilibrium", 2.0 / 3.0 * std::cbrt(6.0), 1.0, 0.0},
+  };
+  for (const Point& p : points) {
+    const double x = contact_radius_ratio(p.ov);
+    EXPECT_NEAR(x, p.x, 1e-12) << p.name;
+    EXPECT_NEAR(jkr_force_ratio(x), p.force_ratio, 1e-12) << p.name;
+    EXPECT_NEAR(overlap_ratio(p.x), p.ov, 1e-12) << p.name;
+  }
+  EXPECT_NEAR(-std::pow(3.0, -2.0 / 3.0), -0.480750, 1e-6);
+  EXPECT_NEAR(2.0 / 3.0 * std::cbrt(6.0), 1.211414, 1e-6);
+}
+
+TEST(JkrInversion, ResidualBelow1e12OverTheWholeRange) {
+  std::vector<double> ovs;
+  for (int k = 0; k <= 4000; ++k) ovs.push_back(std::pow(10.0, -6.0 + 12.0 * k / 4000.0));   // 1e-6 .. 1e6
+  for (int k = 0; k <= 4000; ++k) ovs.push_back(-std::pow(10.0, -6.0 * k / 4000.0));        // -1 .. -1e-6
+  for (int k = 0; k <= 4000; ++k) ovs.push_back(-1.0 + std::pow(10.0, -15.0 + 15.0 * k / 4000.0));  // dense near -1
+  for (int k = 0; k <= 4000; ++k) ovs.push_back(-1.0 + 2.0 * k / 4000.0);                    // uniform -1 .. 1
+  ovs.push_back(0.0);
+  ovs.push_back(1e6);
+  double worst = 0.0, worst_ov = 0.0;
+  for (double ov : ovs) {
+    const double r = relative_residual(ov);
+    ASSERT_TRUE(std::isfinite(r)) << "ov = " << ov;
+    if (r > worst) { worst = r; worst_ov = ov; }
+  }
+  std::cout << "[ measured ] worst relative residual of (2.2): " << worst << " at ov = " << worst_ov << "\n";
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(JkrInversion, PhysicalBranchAndMonotone) {
+  double previous = contact_radius_ratio(-1.0);
+  EXPECT_GE(previous, std::pow(6.0, -2.0 / 3.0) * (1.0 - 1e-15));
+  for (int k = 1; k <= 20000; ++k) {
+    const double ov = -1.0 + 1e-3 * k;  // up to 19
+    const double x = contact_radius_ratio(ov);
+    EXPECT_GT(x, previous) << "ov = " << ov;
+    previous = x;
+  }
+}
+
+TEST(JkrInversion, ClampAtAndBelowMinusOne) {
+  const double at = contact_radius_ratio(-1.0);
+  EXPECT_TRUE(std::isfinite(at));
+  EXPECT_EQ(contact_radius_ratio(std::nextafter(-1.0, -2.0)), at);
+  EXPECT_EQ(contact_radius_ratio(-1.5), at);
+  EXPECT_EQ(contact_radius_ratio(-1e300), at);
+  EXPECT_EQ(contact_radius_ratio(-std::numeric_limits<double>::infinity()), at);
+  // Just above -1 the root is close to 6^{-2/3} (square-root singularity, 12.3) and finite.
+  const double above = contact_radius_ratio(std::nextafter(-1.0, 0.0));
+  EXPECT_TRUE(std::isfinite(above));
+  EXPECT_NEAR(above, at, 1e-7);
+}
+
+TEST(JkrInversion, LargeOverlapsReachTheHertzLimit) {
+  // For ov -> infinity (2.2) becomes δ/δ_C = 6^{1/3} 2 x²; x must stay finite up to the overflow region.
+  for (double ov : {1e8, 1e12, 1e20, 1e29, 1e31, 1e100, 1e200, 1e300}) {
+    const double x = contact_radius_ratio(ov);
+    ASSERT_TRUE(std::isfinite(x)) << ov;
+    EXPECT_NEAR(x / std::sqrt(ov / (2.0 * cbrt_6)), 1.0, 2.0 * std::pow(ov, -0.75) + 1e-15) << ov;
+  }
+}
+
+TEST(JkrForms, DimensionalFormsEqualScaledForms) {
+  // (2.4) against (2.1)-(2.3) for physical parameters and x across the physical branch.
+  const double E = 5.4945e8, w = 0.03, R = 5e-7;
+  const JkrScales s = jkr_scales(E, w, R);
+  EXPECT_NEAR(s.a0 * s.a0 * s.a0 / (3.0 * s.F_C * R / E), 1.0, 1e-14);  // (2.5)
+  EXPECT_NEAR(s.delta_C / std::cbrt(27.0 * pi * pi / 64.0 * w * w * R / (E * E)), 1.0, 1e-14);  // (2.5)
+  for (int k = 0; k <= 200; ++k) {
+    const double x = std::pow(6.0, -2.0 / 3.0) * std::pow(1e3, k / 200.0);
+    const double a = x * s.a0;
+    const double F_dim_1 = 4.0 * E * a * a * a / (3.0 * R), F_dim_2 = std::sqrt(8.0 * pi * w * E * a * a * a);
+    const double d_dim_1 = a * a / R, d_dim_2 = std::sqrt(2.0 * pi * w * a / E);
+    EXPECT_NEAR(s.F_C * jkr_force_ratio(x), F_dim_1 - F_dim_2, 1e-13 * (F_dim_1 + F_dim_2)) << x;
+    EXPECT_NEAR(s.delta_C * overlap_ratio(x), d_dim_1 - d_dim_2, 1e-13 * (d_dim_1 + d_dim_2)) << x;
+    // (2.6): the load-controlled inverse gives back a from F.
+    const double F = s.F_C * jkr_force_ratio(x);
+    if (x >= std::pow(2.0, -2.0 / 3.0)) {
+      const double a3 = 3.0 * R / (4.0 * E) *
+                        (F + 3.0 * pi * w * R + std::sqrt(6.0 * pi * w * R * F + std::pow(3.0 * pi * w * R, 2)));
+      EXPECT_NEAR(std::cbrt(a3) / a, 1.0, 1e-9) << x;
+    }
+  }
+}
+
+TEST(JkrForms, WorkedExampleScales) {
+  // physics.md §9.3 worked example.
+  const PairParameters p = same_material(worked_example_material(), DampingRule::exact);
+  const JkrScales s = jkr_scales(p.E_eff, p.w, 0.5 * worked_example_radius);
+  EXPECT_NEAR(s.F_C, 7.0686e-8, 1e-12);
+  EXPECT_NEAR(s.a0, 5.7787e-8, 1e-12);
+  EXPECT_NEAR(s.delta_C, 1.8377e-9, 1e-13);
+}
+
+TEST(HertzLimit, VanishingAdhesionApproachesTheHertzBranch) {
+  const double R = 5e-7, m = 5.236e-15, delta = 1e-8;
+  const ContactInput in = resting_pair({0, 0, 1}, delta, 2 * R, 2 * m, 1e-10);
+  PairParameters p = same_material(worked_example_material(), DampingRule::exact);
+  const double E = p.E_eff;
+  p.w = 0.0;
+  double h0[NormalOnly::history_size] = {};
+  const ContactOutput hertz = compute_contact<NormalOnly>(in, p, ContactRules{}, h0);
+  ASSERT_TRUE(hertz.touching);
+  EXPECT_NEAR(hertz.elastic_normal_force, 4.0 / 3.0 * E * std::sqrt(R) * std::pow(delta, 1.5), 1e-14 * hertz.elastic_normal_force);
+  EXPECT_NEAR(hertz.contact_radius, std::sqrt(R * delta), 1e-15 * hertz.contact_radius);
+  // Expanding (2.4) in ε = sqrt(2π w/E) at fixed δ: the O(ε) terms of F cancel, leaving
+  // F_JKR - F_Hertz = -π w R + O(ε³), and a - sqrt(Rδ) = R ε / (2 (Rδ)^{1/4}) + O(ε³).
+  const double a_H = hertz.contact_radius;
+  for (double w : {1e-6, 1e-8, 1e-10, 1e-12}) {
+    p.w = w;
+    double h[NormalOnly::history_size] = {};
+    const ContactOutput jkr = compute_contact<NormalOnly>(in, p, ContactRules{}, h);
+    const double eps = std::sqrt(2.0 * pi * w / E);
+    EXPECT_NEAR((hertz.elastic_normal_force - jkr.elastic_normal_force) / (pi * w * R), 1.0, 1e-2) << "w = " << w;
+    EXPECT_NEAR((jkr.contact_radius - a_H) / (R * eps / (2.0 * std::sqrt(a_H))), 1.0, 1e-2) << "w = " << w;
+  }
+}
+
+TEST(HertzLimit, ZeroAdhesionTouchesOnlyUnderCompression) {
+  PairParameters p = same_material(worked_example_material(), DampingRule::exact);
+  p.w = 0.0;
+  double h[NormalOnly::history_size] = {1.0};  // even a touching pair
+  ContactInput in = resting_pair({1, 0, 0}, 0.0, 1e-6, 1e-14, 1e-10);
+  EXPECT_FALSE((compute_contact<NormalOnly>(in, p, ContactRules{}, h).touching));
+  EXPECT_EQ(h[0], 0.0);
+  in.overlap = -1e-12;
+  EXPECT_FALSE((compute_contact<NormalOnly>(in, p, ContactRules{}, h).touching));
+  EXPECT_EQ(break_overlap(p.E_eff, 0.0, 5e-7, BreakRule::neck), 0.0);
+}
+
+TEST(Hysteresis, FormationNeckingAndBreakNeckRule) {
+  const PairParameters p = same_material(worked_example_material(), DampingRule::exact);
+  const double R = 0.5 * worked_example_radius;
+  const JkrScales s = jkr_scales(p.E_eff, p.w, R);
+  double h[NormalOnly::history_size] = {};
+  ContactInput in = resting_pair({0, 1, 0}, -0.5 * s.delta_C, worked_example_radius, 1e-14, 1e-10);
+  // (3.1) approach: no force at δ < 0.
+  ContactOutput o = compute_contact<NormalOnly>(in, p, ContactRules{}, h);
+  EXPECT_FALSE(o.touching);
+  EXPECT_EQ(o.normal_force, 0.0);
+  EXPECT_EQ(h[0], 0.0);
+  // Snap-in at δ = 0: -8/9 F_C.
+  in.overlap = 0.0;
+  o = compute_contact<NormalOnly>(in, p, ContactRules{}, h);
+  EXPECT_TRUE(o.touching);
+  EXPECT_EQ(o.state, 1);
+  EXPECT_NEAR(o.normal_force / s.F_C, -8.0 / 9.0, 1e-12);
+  EXPECT_NEAR(o.force_i.y / s.F_C, 8.0 / 9.0, 1e-12);  // attraction pulls i towards j (+n)
+  EXPECT_EQ(h[0], 1.0);
+  // (3.2) necking: alive down to just above -δ_C, F -> -5/9 F_C.
+  in.overlap = -0.5 * s.delta_C;
+  o = compute_contact<NormalOnly>(in, p, ContactRules{}, h);
+  EXPECT_TRUE(o.touching);
+  EXPECT_EQ(o.state, 2);
+  in.overlap = -s.delta_C * (1.0 - 1e-12);
+  o = compute_contact<NormalOnly>(in, p, ContactRules{}, h);
+  EXPECT_TRUE(o.touching);
+  EXPECT_NEAR(o.normal_force / s.F_C, -5.0 / 9.0, 1e-5);
+  // Break at δ = -δ_C exactly: zero force, history zeroed.
+  in.overlap = -s.delta_C;
+  o = compute_contact<NormalOnly>(in, p, ContactRules{}, h);
+  EXPECT_FALSE(o.touching);
+  EXPECT_EQ(o.normal_force, 0.0);
+  EXPECT_EQ(h[0], 0.0);
+  EXPECT_NEAR(break_overlap(p.E_eff, p.w, R, BreakRule::neck), -s.delta_C, 1e-15 * s.delta_C);
+}
+
+TEST(Hysteresis, PulloffRuleBreaksAtMaximumTension) {
+  const PairParameters p = same_material(worked_example_material(), DampingRule::exact);
+  const double R = 0.5 * worked_example_radius;
+  const JkrScales s = jkr_scales(p.E_eff, p.w, R);
+  ContactRules rules;
+  rules.break_rule = BreakRule::pulloff;
+  const double d_break = break_overlap(p.E_eff, p.w, R, BreakRule::pulloff);
+  EXPECT_NEAR(d_break / s.delta_C, -0.480750, 1e-6);
+  double h[NormalOnly::history_size] = {1.0};
+  ContactInput in = resting_pair({0, 0, 1}, d_break * (1.0 - 1e-9), worked_example_radius, 1e-14, 1e-10);
+  ContactOutput o = compute_contact<NormalOnly>(in, p, rules, h);
+  EXPECT_TRUE(o.touching);
+  EXPECT_NEAR(o.normal_force / s.F_C, -1.0, 1e-9);  // (9.8): F = -F_C at the pull-off point
+  in.overlap = d_break;
+  o = compute_contact<NormalOnly>(in, p, rules, h);
+  EXPECT_FALSE(o.touching);
+  EXPECT_EQ(h[0], 0.0);
+}
+
+TEST(Hysteresis, SingleDoesNotModifyHistory) {
+  using All = Effects<true, true, true, true, true>;
+  const PairParameters p = same_material(worked_example_material(0.5), DampingRule::exact);
+  const JkrScales s = jkr_scales(p.E_eff, p.w, 5e-7);
+  ContactInput in = resting_pair({0, 0, 1}, 0.3 * s.delta_C, 1e-6, 1e-14, 1e-9);
+  in.relative_velocity = {0.01, 0.02, 0.03};
+  in.omega_i = {1e3, -2e3, 5e2};
+  double h[All::history_size] = {1.0, 1e-10, -2e-10, 0.0, 3e-9, 1e-9, 0.0, 1e-2};
+  double before[All::history_size];
+  std::copy(h, h + All::history_size, before);
+  const ContactOutput single = compute_contact<All>(in, p, ContactRules{}, h, false);
+  for (int k = 0; k < All::history_size; ++k) EXPECT_EQ(h[k], before[k]) << k;
+  const ContactOutput step = compute_contact<All>(in, p, ContactRules{}, h, true);
+  EXPECT_EQ(single.force_i.x, step.force_i.x);
+  EXPECT_EQ(single.force_i.y, step.force_i.y);
+  EXPECT_EQ(single.torque_i.z, step.torque_i.z);
+  EXPECT_EQ(single.tangential_force, step.tangential_force);
+  // Breaking under single() does not delete the history either.
+  in.overlap = -2.0 * s.delta_C;
+  std::copy(before, before + All::history_size, h);
+  EXPECT_FALSE((compute_contact<All>(in, p, ContactRules{}, h, false).touching));
+  for (int k = 0; k < All::history_size; ++k) EXPECT_EQ(h[k], before[k]) << k;
+}

@@ -1,0 +1,137 @@
+"""The typical scene of the integration tests and its reference scales, computed here from physics.md
+(independently of plugin/core): r = 1 um, rho = 2500 kg/m^3, E = 1 GPa, nu = 0.3, w = 0.03 J/m^2 (§9.3).
+
+Also small helpers to write LAMMPS input headers and to read `fix print` / `dump` output.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+RADIUS = 1e-6
+DENSITY = 2500.0
+YOUNG = 1e9
+POISSON = 0.3
+WORK_OF_ADHESION = 0.03
+MU = 0.3
+THETA = 0.01
+
+CBRT6 = 6.0 ** (1.0 / 3.0)
+
+
+def sphere_mass(radius: float = RADIUS, density: float = DENSITY) -> float:
+    return 4.0 / 3.0 * math.pi * radius**3 * density
+
+
+def effective_modulus(E: float = YOUNG, nu: float = POISSON) -> float:
+    """(1.4) for two bodies of one material."""
+    return E / (2.0 * (1.0 - nu * nu))
+
+
+def effective_shear_modulus(E: float = YOUNG, nu: float = POISSON) -> float:
+    """(1.5) for two bodies of one material."""
+    G = E / (2.0 * (1.0 + nu))
+    return G / (2.0 * (2.0 - nu))
+
+
+@dataclass(frozen=True)
+class JkrScales:
+    """(2.3) and §9: F_C, a0, delta_C, v*, t* of a pair with effective radius R and mass m*."""
+
+    R: float
+    m_eff: float
+    E_eff: float
+    w: float
+
+    @property
+    def F_C(self) -> float:
+        return 1.5 * math.pi * self.w * self.R
+
+    @property
+    def a0(self) -> float:
+        return (4.5 * math.pi * self.w * self.R**2 / self.E_eff) ** (1.0 / 3.0)
+
+    @property
+    def delta_C(self) -> float:
+        return self.a0**2 / (2.0 * CBRT6 * self.R)
+
+    @property
+    def v_star(self) -> float:
+        return math.sqrt(self.F_C * self.delta_C / self.m_eff)
+
+    @property
+    def t_star(self) -> float:
+        return math.sqrt(self.m_eff * self.delta_C / self.F_C)
+
+
+def equal_spheres(radius: float = RADIUS, density: float = DENSITY, w: float = WORK_OF_ADHESION,
+                  E: float = YOUNG, nu: float = POISSON) -> JkrScales:
+    m = sphere_mass(radius, density)
+    return JkrScales(R=radius / 2.0, m_eff=m / 2.0, E_eff=effective_modulus(E, nu), w=w)
+
+
+def contact_radius_ratio(ov: float) -> float:
+    """x = a/a0 for ov = delta/delta_C: the root of (2.2) on the physical branch x >= 6^{-2/3}, by bisection."""
+    def overlap_ratio(x: float) -> float:
+        return CBRT6 * (2.0 * x * x - 4.0 / 3.0 * math.sqrt(x))
+
+    lo, hi = 6.0 ** (-2.0 / 3.0), 1.0
+    while overlap_ratio(hi) < ov:
+        hi *= 2.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if overlap_ratio(mid) < ov:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+EQUILIBRIUM_OVERLAP_RATIO = 2.0 / 3.0 * CBRT6  # delta/delta_C at F_ne = 0, x = 1 (§2 table)
+PULLOFF_OVERLAP_RATIO = -(3.0 ** (-2.0 / 3.0))  # D1 pulloff rule, F = -F_C
+
+
+def material_words(E=YOUNG, nu=POISSON, w=WORK_OF_ADHESION, e=1.0, mu=MU, theta=THETA) -> str:
+    return f"E {E!r} nu {nu!r} w {w!r} e {e!r} mu {mu!r} theta {theta!r}"
+
+
+def header(box: tuple[float, float, float, float, float, float], ntypes: int = 1, boundary: str = "f f f",
+           newton: str = "on", extra_atom_modify: str = "") -> str:
+    """Common start of every input: SI units, spheres, ghost velocities, the plugin."""
+    xlo, xhi, ylo, yhi, zlo, zhi = box
+    return f"""units si
+atom_style sphere
+atom_modify map array {extra_atom_modify}
+boundary {boundary}
+comm_modify vel yes
+newton {newton}
+region box block {xlo!r} {xhi!r} {ylo!r} {yhi!r} {zlo!r} {zhi!r}
+create_box {ntypes} box
+plugin load ${{plugin}}
+"""
+
+
+def read_table(path: Path) -> np.ndarray:
+    """Numbers of a `fix print` file (comment lines skipped), one row per line."""
+    rows = [list(map(float, line.split())) for line in path.read_text().splitlines()
+            if line.strip() and not line.startswith("#")]
+    return np.array(rows)
+
+
+def read_last_dump(path: Path) -> np.ndarray:
+    """The last frame of a `dump custom` file, rows sorted by the first column (id)."""
+    lines = path.read_text().splitlines()
+    starts = [k for k, line in enumerate(lines) if line.startswith("ITEM: ATOMS")]
+    if not starts:
+        raise ValueError(f"{path} has no ATOMS frame")
+    start = starts[-1]
+    body = []
+    for line in lines[start + 1:]:
+        if line.startswith("ITEM:"):
+            break
+        body.append(list(map(float, line.split())))
+    data = np.array(body)
+    return data[np.argsort(data[:, 0])]

@@ -1,0 +1,93 @@
+"""Displacement-controlled pull-off of two equal spheres (physics.md §2, §3, D1, (9.8)).
+
+Sphere 1 is held, sphere 2 is pulled away at constant speed by fix move, from the equilibrium overlap
+through the neck until the contact breaks. Damping is off, so the force is the quasi-static JKR force at
+every step whatever the speed. Measured: the most tensile force (-F_C), the overlap at which the contact
+breaks (-delta_C for `break neck`, -3^{-2/3} delta_C for `break pulloff`), the JKR curve F(delta) and a(delta)
+along the way, and single() (compute pair/local) against the force the pair style applied.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from scene import (EQUILIBRIUM_OVERLAP_RATIO, PULLOFF_OVERLAP_RATIO, RADIUS, contact_radius_ratio,
+                   equal_spheres, header, material_words, read_table)
+
+PULL_SPEED = 1.0  # m/s; irrelevant for the force without damping
+STEP_OVERLAP_RATIO = 0.002  # overlap change per step in units of delta_C
+
+
+def run_pulloff(lammps, tmp_path, break_rule):
+    s = equal_spheres()
+    dt = STEP_OVERLAP_RATIO * s.delta_C / PULL_SPEED
+    start_overlap = EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
+    end_ratio = -1.0 if break_rule == "neck" else PULLOFF_OVERLAP_RATIO
+    steps = int((EQUILIBRIUM_OVERLAP_RATIO - end_ratio + 0.2) / STEP_OVERLAP_RATIO)
+    script = header((-4 * RADIUS, 8 * RADIUS, -3 * RADIUS, 3 * RADIUS, -3 * RADIUS, 3 * RADIUS)) + f"""
+create_atoms 1 single 0 0 0
+create_atoms 1 single {2 * RADIUS - start_overlap!r} 0 0
+set type 1 diameter {2 * RADIUS!r}
+set type 1 density 2500
+pair_style jkr/marshall damping off sliding off rolling off twisting off break {break_rule}
+pair_coeff * * {material_words()}
+neighbor {0.2 * RADIUS!r} bin
+timestep {dt!r}
+group held id 1
+group pulled id 2
+fix hold held move linear 0 0 0
+fix pull pulled move linear {PULL_SPEED!r} 0 0
+compute pl all pair/local p1 p5 p6 p7
+compute sums all reduce sum c_pl[1] c_pl[2] c_pl[3] c_pl[4] inputs local
+variable force equal c_sums[1]
+variable radius equal c_sums[2]
+variable state equal c_sums[4]
+variable gap equal x[2]-x[1]
+variable fx2 equal fx[2]
+variable s equal step
+fix out all print 1 "${{s}} ${{force}} ${{radius}} ${{state}} ${{gap}} ${{fx2}}" file pull.txt screen no
+thermo_modify format float %.17g
+run {steps}
+"""
+    lammps.run(script, tmp_path)
+    table = read_table(tmp_path / "pull.txt")
+    return s, {
+        "force": table[:, 1], "radius": table[:, 2], "state": table[:, 3],
+        "overlap": 2 * RADIUS - table[:, 4], "atom_force": table[:, 5],
+    }
+
+
+@pytest.mark.parametrize("break_rule, break_ratio", [("neck", -1.0), ("pulloff", PULLOFF_OVERLAP_RATIO)])
+def test_pulloff_force_and_break_point(lammps, tmp_path, break_rule, break_ratio):
+    s, d = run_pulloff(lammps, tmp_path, break_rule)
+    alive = d["state"] > 0
+    assert alive[0] and not alive[-1], "the contact must exist at the start and break by the end"
+    first_dead = int(np.argmin(alive))
+    assert alive[:first_dead].all() and not alive[first_dead:].any(), "broken contacts must stay broken"
+
+    # (9.8): the most tensile force is -F_C (load-controlled pull-off point)
+    min_force = d["force"].min()
+    print(f"{break_rule}: min F / F_C = {min_force / s.F_C:.7f}")
+    assert min_force / s.F_C == pytest.approx(-1.0, rel=1e-3)
+
+    # D1: the break happens between the last live and the first dead sample
+    last_live_ratio = d["overlap"][first_dead - 1] / s.delta_C
+    first_dead_ratio = d["overlap"][first_dead] / s.delta_C
+    print(f"{break_rule}: contact breaks between delta/delta_C = {last_live_ratio:.5f} and {first_dead_ratio:.5f}")
+    assert first_dead_ratio <= break_ratio < last_live_ratio
+    assert 0.5 * (last_live_ratio + first_dead_ratio) == pytest.approx(break_ratio, abs=0.01)
+
+    # §2: F(delta) on the JKR curve (2.1)+(2.2) and a(delta) = x a0 at every live sample; state 1/2 by sign of delta
+    ratios = d["overlap"][alive] / s.delta_C
+    x = np.array([contact_radius_ratio(ov) for ov in ratios])
+    expected_force = s.F_C * (4 * x**3 - 4 * x**1.5)
+    assert np.max(np.abs(d["force"][alive] - expected_force)) < 1e-7 * s.F_C
+    assert np.max(np.abs(d["radius"][alive] / (x * s.a0) - 1.0)) < 1e-7
+    expected_state = np.where(d["overlap"][alive] >= 0, 1, 2)
+    assert np.array_equal(d["state"][alive], expected_state)
+    assert (d["state"][alive] == 2).sum() > 100, "the neck (delta < 0) must appear in compute pair/local"
+
+    # single() reports the force compute() applied: the pulled atom feels +F_N along x (repulsive > 0)
+    assert np.max(np.abs(d["atom_force"] - d["force"])) < 1e-9 * s.F_C
+    # a broken contact exerts no force
+    assert np.all(d["atom_force"][first_dead:] == 0.0)

@@ -28,8 +28,11 @@ class ImpactType:
 
 
 def impact_script(kinds: list[ImpactType], speeds: list[list[float]], pair_style: str, coeffs: str,
-                  wall_fix: str, dt: float, steps: int) -> tuple[str, list[tuple[int, int, int, float]]]:
-    """Input text and the impacts as (kind index, atom id 1, atom id 2 or 0 for the wall, speed)."""
+                  wall_fix: str, dt: float, steps: int, offset: float = 0.0,
+                  dump_every: int = 0) -> tuple[str, list[tuple[int, int, int, float]]]:
+    """Input text and the impacts as (kind index, atom id 1, atom id 2 or 0 for the wall, speed).
+    `offset` shifts the second sphere of each pair by offset * radius along z (oblique impact);
+    `dump_every` > 0 writes the trajectory to traj.dump."""
     # pair impacts fill a grid in the y-z plane above z = zbase; wall impacts one row at z ~ r
     count = sum(len(s) for s, k in zip(speeds, kinds) if not k.wall)
     wall_count = sum(len(s) for s, k in zip(speeds, kinds) if k.wall)
@@ -56,9 +59,10 @@ def impact_script(kinds: list[ImpactType], speeds: list[list[float]], pair_style
                 y = (slot % columns) * SPACING
                 z = zbase + (slot // columns) * SPACING
                 slot += 1
-                half = kind.radius + 0.5 * START_GAP
-                lines.append(f"create_atoms {kind.type} single {-half!r} {y!r} {z!r}")
-                lines.append(f"create_atoms {kind.type} single {half!r} {y!r} {z!r}")
+                # centres 2r + START_GAP apart, the second one offset * r higher
+                half = 0.5 * np.sqrt((2 * kind.radius + START_GAP) ** 2 - (offset * kind.radius) ** 2)
+                lines.append(f"create_atoms {kind.type} single {-float(half)!r} {y!r} {z!r}")
+                lines.append(f"create_atoms {kind.type} single {float(half)!r} {y!r} {z + offset * kind.radius!r}")
                 settings.append(f"set atom {atom_id + 1} vx {0.5 * v!r}")
                 settings.append(f"set atom {atom_id + 2} vx {-0.5 * v!r}")
                 impacts.append((kind_index, atom_id + 1, atom_id + 2, v))
@@ -78,6 +82,11 @@ def impact_script(kinds: list[ImpactType], speeds: list[list[float]], pair_style
         f"timestep {dt!r}",
         "fix integrate all nve/sphere",
         "thermo 0",
+    ]
+    if dump_every:
+        lines += [f"dump traj all custom {dump_every} traj.dump id type x y z vx vy vz",
+                  "dump_modify traj format float %.17g sort id"]
+    lines += [
         f"run {steps}",
         "write_dump all custom final.dump id type x y z vx vy vz modify format float %.17g",
     ]

@@ -135,3 +135,19 @@ def read_last_dump(path: Path) -> np.ndarray:
         body.append(list(map(float, line.split())))
     data = np.array(body)
     return data[np.argsort(data[:, 0])]
+
+
+def read_dump_frames(path: Path) -> np.ndarray:
+    """All frames of a `dump custom` file with a fixed atom count: array (frames, atoms, columns), by id."""
+    lines = path.read_text().splitlines()
+    frames = []
+    k = 0
+    while k < len(lines):
+        if lines[k].startswith("ITEM: NUMBER OF ATOMS"):
+            n = int(lines[k + 1])
+        if lines[k].startswith("ITEM: ATOMS"):
+            body = np.array([list(map(float, line.split())) for line in lines[k + 1:k + 1 + n]])
+            frames.append(body[np.argsort(body[:, 0])])
+            k += n
+        k += 1
+    return np.array(frames)

@@ -151,3 +151,21 @@ def read_dump_frames(path: Path) -> np.ndarray:
             k += n
         k += 1
     return np.array(frames)
+
+
+def read_dump_local_frames(path: Path) -> list[tuple[int, np.ndarray]]:
+    """All frames of a `dump local` file as (timestep, rows)."""
+    lines = path.read_text().splitlines()
+    frames = []
+    k = 0
+    while k < len(lines):
+        if lines[k].startswith("ITEM: TIMESTEP"):
+            step = int(lines[k + 1])
+        if lines[k].startswith("ITEM: NUMBER OF ENTRIES"):
+            n = int(lines[k + 1])
+        if lines[k].startswith("ITEM: ENTRIES"):
+            rows = np.array([list(map(float, line.split())) for line in lines[k + 1:k + 1 + n]])
+            frames.append((step, rows.reshape(n, -1) if n else np.zeros((0, 0))))
+            k += n
+        k += 1
+    return frames

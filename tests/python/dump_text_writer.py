@@ -64,3 +64,42 @@ def write_packing_dump(path: Path, positions: np.ndarray, radii: np.ndarray, lo,
     """Write a one-frame ``dump custom`` of a packing and return its path."""
     path.write_text(atoms_frame_text(timestep, lo, hi, sphere_columns(positions, radii)))
     return path
+
+
+def synthetic_contacts(positions: np.ndarray, radii: np.ndarray, box_side: float, rng: np.random.Generator,
+                       neck_gap: float = 0.0):
+    """A ``dump local`` table for the pairs of a packing, as the decks write it.
+
+    Every pair closer than r_i + r_j + neck_gap is listed with id columns
+    ``c_ids[1] c_ids[2]`` and p1..p7 ``c_pf[1..7]``: state 1 when overlapping,
+    2 (necked) when separated by less than neck_gap; the normal force is drawn
+    from a gamma distribution with a random sign (positive = repulsive), the
+    tangential force from another.  Pairs a little farther apart are listed
+    with state 0 and zero forces, as compute pair/local does for neighbours out
+    of contact.  Returns (columns dict, number of live contacts per atom).
+    """
+    n = positions.shape[0]
+    delta = positions[None, :, :] - positions[:, None, :]
+    delta[..., :2] -= box_side * np.round(delta[..., :2] / box_side)
+    distance = np.sqrt((delta**2).sum(axis=-1))
+    gap = distance - (radii[:, None] + radii[None, :])
+    i, j = np.nonzero(np.triu(gap < neck_gap + 0.2 * radii.mean(), k=1))
+    overlap = -gap[i, j]
+    state = np.where(overlap > 0, 1, np.where(overlap > -neck_gap, 2, 0))
+    alive = state > 0
+    m = i.size
+    normal = rng.gamma(1.879, 1.0 / 0.839, m) * np.where(rng.random(m) < 0.5, -1.0, 1.0) * 1e-7
+    tangential = rng.gamma(1.848, 1.0 / 0.888, m) * 1e-8
+    columns = {
+        "c_ids[1]": i + 1,
+        "c_ids[2]": j + 1,
+        "c_pf[1]": np.where(alive, normal, 0.0),
+        "c_pf[2]": np.where(alive, tangential, 0.0),
+        "c_pf[3]": np.where(alive, 1e-13, 0.0),
+        "c_pf[4]": np.where(alive, 1e-14, 0.0),
+        "c_pf[5]": np.where(alive, 0.1 * radii.mean(), 0.0),
+        "c_pf[6]": overlap,
+        "c_pf[7]": state,
+    }
+    per_atom = np.bincount(np.r_[i[alive], j[alive]], minlength=n)
+    return columns, per_atom

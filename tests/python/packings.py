@@ -73,3 +73,24 @@ def random_sequential_addition(phi: float, box_side: float, height: float, radiu
             if placed == target:
                 return positions
     raise RuntimeError(f"RSA jammed at {placed} of {target} spheres")
+
+
+def lattice_dump(tmp_path, kind: str, diameter: float = 2e-6, overlap: float = 1e-6, **size):
+    """Write a lattice packing as a real dump, read it back; return (frame, diameter, lattice info).
+
+    The radii are enlarged by the relative ``overlap`` so that touching
+    neighbours overlap slightly, as in a DEM packing (the geometric contact
+    criterion is a strict inequality).
+    """
+    from adpack.readers import read_last_atom_frame
+    from dump_text_writer import write_packing_dump
+
+    if kind == "sc":
+        positions, lo, hi = simple_cubic(size.get("n_side", 6), size.get("n_layers", 10), diameter)
+    elif kind == "fcc":
+        positions, lo, hi = fcc(size.get("n_cells", 4), size.get("n_planes", 21), diameter)
+    else:
+        raise ValueError(kind)
+    radii = np.full(positions.shape[0], 0.5 * diameter * (1.0 + overlap))
+    path = write_packing_dump(tmp_path / f"{kind}.dump", positions, radii, lo, hi)
+    return read_last_atom_frame(path), positions

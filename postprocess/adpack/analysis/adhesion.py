@@ -36,6 +36,17 @@ PHI_FIT_LAMBDA_ERROR = 0.016
 Z_FIT_INTERCEPT = 3.915
 Z_FIT_SLOPE = 1.113
 
+#: seed Table III: Ad, phi, mean Z, normal-fit mean of Z, its variance (cases a..g)
+SEED_TABLE_III: tuple[tuple[float, float, float, float, float], ...] = (
+    (48.0, 0.155, 2.24, 2.166, 0.841),
+    (9.6, 0.265, 2.80, 2.738, 0.992),
+    (4.8, 0.372, 3.18, 3.035, 1.109),
+    (2.4, 0.436, 3.49, 3.319, 1.136),
+    (0.96, 0.536, 4.11, 3.761, 1.274),
+    (2.5e-4, 0.642, 4.77, 4.505, 1.272),
+    (8.9e-5, 0.641, 5.69, 5.648, 1.334),
+)
+
 #: upper bounds of the regimes (seed §3.1), in increasing order
 REGIME_BOUNDS: tuple[tuple[str, float], ...] = (("RCP", 0.01), ("RLP", 1.0), ("adhesion", 20.0), ("asymptotic", np.inf))
 

@@ -172,8 +172,8 @@ def _read_block(source: _LineSource, path: str | None, n_rows: int, n_columns: i
         raise DumpFormatError(
             source.name,
             source.line_number + 1,
-            f"file ends after {data.shape[0]} of the {n_rows} {what} rows declared for the frame "
-            f"starting before line {first_row_line} (truncated dump)",
+            f"file ends after {data.shape[0]} of the {n_rows} {what} rows declared "
+            f"(rows from line {first_row_line}; truncated dump)",
         )
     if data.shape[1] != n_columns:
         raise DumpFormatError(

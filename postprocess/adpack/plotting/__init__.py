@@ -1,0 +1,57 @@
+"""Figures of an analysed packing (PNG, matplotlib Agg, no pyplot state)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from .adhesion_map import adhesion_figure
+from .distributions import coordination_figure, force_figure, rdf_figure
+from .packing_view import packing_figure
+from .style import save_png_atomic
+
+#: file names of the per-run figures
+FIGURE_NAMES = {
+    "packing": "packing_Z.png",
+    "coordination": "Z_distribution.png",
+    "rdf": "gr.png",
+    "forces": "force_distribution.png",
+    "adhesion": "phi_Z_vs_Ad.png",
+}
+
+
+def run_figures(run) -> dict:
+    """Build (not save) the figures of one :class:`adpack.pipeline.RunAnalysis`: name -> Figure."""
+    summary = run.summary
+    figures = {
+        "packing": packing_figure(run.frame, run.z_geometric, (run.packing.slab_lower, run.packing.slab_upper),
+                                  title=f"φ_slab = {run.packing.phi_slab:.3f}, <Z> = {run.geometric.mean:.2f}"),
+        "coordination": coordination_figure(run.geometric, run.network),
+        "adhesion": adhesion_figure([{
+            "Ad": summary.get("Ad"), "phi_slab": summary["phi_slab"], "Z_geometric_mean": summary["Z_geometric_mean"],
+            "Z_network_mean": summary.get("Z_network_mean"), "label": "this run",
+        }]),
+    }
+    if run.rdf is not None:
+        figures["rdf"] = rdf_figure(run.rdf)
+    if run.forces is not None and run.forces.n_contacts:
+        figures["forces"] = force_figure(run.forces)
+    return figures
+
+
+def save_figures(figures: dict, out_dir: Path, names: dict | None = None) -> list[Path]:
+    """Save each figure atomically as PNG into ``out_dir``; return the paths."""
+    names = names or FIGURE_NAMES
+    return [save_png_atomic(figure, Path(out_dir) / names[key]) for key, figure in figures.items()]
+
+
+__all__ = [
+    "FIGURE_NAMES",
+    "adhesion_figure",
+    "coordination_figure",
+    "force_figure",
+    "packing_figure",
+    "rdf_figure",
+    "run_figures",
+    "save_figures",
+    "save_png_atomic",
+]

@@ -1,0 +1,74 @@
+"""φ and Z against the adhesion number with the seed's fits, the regimes and the runs' points."""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from ..analysis.adhesion import PHI_RCP, REGIME_BOUNDS, SEED_TABLE_III, phi_reference, z_reference
+from .style import new_figure
+
+
+def adhesion_figure(points: Sequence[dict], title: str = "") -> Figure:
+    """Two panels, φ(Ad) and Z(Ad), with seed eq. 10 and the Z fit as reference curves.
+
+    Parameters
+    ----------
+    points : sequence of dict
+        Each with ``Ad``, ``phi_slab``, ``Z_geometric_mean`` and optionally
+        ``Z_network_mean`` and ``label``; points without Ad are skipped.
+    """
+    figure = new_figure(11.0, 4.6)
+    phi_axes = figure.add_subplot(1, 2, 1)
+    z_axes = figure.add_subplot(1, 2, 2)
+    known = [p for p in points if p.get("Ad") is not None and p["Ad"] > 0]
+    ads = [p["Ad"] for p in known]
+    lo = min([1e-4] + [a / 3 for a in ads])
+    hi = max([1e3] + [a * 3 for a in ads])
+    ad = np.geomspace(lo, hi, 400)
+    # the fits describe Ad < 20 (phi) and 1 < Ad < 20 (Z); dashed where the seed's data leave them
+    phi_valid = ad <= 20.0
+    z_valid = (ad >= 1.0) & (ad <= 20.0)
+    phi_curve = np.clip(phi_reference(ad), 0, None)
+    phi_axes.plot(ad[phi_valid], phi_curve[phi_valid], "r-", lw=1.2, label="seed: 0.64 − 0.134 Ad^0.513")
+    phi_axes.plot(ad[~phi_valid], phi_curve[~phi_valid], "r--", lw=0.8)
+    phi_axes.axhline(PHI_RCP, color="grey", ls=":", lw=0.8)
+    phi_axes.axhline(1 / 8, color="grey", ls="--", lw=0.6, label="1/2³")
+    z_curve = z_reference(ad)
+    z_axes.plot(ad[z_valid], z_curve[z_valid], "r-", lw=1.2, label="seed: 3.915 − 1.113 log10 Ad")
+    for part in (ad < 1.0, ad > 20.0):
+        z_axes.plot(ad[part], z_curve[part], "r--", lw=0.8)
+    table = np.array(SEED_TABLE_III)
+    phi_axes.plot(table[:, 0], table[:, 1], "x", color="grey", label="seed Table III")
+    z_axes.plot(table[:, 0], table[:, 2], "x", color="grey", label="seed Table III")
+    for level in (4, 6):
+        z_axes.axhline(level, color="grey", ls="--", lw=0.6)
+    for axes in (phi_axes, z_axes):
+        for _, bound in REGIME_BOUNDS[:-1]:
+            axes.axvline(bound, color="grey", lw=0.5, ls=":")
+    for name, x in (("RCP", 1e-3), ("RLP", 0.1), ("adhesion", 4.5), ("asymptotic", 100.0)):
+        phi_axes.text(x, 0.02, name, ha="center", fontsize=7, color="grey")
+    for k, p in enumerate(known):
+        label = p.get("label") or f"run {k + 1}"
+        phi_axes.plot(p["Ad"], p["phi_slab"], "o", ms=6, label=label if len(known) <= 8 else None)
+        z_axes.plot(p["Ad"], p["Z_geometric_mean"], "o", ms=6, label=f"{label} (geometric)" if len(known) <= 8 else None)
+        if p.get("Z_network_mean") is not None:
+            z_axes.plot(p["Ad"], p["Z_network_mean"], "s", ms=5, mfc="none", color=z_axes.lines[-1].get_color(),
+                        label=f"{label} (network)" if len(known) <= 8 else None)
+    phi_axes.set_xscale("log")
+    z_axes.set_xscale("log")
+    phi_axes.set_ylim(0.0, 0.7)
+    z_axes.set_ylim(0.0, 8.0)
+    phi_axes.set_xlabel("Ad")
+    z_axes.set_xlabel("Ad")
+    phi_axes.set_ylabel("φ (slab 0.3h–0.8h)")
+    z_axes.set_ylabel("mean Z")
+    phi_axes.legend(fontsize=7)
+    z_axes.legend(fontsize=7)
+    if not known:
+        phi_axes.set_title("no run parameters: Ad unknown")
+    if title:
+        figure.suptitle(title)
+    return figure

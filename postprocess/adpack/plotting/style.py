@@ -1,0 +1,51 @@
+"""Shared figure conventions: Agg rendering without pyplot, a discrete colour map for Z, atomic PNG saving."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")  # files only, no display (must precede any pyplot import elsewhere)
+
+from matplotlib.colors import BoundaryNorm, ListedColormap  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+from ..results_io import default_file_mode  # noqa: E402
+
+import matplotlib.cm as cm  # noqa: E402
+
+#: figures are written at this resolution
+DPI = 130
+
+
+def z_colours(z_max: int) -> tuple[ListedColormap, BoundaryNorm]:
+    """A discrete colour map with one colour per integer Z in 0..z_max."""
+    n = max(int(z_max), 1) + 1
+    base = matplotlib.colormaps["viridis"].resampled(n) if hasattr(matplotlib, "colormaps") else cm.get_cmap("viridis", n)
+    colours = base(range(n))
+    return ListedColormap(colours), BoundaryNorm([k - 0.5 for k in range(n + 1)], n)
+
+
+def new_figure(width: float = 6.4, height: float = 4.6) -> Figure:
+    """A figure that is not registered with pyplot (no global state)."""
+    return Figure(figsize=(width, height), dpi=DPI, layout="constrained")
+
+
+def save_png_atomic(figure: Figure, path: str | os.PathLike) -> Path:
+    """Render to a temporary PNG in the target folder, then rename over the target."""
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(prefix=f".{target.stem}.", suffix=".png", dir=target.parent)
+    os.close(handle)
+    try:
+        figure.savefig(temporary, format="png", dpi=DPI)
+        os.chmod(temporary, default_file_mode())
+        os.replace(temporary, target)
+    except BaseException:
+        if os.path.exists(temporary):
+            os.unlink(temporary)
+        raise
+    return target

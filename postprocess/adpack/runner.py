@@ -1,13 +1,228 @@
-"""``adpack run``: placeholder until the decks issue lands."""
+"""``adpack run SCENE [--param value ...]``: run a deck of ``inputs/`` in LAMMPS, in a fresh run folder.
+
+Parameter flags are named as the deck's variables (``--N 300 --rp 1e-6 --w 0.03 --U0 0.5``; list them with
+``--list-params``). ``--Ad`` derives U0 from the adhesion number Ad = w/(2 rho U0^2 R), R = rp/2, with the
+run's rp, w and rho. The run folder (``--out``, default ``runs/<scene>-<timestamp>``) receives
+``command.txt`` (the exact command line), ``params.json`` (every deck variable and derived value, written
+by the deck itself), ``log.lammps``, ``screen.txt``, the deck's outputs, and ``run.json`` (wall time, steps,
+particle-steps per second, exit status). An existing non-empty folder is never reused.
+"""
 
 from __future__ import annotations
 
 import argparse
+import json
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+import time
+from datetime import datetime
+from pathlib import Path
+
+from adpack import scenes
+from adpack.progress import ProgressDisplay, RunProgress
+
+#: cli.py hands the unparsed ``--name value`` pairs to this module in ``args.extra``
+ACCEPTS_EXTRA = True
+
+_SUMMARY_PREFIXES = ("adpack deposition: settled", "adpack deposition: all", "adpack collision: result",
+                     "adpack pulloff: result", "WARNING: adpack")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("scene")
+    """Options of ``adpack run``; scene parameters (``--NAME VALUE``) are taken from the leftovers."""
+    parser.allow_abbrev = False  # --N must never be read as an abbreviation of --np
+    parser.add_argument("scene", help=f"one of: {', '.join(scenes.SCENE_DECKS)}")
+    parser.add_argument("--np", type=int, default=1, metavar="N", help="MPI ranks (runs under mpirun if > 1)")
+    parser.add_argument("--out", type=Path, default=None, metavar="DIR",
+                        help="run folder (default runs/<scene>-<timestamp>); must not exist or be empty")
+    parser.add_argument("--lmp", type=Path, default=None, metavar="PATH",
+                        help="LAMMPS executable (default $ADPACK_LMP or build/lmp of this checkout)")
+    parser.add_argument("--plugin", type=Path, default=None, metavar="PATH",
+                        help="adpackplugin.so (default $ADPACK_PLUGIN or build/adpackplugin.so)")
+    parser.add_argument("--Ad", type=float, default=None, metavar="AD",
+                        help="deposition: derive U0 from the adhesion number Ad = w/(2 rho U0^2 R), R = rp/2")
+    parser.add_argument("--dry-run", action="store_true", help="check the arguments, print the command, run nothing")
+    parser.add_argument("--list-params", action="store_true", help="list the scene's parameters and defaults")
+    parser.epilog = "Scene parameters: --NAME VALUE for any deck variable (see --list-params)."
+
+
+class RunError(Exception):
+    """Bad arguments or an unusable environment; the message says what to change."""
+
+
+def parse_scene_parameters(extra: list[str]) -> dict[str, str]:
+    """Turn ``['--N', '300', '--w=0.03']`` into ``{'N': '300', 'w': '0.03'}`` (order kept)."""
+    values: dict[str, str] = {}
+    i = 0
+    while i < len(extra):
+        token = extra[i]
+        if not token.startswith("--") or len(token) == 2:
+            raise RunError(f"unexpected argument '{token}' (scene parameters are given as --NAME VALUE)")
+        name, sep, value = token[2:].partition("=")
+        if not sep:
+            if i + 1 >= len(extra):
+                raise RunError(f"--{name} needs a value")
+            value = extra[i + 1]
+            i += 1
+        i += 1
+        if name in values:
+            raise RunError(f"--{name} given twice ({values[name]} and {value})")
+        if name in scenes.RUNNER_VARIABLES:
+            raise RunError(f"--{name} is set by adpack run itself (use --plugin PATH for the plugin)")
+        values[name] = value
+    return values
+
+
+def resolve_parameters(scene: str, values: dict[str, str], Ad: float | None) -> dict[str, str]:
+    """Validate ``values`` for ``scene`` and apply ``--Ad``; return the -var assignments to pass."""
+    try:
+        scenes.validate(scene, values)
+    except scenes.ParameterError as exc:
+        raise RunError(str(exc)) from None
+    if Ad is None:
+        return dict(values)
+    if scene != "deposition":
+        raise RunError(f"--Ad applies to the deposition scene only (not {scene})")
+    if "U0" in values:
+        raise RunError(f"give either --Ad or --U0, not both (--Ad {Ad:g}, --U0 {values['U0']})")
+    defaults = scenes.deck_variables(scene)
+
+    def number(name: str) -> float:
+        return float(values.get(name, defaults[name]))
+
+    try:
+        U0 = scenes.injection_speed_for(Ad, number("w"), number("rho"), number("rp"))
+    except scenes.ParameterError as exc:
+        raise RunError(str(exc)) from None
+    resolved = dict(values)
+    resolved["U0"] = f"{U0:.12g}"
+    return resolved
+
+
+def _executable(given: Path | None, env_name: str, default: Path, what: str) -> Path:
+    path = given if given is not None else Path(os.environ.get(env_name, default))
+    if not path.exists():
+        raise RunError(f"{what} not found at {path}: run `bash scripts/setup.sh` (or pass its path)")
+    return path.absolute()
+
+
+def default_run_folder(scene: str) -> Path:
+    """``runs/<scene>-<YYYYmmdd-HHMMSS>`` under the current directory, suffixed if taken."""
+    stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
+    folder = Path("runs") / f"{scene}-{stamp}"
+    suffix = 2
+    while folder.exists():
+        folder = Path("runs") / f"{scene}-{stamp}-{suffix}"
+        suffix += 1
+    return folder
+
+
+def build_command(scene: str, assignments: dict[str, str], lmp: Path, plugin: Path, np: int) -> list[str]:
+    """The command line that runs ``scene`` with ``assignments`` (run it in the run folder)."""
+    command = [str(lmp), "-in", str(scenes.deck_path(scene)), "-var", "inputs", str(scenes.inputs_dir()),
+               "-var", "plugin", str(plugin)]
+    for name, value in assignments.items():
+        command += ["-var", name, value]
+    if np > 1:
+        mpirun = shutil.which("mpirun")
+        if mpirun is None:
+            raise RunError("--np > 1 needs mpirun (install openmpi-bin; scripts/setup.sh does)")
+        launcher = [mpirun, "-np", str(np)]
+        if hasattr(os, "geteuid") and os.geteuid() == 0:
+            launcher.append("--allow-run-as-root")
+        command = launcher + command
+    return command
+
+
+def _stream(command: list[str], folder: Path, scene: str) -> tuple[int, RunProgress, list[str]]:
+    """Run ``command`` in ``folder``, teeing its output to screen.txt and following the progress."""
+    progress = RunProgress()
+    display = ProgressDisplay(scene)
+    summaries: list[str] = []
+    env = dict(os.environ)
+    if hasattr(os, "geteuid") and os.geteuid() == 0:
+        env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    with open(folder / "screen.txt", "w") as screen:
+        process = subprocess.Popen(command, cwd=folder, env=env, stdout=subprocess.PIPE,
+                                   stderr=subprocess.STDOUT, text=True, bufsize=1)
+        assert process.stdout is not None
+        try:
+            for line in process.stdout:
+                screen.write(line)
+                if progress.feed(line):
+                    display.update(progress)
+                text = line.strip()
+                if text.startswith(_SUMMARY_PREFIXES):
+                    summaries.append(text)
+        except KeyboardInterrupt:
+            process.terminate()
+            process.wait()
+            raise
+        returncode = process.wait()
+    display.close(progress)
+    return returncode, progress, summaries
+
+
+def run(args: argparse.Namespace) -> int:
+    """Check everything, create the run folder, run LAMMPS; return the exit code."""
+    scenes.deck_path(args.scene)  # unknown scene -> ParameterError
+    values = parse_scene_parameters(list(getattr(args, "extra", []) or []))
+    if args.list_params:
+        for name, default in scenes.deck_variables(args.scene).items():
+            print(f"--{name:<18} {default}")
+        return 0
+    assignments = resolve_parameters(args.scene, values, args.Ad)
+    if args.np < 1:
+        raise RunError(f"--np {args.np}: must be >= 1")
+    lmp = _executable(args.lmp, "ADPACK_LMP", scenes.REPO_ROOT / "build" / "lmp", "LAMMPS (lmp)")
+    plugin = _executable(args.plugin, "ADPACK_PLUGIN", scenes.REPO_ROOT / "build" / "adpackplugin.so",
+                         "the adpack plugin")
+    command = build_command(args.scene, assignments, lmp, plugin, args.np)
+    folder = args.out if args.out is not None else default_run_folder(args.scene)
+    if folder.exists() and (not folder.is_dir() or any(folder.iterdir())):
+        raise RunError(f"run folder {folder} exists and is not empty: choose another --out")
+    if args.dry_run:
+        print(shlex.join(command))
+        print(f"# run folder: {folder}")
+        return 0
+
+    folder.mkdir(parents=True, exist_ok=True)
+    folder = folder.resolve()
+    (folder / "command.txt").write_text(f"# cd {folder}\n{shlex.join(command)}\n")
+    # The deck overwrites this with every variable and derived value once LAMMPS has read them; until then
+    # (or if LAMMPS fails first) it records what was asked for.
+    (folder / "params.json").write_text(json.dumps({"scene": args.scene, **assignments}, indent=2) + "\n")
+
+    started = time.monotonic()
+    returncode, progress, summaries = _stream(command, folder, args.scene)
+    wall = time.monotonic() - started
+    record = {
+        "scene": args.scene, "assignments": assignments, "Ad_requested": args.Ad, "np": args.np,
+        "command": command, "returncode": returncode, "wall_time_s": wall, "final_step": progress.step,
+        "final_time_s": progress.sim_time, "particle_steps": progress.particle_steps,
+        "particle_steps_per_s": progress.particle_steps / wall if wall > 0 else None,
+    }
+    (folder / "run.json").write_text(json.dumps(record, indent=2) + "\n")
+    for line in summaries:
+        print(line)
+    if returncode != 0:
+        shown = progress.errors[:3] or ["(no ERROR line; see screen.txt)"]
+        for line in shown:
+            print(line, file=sys.stderr)
+        print(f"adpack run {args.scene}: LAMMPS failed (exit {returncode}); run folder {folder}", file=sys.stderr)
+        return returncode
+    print(f"adpack run {args.scene}: done in {wall:.1f} s; run folder {folder}")
+    return 0
 
 
 def main(args: argparse.Namespace) -> int:
-    raise SystemExit("adpack run: not implemented yet")
+    """Entry point of ``adpack run``: returns 0 on success, 2 on bad arguments, LAMMPS's code on failure."""
+    try:
+        return run(args)
+    except (RunError, scenes.ParameterError) as exc:
+        print(f"adpack run: {exc}", file=sys.stderr)
+        return 2

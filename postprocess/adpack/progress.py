@@ -1,0 +1,164 @@
+"""Follow a LAMMPS run from its screen output: thermo rows, the deck's plan line, errors; show progress.
+
+The decks print ``adpack plan: t_insert_end = ... t_fall = ... t_settle = ... N = ...`` once (deposition)
+and thermo rows with the columns ``Step Time Atoms ...``. From them this module estimates the remaining
+wall time: the work of a deposition grows with the number of particles present, so the remaining work is
+the integral of n(t) dt over the rest of the planned simulated time, n(t) = min(N, t / dt_insert + 1),
+scaled by the wall time the work done so far has cost.
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+import time as wallclock
+from dataclasses import dataclass, field
+from typing import TextIO
+
+_PLAN = re.compile(r"^adpack plan:(.*)$")
+_PLAN_ITEM = re.compile(r"(\w+)\s*=\s*(\S+)")
+_ERROR = re.compile(r"^(ERROR|ERROR on proc \d+):")
+
+
+def _floats(tokens: list[str]) -> list[float] | None:
+    try:
+        return [float(t) for t in tokens]
+    except ValueError:
+        return None
+
+
+@dataclass
+class RunProgress:
+    """State of a running scene, updated line by line with :meth:`feed`."""
+
+    plan: dict[str, float] = field(default_factory=dict)
+    columns: list[str] = field(default_factory=list)
+    step: int | None = None
+    sim_time: float | None = None
+    atoms: int | None = None
+    inserted: int | None = None
+    errors: list[str] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+    particle_steps: float = 0.0  # sum over thermo intervals of atoms x steps (trapezoid)
+    started: float = field(default_factory=wallclock.monotonic)
+
+    def feed(self, line: str) -> bool:
+        """Digest one line of LAMMPS output; return True if it was a thermo row."""
+        text = line.strip()
+        if not text:
+            return False
+        if _ERROR.match(text):
+            self.errors.append(text)
+            return False
+        if text.startswith("WARNING"):
+            self.warnings.append(text)
+            return False
+        plan = _PLAN.match(text)
+        if plan:
+            for key, value in _PLAN_ITEM.findall(plan.group(1)):
+                try:
+                    self.plan[key] = float(value)
+                except ValueError:
+                    pass
+            return False
+        tokens = text.split()
+        if tokens[0] == "Step":
+            self.columns = tokens
+            return False
+        if not self.columns or len(tokens) != len(self.columns):
+            return False
+        values = _floats(tokens)
+        if values is None:
+            return False
+        row = dict(zip(self.columns, values))
+        step = int(row["Step"])
+        atoms = int(row["Atoms"]) if "Atoms" in row else None
+        if self.step is not None and step > self.step and atoms is not None and self.atoms is not None:
+            self.particle_steps += 0.5 * (atoms + self.atoms) * (step - self.step)
+        self.step = step
+        self.sim_time = row.get("Time", self.sim_time)
+        self.atoms = atoms
+        if "f_inject" in row:
+            self.inserted = int(row["f_inject"])
+        return True
+
+    def elapsed(self) -> float:
+        """Wall seconds since the run started."""
+        return wallclock.monotonic() - self.started
+
+    def eta(self) -> float | None:
+        """Estimated wall seconds left, or None if the plan or the progress is not known yet."""
+        needed = ("t_insert_end", "t_fall", "t_settle", "N")
+        if self.sim_time is None or not all(k in self.plan for k in needed) or self.sim_time <= 0:
+            return None
+        n_total = self.plan["N"]
+        t_insert_end = self.plan["t_insert_end"]
+        t_end = t_insert_end + self.plan["t_fall"] + 2.0 * self.plan["t_settle"]
+
+        def work(t: float) -> float:  # integral of n(t') dt' from 0 to t
+            if t_insert_end <= 0 or n_total <= 1:
+                return n_total * t
+            ramp_end = min(t, t_insert_end)
+            slope = (n_total - 1) / t_insert_end
+            done = ramp_end + 0.5 * slope * ramp_end ** 2
+            return done + n_total * max(0.0, t - t_insert_end)
+
+        done = work(self.sim_time)
+        if done <= 0:
+            return None
+        remaining = max(0.0, work(max(t_end, self.sim_time)) - done)
+        return self.elapsed() * remaining / done
+
+    def summary(self, scene: str) -> str:
+        """One line: inserted particles, simulated time, step, elapsed and remaining wall time."""
+        parts = [f"adpack run {scene}:"]
+        if self.inserted is not None and "N" in self.plan:
+            parts.append(f"{self.inserted}/{int(self.plan['N'])} inserted")
+        elif self.atoms is not None:
+            parts.append(f"{self.atoms} particles")
+        if self.sim_time is not None:
+            parts.append(f"t = {self.sim_time:.4g} s")
+        if self.step is not None:
+            parts.append(f"step {self.step}")
+        parts.append(f"elapsed {_clock(self.elapsed())}")
+        eta = self.eta()
+        if eta is not None:
+            parts.append(f"ETA {_clock(eta)}")
+        return " | ".join(parts)
+
+
+def _clock(seconds: float) -> str:
+    seconds = int(round(seconds))
+    return f"{seconds // 3600}:{seconds // 60 % 60:02d}:{seconds % 60:02d}"
+
+
+class ProgressDisplay:
+    """Shows :class:`RunProgress` on a stream: one rewritten line on a terminal, periodic lines otherwise."""
+
+    def __init__(self, scene: str, stream: TextIO = sys.stderr, period: float | None = None):
+        self.scene = scene
+        self.stream = stream
+        self.tty = stream.isatty()
+        self.period = period if period is not None else (0.5 if self.tty else 30.0)
+        self._last = 0.0
+        self._width = 0
+
+    def update(self, progress: RunProgress, force: bool = False) -> None:
+        now = wallclock.monotonic()
+        if not force and now - self._last < self.period:
+            return
+        self._last = now
+        line = progress.summary(self.scene)
+        if self.tty:
+            pad = max(0, self._width - len(line))
+            self.stream.write("\r" + line + " " * pad)
+            self._width = len(line)
+        else:
+            self.stream.write(line + "\n")
+        self.stream.flush()
+
+    def close(self, progress: RunProgress) -> None:
+        self.update(progress, force=True)
+        if self.tty:
+            self.stream.write("\n")
+            self.stream.flush()

@@ -1,0 +1,184 @@
+"""The scenes ``adpack run`` can launch, their deck variables, and the checks on user values.
+
+The decks in ``inputs/`` are the single source of truth: a scene's parameters and their defaults are read
+from the ``variable NAME index VALUE`` lines of its deck and of the shared snippet ``inputs/model.lmp``
+(the deck's own lines first, as LAMMPS sees them). This module adds what a deck cannot say: which values
+are admissible, so that bad input stops before LAMMPS starts, and the adhesion-number relation
+Ad = w / (2 rho_p U0^2 R), R = rp / 2 (design.md; seed section 3), used to derive U0 from a requested Ad.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+#: repository root (postprocess/adpack/scenes.py -> ../..)
+REPO_ROOT = Path(__file__).resolve().parents[2]
+
+
+def inputs_dir() -> Path:
+    """Folder of the decks: ``$ADPACK_INPUTS`` or ``inputs/`` of this checkout."""
+    return Path(os.environ.get("ADPACK_INPUTS", REPO_ROOT / "inputs")).resolve()
+
+
+#: scene name -> deck file in inputs/
+SCENE_DECKS: dict[str, str] = {
+    "deposition": "deposition.lmp",
+    "collision": "collision.lmp",
+    "pulloff": "pulloff.lmp",
+}
+
+#: the shared snippet every deck includes
+MODEL_SNIPPET = "model.lmp"
+
+#: deck variables the runner sets itself (paths), not user parameters
+RUNNER_VARIABLES = frozenset({"inputs", "plugin"})
+
+_INDEX_LINE = re.compile(r"^\s*variable\s+(\w+)\s+index\s+(\S+)")
+
+
+class ParameterError(ValueError):
+    """A user-supplied scene parameter is unknown or out of range; the message names it and its value."""
+
+
+@dataclass(frozen=True)
+class Rule:
+    """What a parameter admits: a kind and an interval (``None`` = unbounded)."""
+
+    kind: str  # "int", "float" or "choice"
+    low: float | None = None
+    high: float | None = None
+    low_open: bool = False  # True: low itself is excluded
+    high_open: bool = False
+    choices: tuple[str, ...] = ()
+
+    def check(self, name: str, text: str) -> None:
+        """Raise :class:`ParameterError` unless ``text`` is an admissible value of parameter ``name``."""
+        if self.kind == "choice":
+            if text not in self.choices:
+                raise ParameterError(f"--{name} {text}: must be one of {', '.join(self.choices)}")
+            return
+        try:
+            value = int(text) if self.kind == "int" else float(text)
+        except ValueError:
+            what = "an integer" if self.kind == "int" else "a number"
+            raise ParameterError(f"--{name} {text}: must be {what}") from None
+        if not math.isfinite(value):
+            raise ParameterError(f"--{name} {text}: must be finite")
+        if self.low is not None and (value < self.low or (self.low_open and value == self.low)):
+            raise ParameterError(f"--{name} {text}: must be {self._range_text()}")
+        if self.high is not None and (value > self.high or (self.high_open and value == self.high)):
+            raise ParameterError(f"--{name} {text}: must be {self._range_text()}")
+
+    def _range_text(self) -> str:
+        if self.low is not None and self.high is not None:
+            left = "(" if self.low_open else "["
+            right = ")" if self.high_open else "]"
+            return f"in {left}{self.low:g}, {self.high:g}{right}"
+        if self.low is not None:
+            return ("> " if self.low_open else ">= ") + f"{self.low:g}"
+        return ("< " if self.high_open else "<= ") + f"{self.high:g}"
+
+
+def _positive(kind: str = "float") -> Rule:
+    return Rule(kind, low=0.0, low_open=True)
+
+
+def _nonnegative(kind: str = "float") -> Rule:
+    return Rule(kind, low=0.0)
+
+
+_ON_OFF = Rule("choice", choices=("on", "off"))
+
+#: admissible values of the deck variables (physics.md §1, design.md "Bad input"); a variable missing here
+#: is checked only as a number if its default is one.
+RULES: dict[str, Rule] = {
+    # material (model.lmp)
+    "E": _positive(), "nu": Rule("float", low=-1.0, high=0.5, low_open=True, high_open=True),
+    "w": _nonnegative(), "e": Rule("float", low=0.0, high=1.0, low_open=True),
+    "mu": _nonnegative(), "theta": _nonnegative(), "twist_limit": _nonnegative(),
+    "adhesion": _ON_OFF, "sliding": _ON_OFF, "rolling": _ON_OFF, "twisting": _ON_OFF,
+    "damping": Rule("choice", choices=("on", "off", "marshall")),
+    "break": Rule("choice", choices=("neck", "pulloff")),
+    "dt_factor": _positive(), "skin_factor": _positive(),
+    # deposition
+    "N": Rule("int", low=1), "rp": _positive(), "rho": _positive(), "U0": _positive(), "g": _nonnegative(),
+    "L_rp": Rule("float", low=2.0, low_open=True), "H_L": _positive(), "seed": Rule("int", low=1),
+    "insert_clearance": _positive(), "settle_speed": _positive(), "settle_periods": _positive(),
+    "settle_disp": _positive(), "max_steps": _nonnegative("int"), "thermo_every": _nonnegative("int"),
+    "dump_every": _nonnegative("int"),
+    # collision
+    "r1": _positive(), "r2": _positive(), "V": _positive(), "b": Rule("float", low=0.0, high=1.0, high_open=True),
+    "gap": _positive(), "t_max_factor": _positive(), "print_every": _nonnegative("int"),
+    # pulloff
+    "delta0_ratio": Rule("float", low=-1.0, low_open=True), "v_pull": _nonnegative(), "pull_ratio": _positive(),
+    "end_ratio": _positive(), "samples": Rule("int", low=1),
+}
+
+
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def deck_path(scene: str) -> Path:
+    """Path of the deck of ``scene``; :class:`ParameterError` for an unknown scene."""
+    if scene not in SCENE_DECKS:
+        raise ParameterError(f"unknown scene '{scene}' (choose one of: {', '.join(SCENE_DECKS)})")
+    return inputs_dir() / SCENE_DECKS[scene]
+
+
+def deck_variables(scene: str) -> dict[str, str]:
+    """The user parameters of ``scene``: name -> default text, in the order LAMMPS defines them.
+
+    Read from the deck's and the snippet's top-level ``variable NAME index VALUE`` lines; the first
+    definition wins (LAMMPS ignores a later ``index`` definition of a set variable).
+    """
+    names: dict[str, str] = {}
+    for path in (deck_path(scene), inputs_dir() / MODEL_SNIPPET):
+        for line in path.read_text().splitlines():
+            match = _INDEX_LINE.match(line)
+            if match and match.group(1) not in names:
+                names[match.group(1)] = match.group(2)
+    for name in RUNNER_VARIABLES:
+        names.pop(name, None)
+    return names
+
+
+def validate(scene: str, values: dict[str, str]) -> None:
+    """Raise :class:`ParameterError` for the first unknown or inadmissible parameter of ``values``."""
+    known = deck_variables(scene)
+    for name, text in values.items():
+        if name not in known:
+            raise ParameterError(
+                f"unknown parameter --{name} for scene {scene} (its parameters: {', '.join(sorted(known))})")
+        rule = RULES.get(name)
+        if rule is not None:
+            rule.check(name, text)
+        elif _is_number(known[name]) and not _is_number(text):
+            raise ParameterError(f"--{name} {text}: must be a number")
+
+
+def adhesion_number(w: float, rho: float, U0: float, rp: float) -> float:
+    """Ad = w / (2 rho_p U0^2 R) with R = rp / 2 (design.md; seed section 3)."""
+    return w / (2.0 * rho * U0 ** 2 * (0.5 * rp))
+
+
+def injection_speed_for(Ad: float, w: float, rho: float, rp: float) -> float:
+    """U0 that gives adhesion number ``Ad``: U0 = sqrt(w / (2 rho_p Ad R)), R = rp / 2.
+
+    Raises :class:`ParameterError` unless Ad > 0, w > 0, rho > 0 and rp > 0.
+    """
+    if not (math.isfinite(Ad) and Ad > 0):
+        raise ParameterError(f"--Ad {Ad:g}: must be > 0 (Ad = w/(2 rho U0^2 R))")
+    if not w > 0:
+        raise ParameterError(f"--Ad {Ad:g} needs w > 0 (w = {w:g}: without adhesion Ad = 0 for every U0)")
+    if not (rho > 0 and rp > 0):
+        raise ParameterError(f"--Ad {Ad:g} needs rho > 0 and rp > 0 (rho = {rho:g}, rp = {rp:g})")
+    return math.sqrt(w / (2.0 * rho * Ad * 0.5 * rp))

@@ -202,3 +202,26 @@ def test_universe_refuses_changing_atom_count(tmp_path):
     _deposition_dump(path)
     with pytest.raises(ValueError, match="fixed N"):
         atoms_universe(read_atom_frames(path))
+
+
+def _deck_table(n=4):
+    """The deposition deck's contact columns: ids, dist dx dy dz, p1..p7."""
+    geometry = {"dist": np.full(n, 2e-6), "dx": np.full(n, 1e-6), "dy": np.zeros(n), "dz": np.full(n, -1e-6)}
+    values = {name: np.full(n, float(k)) for k, name in enumerate(("fn", "ft", "m_roll", "m_twist", "a", "delta"), start=1)}
+    return {"id1": np.arange(1, n + 1), "id2": np.arange(2, n + 2), **geometry, **values, "state": np.array([1, 2, 0, 1][:n])}
+
+
+@pytest.mark.parametrize("named", [True, False])
+def test_contact_columns_of_the_deposition_deck(tmp_path, named):
+    table = _deck_table()
+    if not named:  # without dump_modify colname LAMMPS writes c_ID[k] names
+        generic = ["c_pair_ids[1]", "c_pair_ids[2]"] + [f"c_pairs[{k}]" for k in range(1, 12)]
+        table = dict(zip(generic, table.values()))
+    path = tmp_path / "final_contacts.dump"
+    path.write_text(local_frame_text(100, LO, HI, table))
+    (frame,) = list(iter_contact_frames(path))
+    np.testing.assert_array_equal(frame.id_j, [2, 3, 4, 5])
+    for k, name in enumerate(("normal_force", "tangential_force", "rolling_torque", "twisting_torque",
+                              "contact_radius", "overlap"), start=1):
+        assert frame.quantities[name][0] == k, name
+    np.testing.assert_array_equal(frame.alive(), [True, True, False, True])

@@ -18,8 +18,11 @@ p7    ``state``               0 not in contact, 1 compressed, 2 necked
 Header names such as ``c_ids[1] c_ids[2] c_pf[1] ... c_pf[7]`` say nothing
 about meaning, so the default mapping is by position: an optional leading
 ``index`` column is skipped, the next two are the ids, the following ones are
-p1, p2, ... in the order above.  Descriptive names (``id1``/``patom1``, ``fn``,
-``state``, ...) are recognised; anything else is mapped explicitly with
+p1, p2, ... in the order above (if exactly eleven columns follow the ids, they
+are taken as ``dist dx dy dz p1 ... p7``, the adpack deposition deck's
+``compute pair/local``).  Descriptive names, such as the deck's
+``dump_modify colname`` names ``id1 id2 ... fn ft m_roll m_twist a delta state``,
+are recognised first; anything else is mapped explicitly with
 :class:`ContactColumns`.
 """
 
@@ -52,7 +55,7 @@ _NAME_ALIASES: dict[str, tuple[str, ...]] = {
     "tangential_force": ("ft", "tangential_force", "f_t", "force_tangential"),
     "rolling_torque": ("mroll", "rolling_torque", "m_roll", "torque_rolling"),
     "twisting_torque": ("mtwist", "twisting_torque", "m_twist", "torque_twisting"),
-    "contact_radius": ("a", "contact_radius"),
+    "contact_radius": ("a", "contact_radius", "contact_a"),
     "overlap": ("delta", "overlap"),
     "state": ("state", "contact_state"),
 }
@@ -118,11 +121,14 @@ class ContactColumns:
                     positions[quantity] = lowered.index(alias)
                     break
         if "id_i" not in positions and "id_j" not in positions and not explicit:
-            # generic names: by position, after an optional leading "index" column
+            # generic names: by position, after an optional leading "index" column: the two ids, then
+            # p1..p7; with 11 columns after the ids they are "dist dx dy dz p1..p7" (the adpack deck's
+            # compute pair/local), so the four geometric ones are skipped
             start = 1 if lowered and lowered[0] == "index" else 0
-            order = ("id_i", "id_j") + CONTACT_QUANTITIES
-            for offset, quantity in enumerate(order):
-                column = start + offset
+            positions["id_i"], positions["id_j"] = start, start + 1
+            first_value = start + 2 + (4 if len(header) - start - 2 == 4 + len(CONTACT_QUANTITIES) else 0)
+            for offset, quantity in enumerate(CONTACT_QUANTITIES):
+                column = first_value + offset
                 if column < len(header) and quantity not in positions:
                     positions[quantity] = column
         for required in ("id_i", "id_j"):

@@ -1,0 +1,68 @@
+"""The analysis pipeline on multi-frame dumps, and on dumps without contacts."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from adpack.cli import main
+from adpack.pipeline import AnalysisOptions, analyse_run
+from dump_text_writer import atoms_frame_text, local_frame_text, sphere_columns
+from packings import simple_cubic
+
+D = 2e-6
+
+
+def _growing_stack(path, layer_counts=(2, 4, 8)):
+    text = ""
+    for layers in layer_counts:
+        positions, lo, hi = simple_cubic(6, layers, D)
+        radii = np.full(len(positions), 0.5 * D * (1 + 1e-6))
+        text += atoms_frame_text(100 * layers, lo, hi, sphere_columns(positions, radii, {"c_contact": np.full(len(positions), 6)}))
+    path.write_text(text)
+    return lo, hi
+
+
+def test_history_of_a_deposition_dump(tmp_path):
+    _growing_stack(tmp_path / "atoms.dump")
+    run = analyse_run(tmp_path / "atoms.dump", options=AnalysisOptions(n_bootstrap=0))
+    history = run.summary["history"]
+    assert history["timestep"] == [200, 400, 800]
+    assert history["n_atoms"] == [72, 144, 288]
+    np.testing.assert_allclose(history["h"], [2 * D, 4 * D, 8 * D], rtol=1e-5)
+    # the last frame is the packing: 8 layers, slab 2.4 d .. 6.4 d holds whole layers 3..6 -> Z = 6
+    assert run.summary["h"] == pytest.approx(8 * D, rel=1e-5)
+    assert run.summary["Z_geometric_mean"] == 6.0
+    assert run.summary["phi_slab"] == pytest.approx(np.pi / 6, abs=1e-5)
+    assert run.summary["dump_column_means"]["c_contact"] == 6.0
+
+
+def test_contacts_without_live_pairs(tmp_path):
+    lo, hi = _growing_stack(tmp_path / "atoms.dump", (6,))
+    table = {"id1": np.array([1, 2]), "id2": np.array([2, 3]),
+             **{name: np.zeros(2) for name in ("fn", "ft", "m_roll", "m_twist", "a", "delta")}, "state": np.zeros(2)}
+    (tmp_path / "contacts.dump").write_text(local_frame_text(600, lo, hi, table))
+    run = analyse_run(tmp_path / "atoms.dump", tmp_path / "contacts.dump", options=AnalysisOptions(n_bootstrap=0))
+    assert run.summary["Z_network_mean"] == 0.0 and run.summary["n_contacts"] == 0
+    assert run.summary["fn_theta"] is None and run.summary["ft_theta"] is None
+    assert run.network.rattler_fraction == 1.0
+
+
+def test_run_folder_without_contact_dump(tmp_path):
+    run_dir = tmp_path / "run"
+    run_dir.mkdir()
+    _growing_stack(run_dir / "final_atoms.dump", (6,))
+    (run_dir / "params.json").write_text(json.dumps({"rp": 1e-6, "rho": 2500, "w": 0.03, "U0": 5.0}))
+    assert main(["analyze", str(run_dir), "--no-figures"]) == 0
+    result = json.loads((run_dir / "analysis.json").read_text())
+    assert "Z_network_mean" not in result and "no contact dump" in result["inputs"]["contacts_note"]
+    assert result["Ad"] == pytest.approx(0.03 / (2 * 2500 * 25.0 * 0.5e-6))
+    assert result["regime"] == "RLP"
+
+
+def test_params_without_ad_keys_are_reported(tmp_path):
+    _growing_stack(tmp_path / "atoms.dump", (6,))
+    run = analyse_run(tmp_path / "atoms.dump", params={"rp": 1e-6, "N": 216}, options=AnalysisOptions(n_bootstrap=0))
+    assert run.summary["Ad"] is None and "rho, w, U0" in run.summary["Ad_note"]

@@ -118,25 +118,27 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
     const double lever_j = in.radius_j - 0.5 * delta;
     const Vec3 slip = sliding_velocity(in.relative_velocity, n, lever_i, lever_j, in.omega_i, in.omega_j);
     Vec3 spring = detail::load_vec3(history + Fx::sliding_slot);
-    const Vec3 F_S = sliding_force(spring, slip, n, tangential_stiffness(p.G_eff, a),
-                                   tangential_damping_coefficient(eta_N), F_crit, in.dt);
+    const SlidingForce sliding = sliding_force(spring, slip, n, tangential_stiffness(p.G_eff, a),
+                                               tangential_damping_coefficient(eta_N), F_crit, in.dt);
+    const Vec3& F_S = sliding.force;
     if (update_history) detail::store_vec3(history + Fx::sliding_slot, spring);
     force += F_S;
     const Vec3 n_cross_F = cross(n, F_S);  // §5: M_i = l_i n × F_S, M_j = l_j n × F_S (force on j is -F_S)
     torque_i += n_cross_F * lever_i;
     torque_j += n_cross_F * lever_j;
-    out.tangential_force = norm(F_S);
+    out.tangential_force = sliding.magnitude;
   }
 
   if constexpr (Fx::rolling) {
     const double k_R = rolling_stiffness(F_C, x_pow_three_halves);  // (6.4); 0 in the Hertz branch (F_C = 0)
     Vec3 spring = detail::load_vec3(history + Fx::rolling_slot);
-    const Vec3 M_R = rolling_torque(spring, rolling_velocity(R, in.omega_i, in.omega_j, n), n, k_R,
-                                    critical_rolling_displacement(p.theta, R), in.dt);
+    const RollingTorque rolling = rolling_torque(spring, rolling_velocity(R, in.omega_i, in.omega_j, n), n, k_R,
+                                                 critical_rolling_displacement(p.theta, R), in.dt);
+    const Vec3& M_R = rolling.torque_i;
     if (update_history) detail::store_vec3(history + Fx::rolling_slot, spring);
     torque_i += M_R;  // (6.7): M_R,j = -M_R,i
     torque_j -= M_R;
-    out.rolling_torque = norm(M_R);
+    out.rolling_torque = rolling.magnitude;
   }
 
   if constexpr (Fx::twisting) {

@@ -20,16 +20,24 @@ inline double rolling_stiffness(double F_C, double x_pow_three_halves) { return 
 // (6.5), D4: ξ_crit = θ_crit R.
 inline double critical_rolling_displacement(double theta, double R) { return theta * R; }
 
+struct RollingTorque {
+  Vec3 torque_i;     // M_R,i; the torque on j is -M_R,i
+  double magnitude;  // |M_R|
+};
+
 // One step of the rolling spring: rotate ξ_R into the current tangent plane (D5), add v_L dt (6.2),
 // truncate to |ξ_R| <= ξ_crit along itself (6.5 in the form of 6.7), and return the torque on i,
-// M_R,i = k_R n × ξ_R (6.7); the torque on j is its negative. No rolling damping (6.6, D4).
-// The static torque of a loaded spring survives v_L = 0 (12.1). `spring` is updated in place.
-inline Vec3 rolling_torque(Vec3& spring, const Vec3& rolling_vel, const Vec3& normal, double k_R,
-                           double xi_crit, double dt) {
+// M_R,i = k_R n × ξ_R (6.7). No rolling damping (6.6, D4). The static torque of a loaded spring
+// survives v_L = 0 (12.1). `spring` is updated in place.
+inline RollingTorque rolling_torque(Vec3& spring, const Vec3& rolling_vel, const Vec3& normal, double k_R,
+                                    double xi_crit, double dt) {
   spring = project_onto_tangent_plane(spring, normal) + rolling_vel * dt;
-  const double length2 = norm2(spring);
-  if (length2 > xi_crit * xi_crit) spring = spring * (xi_crit / std::sqrt(length2));
-  return cross(normal, spring) * k_R;
+  double length = norm_scaled(spring);
+  if (length > xi_crit) {
+    spring = spring * (xi_crit / length);
+    length = xi_crit;
+  }
+  return {cross(normal, spring) * k_R, k_R * length};
 }
 
 }  // namespace core

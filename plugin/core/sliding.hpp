@@ -29,20 +29,25 @@ inline double critical_sliding_force_hertz(double mu, double elastic_normal_forc
   return mu * elastic_normal_force;
 }
 
+struct SlidingForce {
+  Vec3 force;        // F_S on i (on j: -F_S)
+  double magnitude;  // |F_S|
+};
+
 // One step of the sliding spring (5.2)-(5.6): rotate ξ_S into the current tangent plane (D5), add
 // v_S dt, form the trial force (5.3) and cap it at F_crit with the spring reset of (5.6) so that the
-// stored spring reproduces the capped force. `spring` is updated in place; returns F_S on i.
-inline Vec3 sliding_force(Vec3& spring, const Vec3& slip_velocity, const Vec3& normal, double k_T,
-                          double eta_T, double F_crit, double dt) {
+// stored spring reproduces the capped force. `spring` is updated in place.
+inline SlidingForce sliding_force(Vec3& spring, const Vec3& slip_velocity, const Vec3& normal, double k_T,
+                                  double eta_T, double F_crit, double dt) {
   spring = project_onto_tangent_plane(spring, normal) + slip_velocity * dt;  // (5.2), 12.2
   const Vec3 trial = -(spring * k_T) - slip_velocity * eta_T;               // (5.3)
-  const double trial2 = norm2(trial);
-  if (trial2 <= F_crit * F_crit) return trial;
+  const double trial_length = norm_scaled(trial);
+  if (trial_length <= F_crit) return {trial, trial_length};
   // (5.6): F_S = F_crit t̂ with t̂ along the trial force (vector form, 12.1: no division by |v_S|);
-  // trial2 > F_crit² >= 0 here, so t̂ is defined.
-  const Vec3 force = trial * (F_crit / std::sqrt(trial2));
+  // trial_length > F_crit >= 0 here, so t̂ is defined.
+  const Vec3 force = trial * (F_crit / trial_length);
   spring = k_T > 0.0 ? -(force + slip_velocity * eta_T) / k_T : Vec3{0.0, 0.0, 0.0};
-  return force;
+  return {force, F_crit};
 }
 
 }  // namespace core

@@ -26,5 +26,19 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
 constexpr double norm2(const Vec3& a) { return dot(a, a); }
 inline double norm(const Vec3& a) { return std::sqrt(norm2(a)); }
 
+// True when a squared length can be trusted: neither underflowed nor overflowed (nor NaN).
+constexpr bool squared_length_in_range(double length2) { return length2 > 1e-290 && length2 < 1e290; }
+
+// |a| without overflow or underflow of the squares: the slow path for vectors whose squared length
+// is out of range (used by the spring clamps, which must work for any finite history).
+inline double norm_scaled(const Vec3& a) {
+  const double length2 = norm2(a);
+  if (squared_length_in_range(length2)) return std::sqrt(length2);
+  const double ax = std::fabs(a.x), ay = std::fabs(a.y), az = std::fabs(a.z);
+  const double largest = ax > ay ? (ax > az ? ax : az) : (ay > az ? ay : az);
+  if (!(largest > 0.0) || !std::isfinite(largest)) return largest;
+  return largest * norm(a / largest);
+}
+
 }  // namespace core
 }  // namespace adpack

@@ -123,3 +123,20 @@ def head_on(speed_ratio: float, alpha: float, break_ratio: float = -1.0, t_end: 
 def hertz_max_overlap(m_eff: float, speed: float, E_eff: float, R: float) -> float:
     """Largest overlap of an undamped, non-adhesive Hertz impact: (15 m* V^2 / (16 E sqrt(R)))^{2/5}."""
     return (15.0 * m_eff * speed**2 / (16.0 * E_eff * math.sqrt(R))) ** 0.4
+
+
+def deck_timestep(m_eff: float, R: float, E: float, nu: float, w: float, speed: float, r_min: float,
+                  density: float, dt_factor: float = 0.02) -> float:
+    """The time step rule of inputs/model.lmp (physics.md 12.5): dt_factor * min(t_c(V), T0, 10 T_R), with the
+    Hertz contact time (9.5), the JKR period T0 = 6.313 t* (9.6) and the Rayleigh time T_R of r_min."""
+    E_eff = E / (2.0 * (1.0 - nu * nu))
+    t_hertz = 2.868265699195333 * (m_eff**2 / (R * E_eff**2 * speed)) ** 0.2
+    times = [t_hertz]
+    if w > 0:
+        F_C = 1.5 * math.pi * w * R
+        a0 = (4.5 * math.pi * w * R**2 / E_eff) ** (1.0 / 3.0)
+        delta_C = a0**2 / (2.0 * CBRT6 * R)
+        times.append(6.31300 * math.sqrt(m_eff * delta_C / F_C))
+    G = E / (2.0 * (1.0 + nu))
+    times.append(10 * math.pi * r_min * math.sqrt(density / G) / (0.1631 * nu + 0.8766))
+    return dt_factor * min(times)

@@ -69,7 +69,31 @@ def test_rdf_over_frames(tmp_path):
     assert analysis.n_frames == 2
 
 
-def test_rdf_needs_central_spheres(tmp_path):
-    frame, _ = lattice_dump(tmp_path, "sc", n_side=8, n_layers=2)
-    with pytest.raises(ValueError, match="r_max"):
-        radial_distribution(frame, r_max=3 * 2e-6)
+def test_shell_fraction_hat_box():
+    from adpack.analysis.rdf import shell_fraction_inside
+
+    fraction = shell_fraction_inside(np.array([0.0, 5.0, 5.0]), np.array([1.0, 4.0, 10.0]), 0.0, 10.0)
+    np.testing.assert_allclose(fraction[0], [0.5, 0.5, 0.5])  # on the band's edge: half of any shell
+    np.testing.assert_allclose(fraction[1], [1.0, 1.0, 0.5])  # in the middle: whole shells, until r > 5
+
+
+def test_thin_film_is_edge_corrected(tmp_path):
+    # a film 6 d thick cut from a random packing: shells of radius 2.5-4 d leave the film, the
+    # hat-box correction restores g -> 1 (uncorrected, g would fall to about 0.8 there)
+    positions = random_sequential_addition(0.30, 14.0, 30.0, 0.5, seed=8)
+    film = positions[positions[:, 2] < 6.0]
+    path = write_packing_dump(tmp_path / "film.dump", film, np.full(len(film), 0.5), [0, 0, -1], [14, 14, 10])
+    rdf = radial_distribution(read_last_atom_frame(path), r_max=4.0)
+    far = (rdf.r > 2.5) & (rdf.r < 4.0)
+    assert np.mean(rdf.shell_inside[far]) < 0.8
+    uncorrected = rdf.g * rdf.shell_inside
+    assert np.mean(uncorrected[far]) < 0.85
+    # the band of centres ends at the mean summit centre, a little below the film's top: g is ~6 % high
+    assert np.mean(rdf.g[far]) == pytest.approx(1.0, abs=0.1)
+
+
+def test_rdf_needs_spheres_in_the_slab(tmp_path):
+    positions = np.array([[1e-6, 1e-6, 1e-6], [3e-6, 1e-6, 1e-6], [1e-6, 1e-6, 9e-6]])
+    path = write_packing_dump(tmp_path / "sparse.dump", positions, np.full(3, 1e-6), [0, 0, 0], [1e-5, 1e-5, 2e-5])
+    with pytest.raises(ValueError, match="no sphere centre lies in the slab"):
+        radial_distribution(read_last_atom_frame(path), h=10e-6, floor=0.0, phi=0.1)

@@ -4,16 +4,24 @@ Bin width (seed §3.3): :math:`\Delta r = 0.05\,d` for :math:`\phi < 0.4` and
 :math:`0.02\,d` for :math:`\phi \ge 0.4`, with :math:`d` the mean diameter.
 
 Normalisation for a finite slab
-    The packing is open at the floor and at the free surface, so only
-    *central* spheres serve as references: those with centres in
-    :math:`z_0 + r_{max} \le z_i \le z_0 + h - r_{max}`, whose shells up to
-    :math:`r_{max}` stay inside the packing.  Neighbours are all spheres (minimum
-    image in x, y).  With :math:`n_i(r)` the number of centres at distance
-    :math:`[r, r+\Delta r)` from reference :math:`i` and :math:`N_{ref}` references,
+    The packing is open at the floor and at the free surface.  Reference
+    spheres are those with centres in the φ slab
+    :math:`z_0 + 0.3h \le z_i \le z_0 + 0.8h` (the bulk); neighbours are all
+    spheres (minimum image in x, y).  Centres can only lie in
+    :math:`c_{lo} = z_0 + \bar r \le z \le c_{hi} = z_0 + h - \bar r`, so the
+    ideal-gas count of a shell is reduced by the fraction of the shell inside
+    that band.  By Archimedes' hat-box theorem the area of a sphere of radius
+    r between two planes is proportional to their distance, so the fraction is
+
+    .. math::  s_i(r) = \frac{\left[\min(c_{hi}, z_i + r) - \max(c_{lo}, z_i - r)\right]^+}{2r} ,
+
+    exactly 1 for a shell that stays inside the packing.  With :math:`n_i(r)`
+    the number of centres at distance :math:`[r, r+\Delta r)` from reference
+    :math:`i` (bin centre :math:`r_m`),
 
     .. math::
 
-        g(r) = \frac{1}{N_{ref}} \sum_{i \in ref} \frac{n_i(r)}{\rho\, \tfrac{4}{3}\pi\left[(r+\Delta r)^3 - r^3\right]},
+        g(r) = \frac{\sum_{i \in ref} n_i(r)}{\rho\, \tfrac{4}{3}\pi\left[(r+\Delta r)^3 - r^3\right] \sum_{i \in ref} s_i(r_m)},
         \qquad \rho = \frac{\phi_{slab}}{\langle \tfrac{4}{3}\pi r_k^3 \rangle},
 
     i.e. the ideal-gas count of the bulk number density, taken from the slab
@@ -21,8 +29,8 @@ Normalisation for a finite slab
     lattice planes fall relative to bin or slab edges.  The mean number of
     neighbours per reference in each bin (``counts``) is returned too; its sum
     over a shell is the shell's coordination number, independent of ρ.
-    :math:`r_{max}` defaults to the smallest of 5 d, just under half the
-    shorter horizontal period, and h/4.
+    :math:`r_{max}` defaults to the smaller of 5 d and just under half the
+    shorter horizontal period.
 """
 
 from __future__ import annotations
@@ -54,6 +62,7 @@ class RDFResult:
     edges: np.ndarray
     g: np.ndarray
     counts: np.ndarray  # mean neighbours per reference sphere in each bin
+    shell_inside: np.ndarray  # mean fraction of the reference shells inside the centre band
     n_reference: int
     density: float
     bin_width: float
@@ -66,6 +75,7 @@ class RDFResult:
             "g": self.g.tolist(),
             "r_over_d": (self.r / self.diameter).tolist(),
             "counts_per_sphere": self.counts.tolist(),
+            "shell_fraction_inside": self.shell_inside.tolist(),
             "n_reference": self.n_reference,
             "number_density": self.density,
             "bin_width": self.bin_width,
@@ -74,9 +84,19 @@ class RDFResult:
         }
 
 
-def _default_r_max(frame: AtomFrame, diameter: float, h: float) -> float:
+def _default_r_max(frame: AtomFrame, diameter: float) -> float:
     horizontal = float(np.min(frame.box.lengths[:2]))
-    return float(min(5.0 * diameter, 0.5 * horizontal * (1.0 - 1e-9), 0.25 * h))
+    return float(min(5.0 * diameter, 0.5 * horizontal * (1.0 - 1e-9)))
+
+
+def shell_fraction_inside(z_reference: np.ndarray, radius: np.ndarray, band_lower: float, band_upper: float) -> np.ndarray:
+    """Fraction of each sphere surface (centre z_reference, one row per reference; radius per column) in the band.
+
+    Archimedes' hat-box theorem: the area of a spherical zone is 2 pi r times its height.
+    """
+    top = np.minimum(band_upper, z_reference[:, None] + radius[None, :])
+    bottom = np.maximum(band_lower, z_reference[:, None] - radius[None, :])
+    return np.clip(top - bottom, 0.0, None) / (2.0 * radius[None, :])
 
 
 def neighbour_counts(
@@ -113,32 +133,34 @@ def radial_distribution(
     Raises
     ------
     ValueError
-        If no sphere is central enough to be a reference for this r_max.
+        If no sphere centre lies in the slab.
     """
     if floor is None or h is None or phi is None:
         packing = analyse_packing(frame, floor=floor, h=h)
         floor, h, phi = packing.floor, packing.h, packing.phi_slab
     diameter = 2.0 * float(np.mean(frame.radii))
     bin_width = seed_bin_width(phi, diameter) if bin_width is None else float(bin_width)
-    r_max = _default_r_max(frame, diameter, h) if r_max is None else float(r_max)
+    r_max = _default_r_max(frame, diameter) if r_max is None else float(r_max)
     n_bins = max(int(np.floor(r_max / bin_width + 1e-9)), 1)
     edges = np.arange(n_bins + 1) * bin_width
     z = frame.positions[:, 2]
-    reference = np.flatnonzero((z >= floor + edges[-1]) & (z <= floor + h - edges[-1]))
+    reference = np.flatnonzero((z >= floor + 0.3 * h) & (z <= floor + 0.8 * h))
     if reference.size == 0:
-        raise ValueError(
-            f"{frame.source}: no sphere lies at least r_max = {edges[-1]:g} from floor and top "
-            f"(h = {h:g}); choose a smaller r_max"
-        )
+        raise ValueError(f"{frame.source}: no sphere centre lies in the slab {floor + 0.3 * h:g} .. {floor + 0.8 * h:g}")
     counts = neighbour_counts(frame, reference, edges) / reference.size
     density = phi / float(np.mean(4.0 / 3.0 * np.pi * frame.radii**3))
     shell = 4.0 / 3.0 * np.pi * (edges[1:] ** 3 - edges[:-1] ** 3)
-    g = counts / (density * shell)
+    mean_radius = 0.5 * diameter
+    middle = 0.5 * (edges[1:] + edges[:-1])
+    inside = shell_fraction_inside(z[reference], middle, floor + mean_radius, floor + h - mean_radius).mean(axis=0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        g = np.where(inside > 0, counts / (density * shell * inside), np.nan)
     return RDFResult(
-        r=0.5 * (edges[1:] + edges[:-1]),
+        r=middle,
         edges=edges,
         g=g,
         counts=counts,
+        shell_inside=inside,
         n_reference=int(reference.size),
         density=float(density),
         bin_width=bin_width,

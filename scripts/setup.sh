@@ -113,15 +113,24 @@ fi
 # 4. Python package ----------------------------------------------------------------
 step="python venv"
 if [ ! -x "$here/.venv/bin/python" ]; then python3 -m venv "$here/.venv"; fi
-"$here/.venv/bin/pip" install -q --upgrade pip >/dev/null
-"$here/.venv/bin/pip" install -q -e "$here/postprocess[test]"
+# Reinstall only when the package's dependencies change (the install is editable).
+stamp=$here/.venv/.adpack-installed
+want=$(sha256sum "$here/postprocess/pyproject.toml" | cut -c1-16)
+if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
+  "$here/.venv/bin/pip" install -q --upgrade pip >/dev/null
+  "$here/.venv/bin/pip" install -q -e "$here/postprocess[test]" > "$cache/pip.log" 2>&1 \
+    || { tail -30 "$cache/pip.log" >&2; false; }
+  "$here/.venv/bin/python" -c "import adpack, MDAnalysis, scipy, matplotlib"
+  echo "$want" > "$stamp"
+fi
 
 # 5. adpack plugin and core tests ------------------------------------------------
 step="adpack build"
+mkdir -p "$here/build"
 cmake -S "$here" -B "$here/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DLAMMPS_SOURCE_DIR="$lammps_src" -DLAMMPS_BINARY_DIR="$lammps_build" > "$here/build.log" 2>&1 \
-  || { cat "$here/build.log" >&2; false; }
-cmake --build "$here/build" -j "$jobs" >> "$here/build.log" 2>&1 || { tail -40 "$here/build.log" >&2; false; }
+  -DLAMMPS_SOURCE_DIR="$lammps_src" -DLAMMPS_BINARY_DIR="$lammps_build" > "$here/build/adpack-build.log" 2>&1 \
+  || { cat "$here/build/adpack-build.log" >&2; false; }
+cmake --build "$here/build" -j "$jobs" >> "$here/build/adpack-build.log" 2>&1 || { tail -40 "$here/build/adpack-build.log" >&2; false; }
 ln -sfn "$lammps_build/lmp" "$here/build/lmp"
 
 echo "adpack setup: done (lmp: build/lmp, plugin: build/adpackplugin.so, venv: .venv)"

@@ -35,4 +35,8 @@ if(ADPACK_BUILD_LAMMPS_PLUGIN)
                         "(run scripts/setup.sh, or pass -DADPACK_BUILD_LAMMPS_PLUGIN=OFF)")
   endif()
   add_subdirectory(plugin/lammps)
+  # design.md: after a build, build/lmp is the LAMMPS executable the plugin was built for.
+  if(EXISTS "${LAMMPS_BINARY_DIR}/lmp")
+    file(CREATE_LINK "${LAMMPS_BINARY_DIR}/lmp" "${CMAKE_BINARY_DIR}/lmp" SYMBOLIC)
+  endif()
 endif()

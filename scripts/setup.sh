@@ -131,6 +131,6 @@ cmake -S "$here" -B "$here/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DLAMMPS_SOURCE_DIR="$lammps_src" -DLAMMPS_BINARY_DIR="$lammps_build" > "$here/build/adpack-build.log" 2>&1 \
   || { cat "$here/build/adpack-build.log" >&2; false; }
 cmake --build "$here/build" -j "$jobs" >> "$here/build/adpack-build.log" 2>&1 || { tail -40 "$here/build/adpack-build.log" >&2; false; }
-ln -sfn "$lammps_build/lmp" "$here/build/lmp"
+[ -x "$here/build/lmp" ] || { echo "build/lmp was not created" >&2; false; }
 
 echo "adpack setup: done (lmp: build/lmp, plugin: build/adpackplugin.so, venv: .venv)"

@@ -139,4 +139,4 @@ def deck_timestep(m_eff: float, R: float, E: float, nu: float, w: float, speed: 
         times.append(6.31300 * math.sqrt(m_eff * delta_C / F_C))
     G = E / (2.0 * (1.0 + nu))
     times.append(10 * math.pi * r_min * math.sqrt(density / G) / (0.1631 * nu + 0.8766))
-    return dt_factor * min(times)
+    return float(dt_factor * min(times))

@@ -179,8 +179,8 @@ def analyse_run(
             "phi_slab": "exact sphere volume (caps) in floor + [0.3 h, 0.8 h] over Lx Ly times slab thickness",
             "Z_geometric": f"centre distance < (r_i + r_j)(1 + {options.contact_tolerance:g}); mean over centres in the slab",
             "Z_network": "contacts with state 1 (compressed) or 2 (necked) in the contact dump; mean over centres in the slab",
-            "gr": "references: centres in the slab; ideal-gas count of rho = phi_slab / mean sphere volume times the "
-            "fraction of each shell inside the centre band [floor + r, floor + h - r] (hat-box edge correction)",
+            "gr": "references: centres in the slab; neighbours: all spheres; normalised by the ideal gas with the same "
+            "height profile (spheres keep their z, uniform in the periodic x, y)",
             "forces": "f = |F| / mean |F| of live contacts; theta from MLE in the small range, beta in the large range, "
             "of P(f) ~ f^theta exp(-beta f); signed normal force positive = repulsive",
             "Ad": "w / (2 rho U0^2 R), R = rp / 2",

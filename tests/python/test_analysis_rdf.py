@@ -41,10 +41,8 @@ def test_lattice_shells(tmp_path, kind, shells, size):
     # nothing between the first two shells of the lattice
     gap = (rdf.r > 1.05 * d) & (rdf.r < (np.sqrt(2.0) - 0.05) * d)
     assert rdf.counts[gap].sum() == 0
-    # the first peak integrates to the coordination number through the density: rho * sum(g * shell) = Z
-    first = np.abs(rdf.r - d) < 0.05 * d
-    shell_volume = 4.0 / 3.0 * np.pi * (rdf.edges[1:] ** 3 - rdf.edges[:-1] ** 3)
-    assert rdf.density * np.sum(rdf.g[first] * shell_volume[first]) == pytest.approx(shells[1.0], rel=1e-3)
+    # g is the observed over the ideal-gas count of spheres with the lattice's layer heights
+    np.testing.assert_allclose(rdf.g[rdf.ideal > 0] * rdf.ideal[rdf.ideal > 0], rdf.counts[rdf.ideal > 0])
 
 
 def test_random_packing_tends_to_one(tmp_path):
@@ -69,27 +67,32 @@ def test_rdf_over_frames(tmp_path):
     assert analysis.n_frames == 2
 
 
-def test_shell_fraction_hat_box():
-    from adpack.analysis.rdf import shell_fraction_inside
+def test_ideal_counts_of_a_homogeneous_gas():
+    from adpack.analysis.rdf import ideal_counts
 
-    fraction = shell_fraction_inside(np.array([0.0, 5.0, 5.0]), np.array([1.0, 4.0, 10.0]), 0.0, 10.0)
-    np.testing.assert_allclose(fraction[0], [0.5, 0.5, 0.5])  # on the band's edge: half of any shell
-    np.testing.assert_allclose(fraction[1], [1.0, 1.0, 0.5])  # in the middle: whole shells, until r > 5
+    # centres spread uniformly in height: far from the ends the ideal count is rho 4 pi r^2 dr per reference
+    rng = np.random.default_rng(0)
+    z_all = rng.uniform(0.0, 100.0, 200_000)
+    z_reference = z_all[(z_all > 40.0) & (z_all < 60.0)]
+    edges = np.linspace(0.0, 5.0, 11)
+    area = 400.0
+    per_reference = ideal_counts(z_reference, z_all, edges, area) / z_reference.size
+    bulk = z_all.size / (area * 100.0) * 4.0 / 3.0 * np.pi * (edges[1:] ** 3 - edges[:-1] ** 3)
+    np.testing.assert_allclose(per_reference[1:], bulk[1:], rtol=0.01)
 
 
 def test_thin_film_is_edge_corrected(tmp_path):
-    # a film 6 d thick cut from a random packing: shells of radius 2.5-4 d leave the film, the
-    # hat-box correction restores g -> 1 (uncorrected, g would fall to about 0.8 there)
+    # a film 6 d thick cut from a random packing: shells of radius 2.5-4 d leave the film; against the
+    # ideal gas of the same height profile g -> 1 (against the bulk density it would fall to about 0.8)
     positions = random_sequential_addition(0.30, 14.0, 30.0, 0.5, seed=8)
     film = positions[positions[:, 2] < 6.0]
     path = write_packing_dump(tmp_path / "film.dump", film, np.full(len(film), 0.5), [0, 0, -1], [14, 14, 10])
     rdf = radial_distribution(read_last_atom_frame(path), r_max=4.0)
     far = (rdf.r > 2.5) & (rdf.r < 4.0)
-    assert np.mean(rdf.shell_inside[far]) < 0.8
+    assert np.mean(rdf.shell_inside[far]) < 0.85
     uncorrected = rdf.g * rdf.shell_inside
     assert np.mean(uncorrected[far]) < 0.85
-    # the band of centres ends at the mean summit centre, a little below the film's top: g is ~6 % high
-    assert np.mean(rdf.g[far]) == pytest.approx(1.0, abs=0.1)
+    assert np.mean(rdf.g[far]) == pytest.approx(1.0, abs=0.03)
 
 
 def test_rdf_needs_spheres_in_the_slab(tmp_path):

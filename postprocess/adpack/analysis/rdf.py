@@ -4,33 +4,35 @@ Bin width (seed §3.3): :math:`\Delta r = 0.05\,d` for :math:`\phi < 0.4` and
 :math:`0.02\,d` for :math:`\phi \ge 0.4`, with :math:`d` the mean diameter.
 
 Normalisation for a finite slab
-    The packing is open at the floor and at the free surface.  Reference
-    spheres are those with centres in the φ slab
-    :math:`z_0 + 0.3h \le z_i \le z_0 + 0.8h` (the bulk); neighbours are all
-    spheres (minimum image in x, y).  Centres can only lie in
-    :math:`c_{lo} = z_0 + \bar r \le z \le c_{hi} = z_0 + h - \bar r`, so the
-    ideal-gas count of a shell is reduced by the fraction of the shell inside
-    that band.  By Archimedes' hat-box theorem the area of a sphere of radius
-    r between two planes is proportional to their distance, so the fraction is
-
-    .. math::  s_i(r) = \frac{\left[\min(c_{hi}, z_i + r) - \max(c_{lo}, z_i - r)\right]^+}{2r} ,
-
-    exactly 1 for a shell that stays inside the packing.  With :math:`n_i(r)`
-    the number of centres at distance :math:`[r, r+\Delta r)` from reference
-    :math:`i` (bin centre :math:`r_m`),
+    The packing is open at the floor and at the free surface and its density
+    falls off towards the rough top, so g(r) is measured against the ideal gas
+    with the *same vertical profile*: the spheres keep their heights and are
+    scattered uniformly in the periodic x, y.  Reference spheres are those
+    with centres in the φ slab :math:`z_0 + 0.3h \le z_i \le z_0 + 0.8h` (the
+    bulk); neighbours are all spheres (minimum image in x, y).  A sphere k at
+    height difference :math:`u = |z_k - z_i|` lies at distance
+    :math:`[r_m, r_{m+1})` from i when its horizontal offset falls in an
+    annulus, so its ideal-gas probability is exactly
 
     .. math::
 
-        g(r) = \frac{\sum_{i \in ref} n_i(r)}{\rho\, \tfrac{4}{3}\pi\left[(r+\Delta r)^3 - r^3\right] \sum_{i \in ref} s_i(r_m)},
-        \qquad \rho = \frac{\phi_{slab}}{\langle \tfrac{4}{3}\pi r_k^3 \rangle},
+        p_{ik}(m) = \frac{\pi}{L_x L_y}\left[(r_{m+1}^2 - u^2)^+ - (r_m^2 - u^2)^+\right],
+        \qquad
+        g(r_m) = \frac{\sum_{i \in ref} n_i(m)}{\sum_{i \in ref} \sum_{k \ne i} p_{ik}(m)} ,
 
-    i.e. the ideal-gas count of the bulk number density, taken from the slab
-    volume fraction (exact cap counting) so that it does not depend on where
-    lattice planes fall relative to bin or slab edges.  The mean number of
-    neighbours per reference in each bin (``counts``) is returned too; its sum
-    over a shell is the shell's coordination number, independent of ρ.
-    :math:`r_{max}` defaults to the smaller of 5 d and just under half the
-    shorter horizontal period.
+    with :math:`n_i(m)` the observed number of centres in the shell.  The
+    double sum only needs the distribution of height differences between
+    references and all spheres, computed as a cross-correlation of the two
+    height histograms (bins of Δr/50).  In a homogeneous bulk the denominator
+    is :math:`N_{ref}\,\rho\,\tfrac{4}{3}\pi(r_{m+1}^3 - r_m^3)`; for a thin or
+    rough packing the shells that leave the packing are accounted for, so
+    :math:`g \to 1` at large r.  The mean number of neighbours per reference in
+    each bin (``counts``) is returned too; its sum over a shell is the shell's
+    coordination number.  ``shell_inside`` is the ratio of the ideal count to
+    the bulk one :math:`\rho\,4\pi r^2\Delta r` with :math:`\rho = \phi_{slab}/\langle
+    \tfrac{4}{3}\pi r_k^3\rangle`, a measure of how much of the shells the
+    packing fills.  :math:`r_{max}` defaults to the smaller of 5 d and just
+    under half the shorter horizontal period.
 """
 
 from __future__ import annotations
@@ -39,6 +41,7 @@ from dataclasses import dataclass
 from typing import Iterable
 
 import numpy as np
+from scipy.signal import fftconvolve
 
 from ..readers.atoms import AtomFrame
 from .base import FrameAnalysis
@@ -62,7 +65,8 @@ class RDFResult:
     edges: np.ndarray
     g: np.ndarray
     counts: np.ndarray  # mean neighbours per reference sphere in each bin
-    shell_inside: np.ndarray  # mean fraction of the reference shells inside the centre band
+    ideal: np.ndarray  # ideal-gas neighbours per reference sphere in each bin (same height profile)
+    shell_inside: np.ndarray  # ideal count over the bulk count rho 4 pi r^2 dr (1 inside a homogeneous bulk)
     n_reference: int
     density: float
     bin_width: float
@@ -75,6 +79,7 @@ class RDFResult:
             "g": self.g.tolist(),
             "r_over_d": (self.r / self.diameter).tolist(),
             "counts_per_sphere": self.counts.tolist(),
+            "ideal_counts_per_sphere": self.ideal.tolist(),
             "shell_fraction_inside": self.shell_inside.tolist(),
             "n_reference": self.n_reference,
             "number_density": self.density,
@@ -89,14 +94,29 @@ def _default_r_max(frame: AtomFrame, diameter: float) -> float:
     return float(min(5.0 * diameter, 0.5 * horizontal * (1.0 - 1e-9)))
 
 
-def shell_fraction_inside(z_reference: np.ndarray, radius: np.ndarray, band_lower: float, band_upper: float) -> np.ndarray:
-    """Fraction of each sphere surface (centre z_reference, one row per reference; radius per column) in the band.
+def ideal_counts(z_reference: np.ndarray, z_all: np.ndarray, edges: np.ndarray, area: float) -> np.ndarray:
+    """Ideal-gas neighbour counts per bin, summed over references, for spheres at the given heights.
 
-    Archimedes' hat-box theorem: the area of a spherical zone is 2 pi r times its height.
+    Every sphere keeps its height and is placed uniformly over the periodic
+    area; self pairs are excluded (module docstring).
     """
-    top = np.minimum(band_upper, z_reference[:, None] + radius[None, :])
-    bottom = np.maximum(band_lower, z_reference[:, None] - radius[None, :])
-    return np.clip(top - bottom, 0.0, None) / (2.0 * radius[None, :])
+    resolution = (edges[1] - edges[0]) / 50.0
+    r_max = float(edges[-1])
+    low = min(z_reference.min(), z_all.min()) - r_max - resolution
+    n_bins = int(np.ceil((max(z_reference.max(), z_all.max()) + r_max + resolution - low) / resolution)) + 1
+    grid = low + resolution * np.arange(n_bins + 1)
+    reference_hist, _ = np.histogram(z_reference, bins=grid)
+    all_hist, _ = np.histogram(z_all, bins=grid)
+    lag_max = int(np.ceil(r_max / resolution)) + 1
+    # pairs(j) = number of (reference, sphere) pairs whose heights differ by j bins
+    correlation = fftconvolve(all_hist.astype(float), reference_hist[::-1].astype(float))
+    centre = reference_hist.size - 1
+    pairs = np.clip(np.rint(correlation[centre - lag_max:centre + lag_max + 1]), 0, None)
+    pairs[lag_max] -= z_reference.size  # a reference is not its own neighbour
+    height_difference = np.abs(np.arange(-lag_max, lag_max + 1)) * resolution
+    u2 = height_difference[:, None] ** 2
+    annulus = np.clip(edges[None, 1:] ** 2 - u2, 0, None) - np.clip(edges[None, :-1] ** 2 - u2, 0, None)
+    return np.pi / area * (pairs @ annulus)
 
 
 def neighbour_counts(
@@ -147,19 +167,22 @@ def radial_distribution(
     reference = np.flatnonzero((z >= floor + 0.3 * h) & (z <= floor + 0.8 * h))
     if reference.size == 0:
         raise ValueError(f"{frame.source}: no sphere centre lies in the slab {floor + 0.3 * h:g} .. {floor + 0.8 * h:g}")
-    counts = neighbour_counts(frame, reference, edges) / reference.size
+    observed = neighbour_counts(frame, reference, edges)
+    area = float(frame.box.lengths[0] * frame.box.lengths[1])
+    ideal = ideal_counts(z[reference], z, edges, area)
     density = phi / float(np.mean(4.0 / 3.0 * np.pi * frame.radii**3))
     shell = 4.0 / 3.0 * np.pi * (edges[1:] ** 3 - edges[:-1] ** 3)
-    mean_radius = 0.5 * diameter
     middle = 0.5 * (edges[1:] + edges[:-1])
-    inside = shell_fraction_inside(z[reference], middle, floor + mean_radius, floor + h - mean_radius).mean(axis=0)
     with np.errstate(divide="ignore", invalid="ignore"):
-        g = np.where(inside > 0, counts / (density * shell * inside), np.nan)
+        g = np.where(ideal > 0, observed / ideal, np.nan)
+    counts = observed / reference.size
+    inside = ideal / (reference.size * density * shell)
     return RDFResult(
         r=middle,
         edges=edges,
         g=g,
         counts=counts,
+        ideal=ideal / reference.size,
         shell_inside=inside,
         n_reference=int(reference.size),
         density=float(density),

@@ -49,7 +49,7 @@ def rdf_figure(rdf: RDFResult) -> Figure:
             axes.text(ratio, 0.98, label, transform=axes.get_xaxis_transform(), fontsize=7, ha="center", va="top")
     axes.set_xlabel("r / d")
     axes.set_ylabel("g(r)")
-    axes.set_title(f"g(r): Δr = {rdf.bin_width / rdf.diameter:.2f} d, {rdf.n_reference} central reference spheres")
+    axes.set_title(f"g(r): Δr = {rdf.bin_width / rdf.diameter:.2f} d, {rdf.n_reference} reference spheres in the φ slab")
     return figure
 
 

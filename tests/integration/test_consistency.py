@@ -1,0 +1,136 @@
+"""One trajectory whatever the parallel layout: newton on/off, 1 or 2 MPI ranks, and a restart in the middle
+(contact history through fix NEIGH_HISTORY, wall history through restart_peratom).
+
+Scene: packing.py, 216 adhesive spheres colliding with each other and with the wall for 2000 steps.
+"""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from packing import continuation_script, packing_script
+from scene import (EQUILIBRIUM_OVERLAP_RATIO, RADIUS, equal_spheres, header, material_words,
+                   read_dump_local_frames, read_last_dump)
+
+STEPS = 2000
+DIAMETER = 2 * RADIUS
+
+
+def final_positions(workdir: Path) -> np.ndarray:
+    return read_last_dump(workdir / "final.dump")[:, 1:4]
+
+
+def alive_contacts(workdir: Path) -> int:
+    step, rows = read_dump_local_frames(workdir / "contacts.dump")[-1]
+    return int((rows[:, 0] > 0).sum()) if rows.size else 0
+
+
+def uninterrupted(lammps, workdir, newton="on", np_=1, e=0.5):
+    lammps.run(packing_script(newton, STEPS, e=e), workdir, np=np_)
+    return final_positions(workdir)
+
+
+def test_newton_and_mpi_ranks_give_one_trajectory(lammps, tmp_path):
+    reference = uninterrupted(lammps, tmp_path / "on-1")
+    contacts = alive_contacts(tmp_path / "on-1")
+    wall_contacts = int((reference[:, 2] < RADIUS).sum())
+    print(f"{contacts} sphere contacts and {wall_contacts} wall contacts alive after {STEPS} steps")
+    assert contacts >= 100
+    assert wall_contacts >= 10
+    for newton, ranks in (("off", 1), ("on", 2), ("off", 2)):
+        other = uninterrupted(lammps, tmp_path / f"{newton}-{ranks}", newton, ranks)
+        deviation = np.abs(other - reference).max() / DIAMETER
+        print(f"newton {newton}, {ranks} rank(s): max |dx| / d = {deviation:.3e}")
+        assert deviation < 1e-8
+
+
+@pytest.mark.parametrize("newton, ranks", [("on", 2), ("off", 1)])
+def test_list_rebuilds_keep_contact_history(lammps, tmp_path, newton, ranks):
+    """A skin of 0.2 r never rebuilds the neighbour list in this run, 0.02 r rebuilds it about ten times
+    (pairs change owner and orientation, atoms change rank): the contact histories handed over by fix
+    NEIGH_HISTORY (transfer_history: sliding spring changes sign, rolling/twisting springs and touch do
+    not) must give the same trajectory."""
+    runs = {}
+    for skin in (0.2, 0.02):
+        workdir = tmp_path / f"skin{skin}"
+        lammps.run(packing_script(newton, STEPS, skin=skin * RADIUS), workdir, np=ranks)
+        builds = [int(line.split("=")[1]) for line in (workdir / "log.lammps").read_text().splitlines()
+                  if line.startswith("Neighbor list builds")]
+        runs[skin] = (final_positions(workdir), builds[0])
+    print(f"newton {newton}, {ranks} rank(s): list builds {runs[0.2][1]} vs {runs[0.02][1]}")
+    assert runs[0.2][1] == 0 and runs[0.02][1] >= 5
+    deviation = np.abs(runs[0.2][0] - runs[0.02][0]).max() / DIAMETER
+    print(f"  max |dx| / d = {deviation:.3e}")
+    assert deviation < 1e-8
+
+
+@pytest.mark.parametrize("ranks", [1, 2])
+def test_restart_continues_the_trajectory(lammps, tmp_path, ranks):
+    """Without viscous damping (e = 1) the forces depend on positions, spins and history only, so a run
+    continued from a restart file must retrace the uninterrupted one (here: written serially, read by
+    `ranks` ranks)."""
+    reference = uninterrupted(lammps, tmp_path / "whole", e=1.0)
+    assert alive_contacts(tmp_path / "whole") >= 100
+    lammps.run(packing_script("on", STEPS // 2, restart_file="half.restart", e=1.0), tmp_path / "first")
+    second = tmp_path / "first"
+    lammps.run(continuation_script("on", STEPS // 2, "half.restart", e=1.0), second, np=ranks)
+    deviation = np.abs(final_positions(second) - reference).max() / DIAMETER
+    print(f"restart read by {ranks} rank(s): max |dx| / d = {deviation:.3e}")
+    assert deviation < 1e-10
+
+
+def test_restart_with_damping_differs_only_by_the_setup_velocity(lammps, tmp_path):
+    """With damping (e = 0.5) the first force after read_restart is evaluated with the full-step velocity
+    v(n), while the uninterrupted run evaluated it with Verlet's half-step velocity v(n - 1/2); this O(dt)
+    difference in the damping force of one step is LAMMPS's, not the plugin's. It stays small."""
+    reference = uninterrupted(lammps, tmp_path / "whole", e=0.5)
+    lammps.run(packing_script("on", STEPS // 2, restart_file="half.restart", e=0.5), tmp_path / "first")
+    lammps.run(continuation_script("on", STEPS // 2, "half.restart", e=0.5), tmp_path / "first")
+    deviation = np.abs(final_positions(tmp_path / "first") - reference).max() / DIAMETER
+    print(f"damped restart: max |dx| / d = {deviation:.3e}")
+    assert deviation < 1e-6
+
+
+def rotating_pair_script(neigh_modify: str, newton: str) -> str:
+    """Two stuck spheres turning about y like a rigid dumbbell (Omega = 5e5 rad/s, both spinning with it),
+    plus a small extra slip, roll and twist of sphere 2 that loads the sliding, rolling and twisting
+    springs elastically. In 14000 steps the pair turns by ~200 degrees, so the neighbour list swaps i and j."""
+    s = equal_spheres()
+    gap = 2 * RADIUS - EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
+    turn_rate = 5e5
+    return header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS), newton=newton) + f"""
+create_atoms 1 single 0 0 {-gap / 2!r}
+create_atoms 1 single 0 0 {gap / 2!r}
+set type 1 diameter {2 * RADIUS!r}
+set type 1 density 2500
+set atom 1 vx {-turn_rate * gap / 2!r} omega 0 {turn_rate!r} 0
+set atom 2 vx {turn_rate * gap / 2 + 0.08!r} omega 2e4 {turn_rate + 2e4!r} 5e4
+pair_style jkr/marshall damping off
+pair_coeff * * {material_words(e=1.0)}
+neighbor {0.2 * RADIUS!r} bin
+neigh_modify {neigh_modify}
+timestep 5e-10
+fix integrate all nve/sphere
+compute pl all pair/local p2 p3 p4 p7
+dump contacts all local 14000 contacts.dump c_pl[4] c_pl[1] c_pl[2] c_pl[3]
+run 14000
+write_dump all custom final.dump id x y z vx vy vz modify format float %.17g
+"""
+
+
+@pytest.mark.parametrize("newton, ranks", [("on", 1), ("on", 2), ("off", 1), ("off", 2)])
+def test_rotating_pair_keeps_spring_history_through_list_rebuilds(lammps, tmp_path, newton, ranks):
+    """Rebuilding the list every step (the pair changes orientation in the list and, with 2 ranks, its
+    owner) must give the trajectory of a run that never rebuilds: the handed-over history must be the
+    partner's view of the same springs (transfer_history)."""
+    lammps.run(rotating_pair_script("once yes", "on"), tmp_path / "never")
+    lammps.run(rotating_pair_script("every 1 delay 0 check no", newton), tmp_path / "every", np=ranks)
+    reference = final_positions(tmp_path / "never")
+    rebuilt = final_positions(tmp_path / "every")
+    assert reference[0, 2] > reference[1, 2], "the pair must have turned over (z order of 1 and 2 swapped)"
+    _, rows = read_dump_local_frames(tmp_path / "every" / "contacts.dump")[-1]
+    assert len(rows) == 1 and rows[0, 0] > 0, "the contact must still be alive"
+    assert rows[0, 1] > 0 and rows[0, 2] > 0 and rows[0, 3] > 0, "all three springs must be loaded"
+    deviation = np.abs(rebuilt - reference).max() / DIAMETER
+    print(f"newton {newton}, {ranks} rank(s), list rebuilt every step: max |dx| / d = {deviation:.3e}")
+    assert deviation < 1e-10

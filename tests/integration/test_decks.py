@@ -1,0 +1,215 @@
+"""The decks of inputs/ run as they are, through ``adpack run``, with the real LAMMPS and plugin.
+
+Small but complete scenes (about a minute in all on 2 cores):
+- deposition of 100 particles (H = L instead of 4 L to shorten the fall; every other value the seed's):
+  all injected, all inside the box, no overlap above 5 % of rp, the settle criterion met, dumps readable;
+- deck variables reach LAMMPS: rp = 5 um gives L = 100 um and H = 100 um in params.json, log and dump;
+- the gravity criterion warning and the step-limit stop;
+- collision: the w = 0 restitution equals e (D2), head-on without spin runs without the tangential effects;
+- pull-off: the tensile peak -F_C at -3^(-2/3) delta_C and the break at -delta_C (D1);
+- a LAMMPS error is passed on with its ERROR line.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from adpack import cli
+from adpack.readers import read_last_atom_frame, read_last_contact_frame
+
+
+def adpack_run(capsys, scene: str, out: Path, lammps, *params: str) -> tuple[int, str, str]:
+    """Run ``adpack run scene --out out params...`` with the test's LAMMPS and plugin."""
+    code = cli.main(["run", scene, "--out", str(out), "--lmp", str(lammps.lmp), "--plugin", str(lammps.plugin),
+                     *params])
+    captured = capsys.readouterr()
+    return code, captured.out, captured.err
+
+
+def read_json(path: Path) -> dict:
+    return json.loads(path.read_text())
+
+
+# --- deposition ------------------------------------------------------------------------------------------------
+
+N_SMALL = 100
+
+
+@pytest.fixture(scope="module")
+def small_deposition(lammps, tmp_path_factory):
+    out = tmp_path_factory.mktemp("deposition") / "run"
+    code = cli.main(["run", "deposition", "--N", str(N_SMALL), "--H_L", "1", "--out", str(out),
+                     "--lmp", str(lammps.lmp), "--plugin", str(lammps.plugin)])
+    return code, out
+
+
+def test_small_deposition_completes_with_its_run_folder(small_deposition):
+    code, out = small_deposition
+    assert code == 0, (out / "screen.txt").read_text()[-3000:]
+    for name in ("params.json", "command.txt", "log.lammps", "final_atoms.dump", "final_contacts.dump",
+                 "final.restart", "run.json"):
+        assert (out / name).is_file(), name
+    assert "-var N 100" in (out / "command.txt").read_text()
+    run = read_json(out / "run.json")
+    assert run["returncode"] == 0 and run["particle_steps"] > 0
+
+
+def test_small_deposition_params_are_the_decks_derived_values(small_deposition):
+    _, out = small_deposition
+    p = read_json(out / "params.json")
+    assert (p["N"], p["rp"], p["rho"], p["U0"], p["w"]) == (100, 1e-6, 2500, 0.5, 0.03)
+    assert p["L"] == pytest.approx(20 * p["rp"], rel=1e-9)
+    assert p["H"] == pytest.approx(1 * p["L"], rel=1e-9)
+    # seed section 2.2: U = sqrt(U0^2 + 2 g H), dU = (U - U0)/U0
+    assert p["dU"] == pytest.approx(math.sqrt(p["U0"] ** 2 + 2 * p["g"] * p["H"]) / p["U0"] - 1, rel=1e-6)
+    assert p["Ad"] == pytest.approx(p["w"] / (2 * p["rho"] * p["U0"] ** 2 * 0.5 * p["rp"]), rel=1e-9)
+    # time step: 0.02 min(t_c, T0, 10 T_R); in flight: fall time / interval particles of volume 4/3 pi rp^3
+    assert p["dt"] == pytest.approx(0.02 * min(p["t_hertz"], p["T_jkr"], 10 * p["T_rayleigh"]), rel=1e-8)
+    assert p["dt_insert"] == pytest.approx(2 * p["rp"] / p["U0"], rel=1e-3)
+    assert p["n_flight"] == pytest.approx(p["t_fall"] / p["dt_insert"], rel=1e-8)
+    volume = 4 / 3 * math.pi * p["rp"] ** 3
+    assert p["phi_flight"] == pytest.approx(p["n_flight"] * volume / (p["L"] ** 2 * p["H"]), rel=1e-8)
+    assert p["skin"] == pytest.approx(0.2 * p["rp"], rel=1e-12)
+
+
+def test_small_deposition_final_state_is_a_settled_adhesive_packing(small_deposition):
+    _, out = small_deposition
+    p = read_json(out / "params.json")
+    atoms = read_last_atom_frame(out / "final_atoms.dump")
+    assert len(atoms.ids) == N_SMALL and sorted(atoms.ids) == list(range(1, N_SMALL + 1))
+    assert np.allclose(atoms.radii, p["rp"], rtol=1e-12)
+    x = atoms.positions
+    L, rp = p["L"], p["rp"]
+    assert np.all((x[:, :2] >= 0) & (x[:, :2] <= L))
+    # above the plane (contact with the wall at z = 0 costs at most a small overlap) and below the inlet
+    assert x[:, 2].min() > 0.95 * rp and x[:, 2].max() < p["H"]
+    # no overlap above 5 % of rp (minimum image in the periodic x and y)
+    d = x[:, None, :] - x[None, :, :]
+    d[..., :2] -= L * np.round(d[..., :2] / L)
+    dist = np.sqrt((d ** 2).sum(-1))
+    np.fill_diagonal(dist, np.inf)
+    assert dist.min() > 2 * rp - 0.05 * rp
+    # adhesive packing at Ad = 48: nothing is left floating; every particle rests on the plane or on
+    # at least one living contact (necks included)
+    contacts = read_last_contact_frame(out / "final_contacts.dump")
+    alive = contacts.quantities["state"] > 0
+    assert alive.sum() > N_SMALL / 2
+    touching = set(contacts.id_i[alive]) | set(contacts.id_j[alive])
+    on_plane = set(atoms.ids[x[:, 2] < rp + 0.01 * rp])
+    assert touching | on_plane == set(range(1, N_SMALL + 1))
+    # the geometric contact count c_contact agrees with centre distances < r_i + r_j
+    expected = (dist < 2 * rp).sum(axis=1)
+    assert np.array_equal(atoms.columns["c_contact"].astype(int), expected)
+    # the dumped overlap is r_i + r_j - distance, with the deck's distance column
+    assert np.allclose(contacts.quantities["overlap"], 2 * rp - contacts.columns["dist"], atol=1e-6 * rp)
+
+
+def test_small_deposition_met_its_settle_criterion(small_deposition):
+    _, out = small_deposition
+    p = read_json(out / "params.json")
+    log = (out / "log.lammps").read_text()
+    assert f"adpack deposition: all {N_SMALL} particles injected" in log
+    settled = re.search(r"settled \((speed|displacement) criterion\) at step (\d+), t = (\S+) s: "
+                        r"max speed (\S+) m/s, largest window-mean move (\S+) rp", log)
+    assert settled, log[-2000:]
+    if settled.group(1) == "displacement":
+        assert float(settled.group(5)) < p["settle_disp"]
+    else:
+        assert float(settled.group(4)) < p["settle_speed"] * p["U0"]
+    # it cannot settle before the last particle has landed
+    assert float(settled.group(3)) > (N_SMALL - 1) * p["dt_insert"] + p["t_fall"]
+
+
+def test_deck_variables_reach_lammps(lammps, tmp_path, capsys):
+    out = tmp_path / "run"
+    code, _, err = adpack_run(capsys, "deposition", out, lammps, "--N", "3", "--rp", "5e-6", "--H_L", "1",
+                              "--settle_periods", "100")
+    assert code == 0, err
+    p = read_json(out / "params.json")
+    assert p["rp"] == 5e-6 and p["L"] == pytest.approx(1e-4) and p["H"] == pytest.approx(1e-4)
+    log = (out / "log.lammps").read_text()
+    assert "L = 0.0001 m, H = 0.0001 m" in log
+    atoms = read_last_atom_frame(out / "final_atoms.dump")
+    assert atoms.box.hi[0] == pytest.approx(1e-4) and atoms.box.hi[2] == pytest.approx(1e-4 + 1e-5)
+    assert np.allclose(atoms.radii, 5e-6)
+
+
+def test_gravity_warning_and_step_limit(lammps, tmp_path, capsys):
+    # U0 = 0.05 m/s from H = 4 L = 80 um: U = sqrt(0.05^2 + 2 g H) = 0.0638 m/s, dU = 27.6 % > 4 %
+    out = tmp_path / "run"
+    code, stdout, err = adpack_run(capsys, "deposition", out, lammps, "--N", "5", "--U0", "0.05",
+                                   "--max_steps", "3000")
+    assert code == 3
+    assert re.search(r"WARNING: adpack deposition: dU = \(U - U0\)/U0 = 27\.\d %", stdout)
+    assert "ERROR: adpack deposition: step limit 3000 reached" in err
+    assert (out / "final_atoms.dump").is_file()  # the current state is still written
+
+
+def test_lammps_errors_are_passed_on(lammps, tmp_path, capsys):
+    fake_plugin = tmp_path / "not-a-plugin.so"
+    fake_plugin.write_text("")
+    code = cli.main(["run", "collision", "--out", str(tmp_path / "run"), "--lmp", str(lammps.lmp),
+                     "--plugin", str(fake_plugin)])
+    err = capsys.readouterr().err
+    assert code != 0
+    assert "ERROR: Unrecognized pair style 'jkr/marshall'" in err
+
+
+# --- collision -----------------------------------------------------------------------------------------------
+
+
+def test_collision_without_adhesion_returns_the_requested_restitution(lammps, tmp_path, capsys):
+    out = tmp_path / "run"
+    code, stdout, err = adpack_run(capsys, "collision", out, lammps, "--w", "0", "--e", "0.5", "--V", "1")
+    assert code == 0, err
+    result = read_json(out / "result.json")
+    assert result["stuck"] == 0
+    assert result["e_n"] == pytest.approx(0.5, abs=0.01)  # D2: alpha_exact(e) gives e for a Hertz impact
+    log = (out / "log.lammps").read_text()
+    assert "sliding off rolling off twisting off" in log  # head-on, no spin: only what it needs
+
+
+def test_adhesive_head_on_collision_sticks_below_and_bounces_above_the_critical_speed(lammps, tmp_path, capsys):
+    # e = 0.7, alpha_exact: V_cr = 3.3628 v* (physics.md 9.3), v* = 0.15751 m/s -> 0.5297 m/s
+    slow, fast = tmp_path / "slow", tmp_path / "fast"
+    assert adpack_run(capsys, "collision", slow, lammps, "--V", "0.45")[0] == 0
+    assert adpack_run(capsys, "collision", fast, lammps, "--V", "0.62")[0] == 0
+    assert read_json(slow / "result.json")["stuck"] == 1
+    assert read_json(fast / "result.json")["stuck"] == 0
+    assert 0 < read_json(fast / "result.json")["e_n"] < 0.7
+
+
+def test_oblique_spinning_collision_turns_the_tangential_effects_on(lammps, tmp_path, capsys):
+    out = tmp_path / "run"
+    code, _, err = adpack_run(capsys, "collision", out, lammps, "--V", "1", "--b", "0.5", "--omega1z", "1e5")
+    assert code == 0, err
+    assert "sliding on rolling on twisting on" in (out / "log.lammps").read_text()
+    result = read_json(out / "result.json")
+    assert result["stuck"] == 0 and result["vt_final"] > 0
+
+
+# --- pull-off --------------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("rule, break_ratio", [("neck", -1.0), ("pulloff", -3 ** (-2 / 3))])
+def test_pulloff_curve_peaks_at_minus_F_C_and_breaks_where_the_rule_says(lammps, tmp_path, capsys, rule,
+                                                                          break_ratio):
+    out = tmp_path / rule
+    code, _, err = adpack_run(capsys, "pulloff", out, lammps, "--break", rule)
+    assert code == 0, err
+    result = read_json(out / "result.json")
+    # (9.8): the largest tension -F_C sits at delta = -3^(-2/3) delta_C = -0.480750 delta_C
+    assert result["F_min_over_F_C"] == pytest.approx(-1.0, abs=2e-3)
+    assert result["delta_at_F_min_over_delta_C"] == pytest.approx(-0.480750, abs=0.01)
+    # D1: the last contact sample lies within one sampling interval of the break point
+    assert result["broken"] == 1
+    assert result["delta_last_over_delta_C"] == pytest.approx(break_ratio, abs=0.01)
+    curve = np.loadtxt(out / "pulloff.txt")
+    assert curve.shape[1] == 5 and len(curve) > 1000
+    assert curve[0, 2] == pytest.approx(0.0, abs=0.01 * read_json(out / "params.json")["F_C"])  # starts at F = 0

@@ -2,9 +2,10 @@
 
 The decks print ``adpack plan: t_insert_end = ... t_fall = ... t_settle = ... N = ...`` once (deposition)
 and thermo rows with the columns ``Step Time Atoms ...``. From them this module estimates the remaining
-wall time: the work of a deposition grows with the number of particles present, so the remaining work is
-the integral of n(t) dt over the rest of the planned simulated time, n(t) = min(N, t / dt_insert + 1),
-scaled by the wall time the work done so far has cost.
+wall time with a two-term cost model, wall = c_step * steps + c_particle * particle-steps (a per-step
+overhead plus the per-particle work), fitted by least squares to the thermo intervals seen so far. The
+remaining steps and particle-steps follow from the plan: n(t) = 1 + (N - 1) t / t_insert_end until all
+are in, then N, up to t_insert_end + t_fall + 2 t_settle (the earliest a settle test can pass).
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ import re
 import sys
 import time as wallclock
 from dataclasses import dataclass, field
-from typing import TextIO
+from typing import Callable, TextIO
 
 _PLAN = re.compile(r"^adpack plan:(.*)$")
 _PLAN_ITEM = re.compile(r"(\w+)\s*=\s*(\S+)")
@@ -40,7 +41,16 @@ class RunProgress:
     errors: list[str] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     particle_steps: float = 0.0  # sum over thermo intervals of atoms x steps (trapezoid)
-    started: float = field(default_factory=wallclock.monotonic)
+    clock: Callable[[], float] = wallclock.monotonic  # wall clock (replaceable in tests)
+    started: float | None = None
+    dt: float | None = None  # time step, from consecutive thermo rows
+    # normal equations of the cost fit: sums of s*s, s*p, p*p, s*w, p*w over intervals (s steps, p particle-steps, w wall)
+    _fit: list[float] = field(default_factory=lambda: [0.0] * 5)
+    _last_wall: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.started is None:
+            self.started = self.clock()
 
     def feed(self, line: str) -> bool:
         """Digest one line of LAMMPS output; return True if it was a thermo row."""
@@ -73,8 +83,16 @@ class RunProgress:
         row = dict(zip(self.columns, values))
         step = int(row["Step"])
         atoms = int(row["Atoms"]) if "Atoms" in row else None
+        now = self.clock()
         if self.step is not None and step > self.step and atoms is not None and self.atoms is not None:
-            self.particle_steps += 0.5 * (atoms + self.atoms) * (step - self.step)
+            steps = float(step - self.step)
+            work = 0.5 * (atoms + self.atoms) * steps
+            self.particle_steps += work
+            if self._last_wall is not None:
+                self._add_interval(steps, work, now - self._last_wall)
+            if "Time" in row and self.sim_time is not None and row["Time"] > self.sim_time:
+                self.dt = (row["Time"] - self.sim_time) / steps
+        self._last_wall = now
         self.step = step
         self.sim_time = row.get("Time", self.sim_time)
         self.atoms = atoms
@@ -82,9 +100,33 @@ class RunProgress:
             self.inserted = int(row["f_inject"])
         return True
 
+    def _add_interval(self, steps: float, work: float, wall: float) -> None:
+        fit = self._fit
+        fit[0] += steps * steps
+        fit[1] += steps * work
+        fit[2] += work * work
+        fit[3] += steps * wall
+        fit[4] += work * wall
+
+    def cost_model(self) -> tuple[float, float] | None:
+        """(wall seconds per step, wall seconds per particle-step), least squares, both >= 0."""
+        ss, sp, pp, sw, pw = self._fit
+        if ss <= 0:
+            return None
+        det = ss * pp - sp * sp
+        if det > 1e-12 * ss * pp:
+            per_step = (sw * pp - pw * sp) / det
+            per_particle = (pw * ss - sw * sp) / det
+            if per_step >= 0 and per_particle >= 0:
+                return per_step, per_particle
+        # degenerate or negative: one term only, whichever fits better
+        only_particle = pw / pp if pp > 0 else 0.0
+        only_step = sw / ss
+        return (0.0, only_particle) if pp > 0 and only_particle * pw >= only_step * sw else (only_step, 0.0)
+
     def elapsed(self) -> float:
         """Wall seconds since the run started."""
-        return wallclock.monotonic() - self.started
+        return self.clock() - self.started
 
     def eta(self) -> float | None:
         """Estimated wall seconds left, or None if the plan or the progress is not known yet."""
@@ -103,11 +145,13 @@ class RunProgress:
             done = ramp_end + 0.5 * slope * ramp_end ** 2
             return done + n_total * max(0.0, t - t_insert_end)
 
-        done = work(self.sim_time)
-        if done <= 0:
+        model = self.cost_model()
+        if model is None or self.dt is None or self.dt <= 0:
             return None
-        remaining = max(0.0, work(max(t_end, self.sim_time)) - done)
-        return self.elapsed() * remaining / done
+        t_stop = max(t_end, self.sim_time)
+        remaining_steps = (t_stop - self.sim_time) / self.dt
+        remaining_work = (work(t_stop) - work(self.sim_time)) / self.dt
+        return model[0] * remaining_steps + model[1] * remaining_work
 
     def summary(self, scene: str) -> str:
         """One line: inserted particles, simulated time, step, elapsed and remaining wall time."""
@@ -135,10 +179,10 @@ def _clock(seconds: float) -> str:
 class ProgressDisplay:
     """Shows :class:`RunProgress` on a stream: one rewritten line on a terminal, periodic lines otherwise."""
 
-    def __init__(self, scene: str, stream: TextIO = sys.stderr, period: float | None = None):
+    def __init__(self, scene: str, stream: TextIO | None = None, period: float | None = None):
         self.scene = scene
-        self.stream = stream
-        self.tty = stream.isatty()
+        self.stream = stream if stream is not None else sys.stderr
+        self.tty = self.stream.isatty()
         self.period = period if period is not None else (0.5 if self.tty else 30.0)
         self._last = 0.0
         self._width = 0

@@ -128,8 +128,10 @@ def test_small_deposition_met_its_settle_criterion(small_deposition):
 
 def test_deck_variables_reach_lammps(lammps, tmp_path, capsys):
     out = tmp_path / "run"
+    # w and U0 chosen so that the particles stick at once (Ad = 133; at U0 = 0.5 m/s and w = 0.03 a
+    # 5 um sphere bounces off the bare plane: V_cr ~ rp^(-5/6))
     code, _, err = adpack_run(capsys, "deposition", out, lammps, "--N", "3", "--rp", "5e-6", "--H_L", "1",
-                              "--settle_periods", "100")
+                              "--w", "0.15", "--U0", "0.3", "--settle_periods", "100")
     assert code == 0, err
     p = read_json(out / "params.json")
     assert p["rp"] == 5e-6 and p["L"] == pytest.approx(1e-4) and p["H"] == pytest.approx(1e-4)

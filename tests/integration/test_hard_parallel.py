@@ -2,8 +2,8 @@
 their pairs migrate between ranks keep their history: 2 MPI ranks reproduce the serial run.
 
 Box periodic in x (L = 8 r_p), 2 ranks split x (boundaries at x = 0 = L and x = L/2). Four adhesive pairs
-(w = 30 mJ/m^2, e = 0.9, all effects on), axes along x, x, the xy diagonal and y; each starts in contact
-(overlap 0.2 delta_C) and is pulled apart at 0.15 m/s (below sticking), so it swings into the neck (down to
+(w = 30 mJ/m^2, no damping (e = 1) so that the springs stay loaded, all effects on), axes along x, x, the xy diagonal and y; each starts in contact
+(overlap 0.2 delta_C) and is pulled apart at 0.17 m/s (below sticking), so it swings into the neck (down to
 about -0.6 delta_C) and back, with sliding, rolling and twisting springs loaded by a relative tangential
 velocity and spins. Every pair drifts at 2 m/s along x: in 2e4 steps it crosses both boundaries ~5 times.
 
@@ -24,7 +24,7 @@ from scene import (DENSITY, RADIUS, YOUNG, POISSON, equal_spheres, header, mater
 STEPS = 20_000
 BOX_X = 8 * RADIUS
 DRIFT = np.array([2.0, 0.0, 0.0])  # m/s, common velocity of every pair
-PULL = 0.15  # m/s, relative separation speed
+PULL = 0.17  # m/s, relative separation speed
 AXES = [(1.0, 0.0, 0.0), (1.0, 0.0, 0.0), (math.sqrt(0.5), math.sqrt(0.5), 0.0), (0.0, 1.0, 0.0)]
 
 
@@ -47,14 +47,15 @@ def edge_script(newton: str, dt: float) -> str:
             p = centre + sign * half * n
             p[0] %= BOX_X
             v = DRIFT + sign * 0.5 * PULL * n + sign * 0.5 * 0.05 * tangent
-            w = rng.normal(0.0, 1e4, 3)
+            w = rng.normal(0.0, 1e4, 3).tolist()
+            p, v = p.tolist(), v.tolist()
             lines.append(f"create_atoms 1 single {p[0]!r} {p[1]!r} {p[2]!r}")
             settings.append(f"set atom {atom} diameter {2 * RADIUS!r} density {DENSITY!r} "
                             f"vx {v[0]!r} vy {v[1]!r} vz {v[2]!r} omega {w[0]!r} {w[1]!r} {w[2]!r}")
     lines += settings
     lines += [
         "pair_style jkr/marshall",
-        f"pair_coeff * * {material_words(e=0.9)}",
+        f"pair_coeff * * {material_words(e=1.0)}",
         f"neighbor {0.2 * RADIUS!r} bin",
         "neigh_modify delay 0 every 1 check yes",
         f"timestep {dt!r}",
@@ -96,7 +97,6 @@ def test_necks_across_rank_and_periodic_boundaries(lammps, tmp_path):
     atoms, contacts, necks = runs["serial"]
     assert np.isfinite(atoms).all()
     min_overlap = necks[:, 1].min() / scales.delta_C
-    travelled = (atoms[:, 1] - np.array([0.0] * len(atoms))).ptp()  # spread of final x (unwrapped)
     crossings = DRIFT[0] * STEPS * dt / BOX_X
     print(f"dt = {dt:.4g} s: deepest neck {min_overlap:.3f} delta_C, each pair crossed the box {crossings:.2f} "
           f"times; {len(contacts)} contacts alive at the end")

@@ -25,6 +25,7 @@ class ImpactType:
     radius: float
     density: float
     wall: bool = False
+    partner_type: int = 0  # type of the second sphere of a pair (0: the same type)
 
 
 def impact_script(kinds: list[ImpactType], speeds: list[list[float]], pair_style: str, coeffs: str,
@@ -40,7 +41,7 @@ def impact_script(kinds: list[ImpactType], speeds: list[list[float]], pair_style
     rows = int(np.ceil(count / columns))
     zbase = 4 * RADIUS  # lowest pair row; wall impacts start just above z = 0
     box = (-6 * RADIUS, 6 * RADIUS, -SPACING, columns * SPACING, 0.0, zbase + (rows + 1) * SPACING)
-    lines = [header(box, ntypes=max(k.type for k in kinds))]
+    lines = [header(box, ntypes=max(max(k.type, k.partner_type) for k in kinds))]
     impacts = []
     atom_id = 0
     slot = 0
@@ -62,14 +63,16 @@ def impact_script(kinds: list[ImpactType], speeds: list[list[float]], pair_style
                 # centres 2r + START_GAP apart, the second one offset * r higher
                 half = 0.5 * np.sqrt((2 * kind.radius + START_GAP) ** 2 - (offset * kind.radius) ** 2)
                 lines.append(f"create_atoms {kind.type} single {-float(half)!r} {y!r} {z!r}")
-                lines.append(f"create_atoms {kind.type} single {float(half)!r} {y!r} {z + offset * kind.radius!r}")
+                lines.append(f"create_atoms {kind.partner_type or kind.type} single {float(half)!r} {y!r} "
+                             f"{z + offset * kind.radius!r}")
                 settings.append(f"set atom {atom_id + 1} vx {0.5 * v!r}")
                 settings.append(f"set atom {atom_id + 2} vx {-0.5 * v!r}")
                 impacts.append((kind_index, atom_id + 1, atom_id + 2, v))
                 atom_id += 2
     for kind in kinds:
-        lines.append(f"set type {kind.type} diameter {2 * kind.radius!r}")
-        lines.append(f"set type {kind.type} density {kind.density!r}")
+        for atom_type in {kind.type, kind.partner_type or kind.type}:
+            lines.append(f"set type {atom_type} diameter {2 * kind.radius!r}")
+            lines.append(f"set type {atom_type} density {kind.density!r}")
     lines += settings
     lines.append(pair_style)
     lines.append(coeffs)

@@ -89,7 +89,8 @@ def test_necks_across_rank_and_periodic_boundaries(lammps, tmp_path):
     scales = equal_spheres()
     dt = deck_timestep(scales.m_eff, scales.R, YOUNG, POISSON, 0.03, 2.0 * PULL, RADIUS, DENSITY)
     runs = {}
-    for label, np_, newton in (("serial", 1, "on"), ("2 ranks", 2, "on"), ("2 ranks newton off", 2, "off")):
+    for label, np_, newton in (("serial", 1, "on"), ("2 ranks", 2, "on"), ("serial newton off", 1, "off"),
+                               ("2 ranks newton off", 2, "off")):
         workdir = tmp_path / label.replace(" ", "_")
         lammps.run(edge_script(newton, dt), workdir, np=np_)
         runs[label] = (read_last_dump(workdir / "final.dump"), contact_table(workdir), read_table(workdir / "necks.txt"))
@@ -105,7 +106,9 @@ def test_necks_across_rank_and_periodic_boundaries(lammps, tmp_path):
     assert len(contacts) == len(AXES), "a neck broke"
     assert (atoms[:, 1].min() > 3 * BOX_X), "the pairs did not migrate"
 
-    for label in ("2 ranks", "2 ranks newton off"):
+    for label, reference in (("2 ranks", "serial"), ("2 ranks newton off", "serial newton off"),
+                             ("serial newton off", "serial")):
+        atoms, contacts, _ = runs[reference]
         other_atoms, other_contacts, _ = runs[label]
         assert other_atoms.shape == atoms.shape and other_contacts.shape == contacts.shape
         position = np.abs(other_atoms[:, 1:4] - atoms[:, 1:4]).max() / RADIUS
@@ -113,7 +116,7 @@ def test_necks_across_rank_and_periodic_boundaries(lammps, tmp_path):
         spin = np.abs(other_atoms[:, 7:10] - atoms[:, 7:10]).max() / np.abs(atoms[:, 7:10]).max()
         history = max(np.abs(other_contacts[:, c] - contacts[:, c]).max() / np.abs(contacts[:, c]).max()
                       for c in (2, 3, 4))
-        print(f"{label} vs serial: positions {position:.2g} r_p, velocities {velocity:.2g}, spins {spin:.2g}, "
+        print(f"{label} vs {reference}: positions {position:.2g} r_p, velocities {velocity:.2g}, spins {spin:.2g}, "
               f"|F_S|, |M_R|, |M_t| {history:.2g} (relative)")
         assert np.array_equal(other_contacts[:, :2], contacts[:, :2])
         assert max(position, velocity, spin, history) < 1e-10

@@ -30,3 +30,23 @@ def test_restitution_equals_e_without_adhesion(lammps, tmp_path):
         print(f"type {kinds[kind_index].type} ({'wall' if id2 == 0 else 'pair'}), V = {speed} m/s: "
               f"e_measured = {measured:.6f}, e = {expected[kind_index]}")
         assert measured == pytest.approx(expected[kind_index], rel=0.01)
+
+
+def test_unlike_types_mix_or_take_explicit_coefficients(lammps, tmp_path):
+    """D9: an unset pair 1-2 mixes e geometrically (sqrt(0.5 * 0.9) = 0.6708); an explicit pair_coeff 1 4
+    uses its own e = 0.8 (core::same_material). Types 2 and 3 carry the same materials as 1 and 4's partner."""
+    kinds = [ImpactType(1, RADIUS, DENSITY, partner_type=2), ImpactType(3, RADIUS, DENSITY, partner_type=4)]
+    coeffs = "\n".join([
+        f"pair_coeff 1 1 {material_words(w=0.0, e=0.5)}",
+        f"pair_coeff 2 2 {material_words(w=0.0, e=0.9)}",
+        f"pair_coeff 3 3 {material_words(w=0.0, e=0.5)}",
+        f"pair_coeff 4 4 {material_words(w=0.0, e=0.9)}",
+        f"pair_coeff 3 4 {material_words(w=0.0, e=0.8)}",
+    ])
+    script, impacts = impact_script(kinds, [[0.5], [0.5]], "pair_style jkr/marshall", coeffs, "", DT, STEPS)
+    lammps.run(script, tmp_path)
+    velocity = {int(row[0]): row[5:8] for row in read_last_dump(tmp_path / "final.dump")}
+    measured = [(velocity[id2][0] - velocity[id1][0]) / speed for _, id1, id2, speed in impacts]
+    print(f"mixed e = {measured[0]:.5f} (sqrt(0.45) = {0.45 ** 0.5:.5f}), explicit e = {measured[1]:.5f} (0.8)")
+    assert measured[0] == pytest.approx(0.45 ** 0.5, rel=0.01)
+    assert measured[1] == pytest.approx(0.8, rel=0.01)

@@ -70,22 +70,25 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
   bool jkr = false;
   if constexpr (Fx::adhesion) jkr = p.w > 0.0;
 
-  // §2 / D7: contact radius a, elastic normal force F_ne, sliding limit F_crit (5.5), and for
-  // rolling the factor x^{3/2} of (6.4) and F_C.
-  double a = 0.0, F_ne = 0.0, F_crit = 0.0, F_C = 0.0, x_pow_three_halves = 0.0;
+  // §2 / D7: contact radius a, elastic normal force F_ne, sliding limit F_crit (5.5), and the
+  // adhesive part 4 F_C x^{3/2} of F_ne, which is the rolling stiffness (6.4) (0 in the Hertz branch).
+  double a = 0.0, F_ne = 0.0, F_crit = 0.0, F_C = 0.0, F_adhesive = 0.0;
   bool alive;
   if (jkr) {
-    const JkrScales s = jkr_scales(p.E_eff, p.w, R);
-    const double break_at =
-        rules.break_rule == BreakRule::neck ? -s.delta_C : -three_pow_minus_two_thirds * s.delta_C;  // D1
-    alive = delta > break_at;
-    if (alive) {
-      const double x = contact_radius_ratio(delta / s.delta_C);  // (2.7), clamps ov >= -1
-      x_pow_three_halves = x * std::sqrt(x);
-      F_C = s.F_C;
-      F_ne = F_C * (4.0 * x * x * x - 4.0 * x_pow_three_halves);  // (2.1)
-      a = x * s.a0;
-      F_crit = critical_sliding_force(p.mu, F_ne, F_C);  // (5.5)
+    // One cube root for a compressed contact: δ_C³ (2.5) and the dimensional (2.7); δ_C itself is
+    // needed only for the break test of a necked contact (§3, D1).
+    const double delta_C_cubed = critical_overlap_cubed(p.E_eff, p.w, R);
+    alive = true;
+    if (delta < 0.0) {
+      const double delta_C = std::cbrt(delta_C_cubed);
+      alive = delta > (rules.break_rule == BreakRule::neck ? -delta_C : -three_pow_minus_two_thirds * delta_C);
+    }
+    if (alive) {  // here δ > -δ_C: the clamp ov >= -1 of (2.7) holds
+      a = jkr_contact_radius(delta, delta_C_cubed, R);
+      F_adhesive = jkr_adhesive_force(p.E_eff, p.w, a);               // 4 F_C x^{3/2}
+      F_ne = (4.0 / 3.0) * p.E_eff * a * a * a / R - F_adhesive;      // (2.1) as (2.4)
+      F_C = 1.5 * pi * p.w * R;                                       // (2.3)
+      F_crit = critical_sliding_force(p.mu, F_ne, F_C);              // (5.5)
     }
   } else {
     alive = delta > 0.0;  // D7
@@ -130,7 +133,7 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
   }
 
   if constexpr (Fx::rolling) {
-    const double k_R = rolling_stiffness(F_C, x_pow_three_halves);  // (6.4); 0 in the Hertz branch (F_C = 0)
+    const double k_R = F_adhesive;  // (6.4): k_R = 4 F_C x^{3/2}; 0 in the Hertz branch
     Vec3 spring = detail::load_vec3(history + Fx::rolling_slot);
     const RollingTorque rolling = rolling_torque(spring, rolling_velocity(R, in.omega_i, in.omega_j, n), n, k_R,
                                                  critical_rolling_displacement(p.theta, R), in.dt);

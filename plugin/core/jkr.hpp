@@ -17,11 +17,19 @@ struct JkrScales {
   double delta_C;  // a0^2 / (2 6^{1/3} R)
 };
 
+// (2.5): δ_C³ = (27π²/64) w² R / E², the critical overlap without a cube root (for the contact loop).
+inline double critical_overlap_cubed(double E_eff, double w, double R) {
+  constexpr double prefactor = 27.0 * pi * pi / 64.0;
+  return prefactor * w * w * R / (E_eff * E_eff);
+}
+
 inline JkrScales jkr_scales(double E_eff, double w, double R) {
   JkrScales s;
   s.F_C = 1.5 * pi * w * R;
   s.a0 = std::cbrt(4.5 * pi * w * R * R / E_eff);
-  s.delta_C = s.a0 * s.a0 / (2.0 * cbrt_6 * R);
+  // = a0² / (2 6^{1/3} R), computed as compute_contact does, so that both agree to the last bit on
+  // where a contact breaks.
+  s.delta_C = std::cbrt(critical_overlap_cubed(E_eff, w, R));
   return s;
 }
 
@@ -48,6 +56,37 @@ inline double contact_radius_ratio(double ov) {
   return six_pow_minus_two_thirds * (K3 + std::sqrt(inner > 0.0 ? inner : 0.0));
 }
 
+// a(δ) for the contact loop: (2.7) with every term multiplied by the power of δ_C that makes it
+// dimensional (K̃ = δ_C K, K̃2 = δ_C K2, s̃ = δ_C³ s, and a0 = sqrt(2 6^{1/3} R δ_C) taken into the
+// square roots), so that only δ_C³ of (2.5) appears: one cube root instead of two (no a0, no δ_C).
+// Same root and the same cancellation-free rewriting of K - ov as contact_radius_ratio, i.e.
+// a = contact_radius_ratio(δ/δ_C) a0 to rounding. Clamps δ >= -δ_C (ov >= -1) like (2.7), and the
+// square-root arguments at 0 against rounding next to it.
+// For δ_C³ -> 0 it tends to the Hertz radius sqrt(R δ) without dividing by δ_C.
+inline double jkr_contact_radius(double delta, double delta_C_cubed, double R) {
+  double d2 = delta * delta, d3 = d2 * delta;
+  if (d3 < -delta_C_cubed) {  // beyond the separation point: clamp to δ = -δ_C
+    delta = -std::cbrt(delta_C_cubed);
+    d2 = delta * delta;
+    d3 = -delta_C_cubed;
+  }
+  const double s2 = delta_C_cubed * (delta_C_cubed + d3);
+  const double s = std::sqrt(s2 > 0.0 ? s2 : 0.0);                  // δ_C³ s
+  const double K = std::cbrt(2.0 * delta_C_cubed + d3 + 2.0 * s);   // δ_C K
+  const double K2 = d2 / K;                                           // δ_C K2
+  const double cR = 2.0 * cbrt_6 * R;                                 // a0² / δ_C
+  const double A = std::sqrt(cR * (delta + K2 + K));                  // a0 K3
+  const double K_minus_delta = 2.0 * (delta_C_cubed + s) / (K * K + K * delta + d2);  // δ_C (K - ov)
+  const double inner = cR * (4.0 * std::sqrt(delta_C_cubed * cR) / A - K_minus_delta * K_minus_delta / K);
+  return six_pow_minus_two_thirds * (A + std::sqrt(inner > 0.0 ? inner : 0.0));  // a0 x
+}
+
+// (2.1) in the dimensional form (2.4): F_ne = 4E a³/(3R) - sqrt(8π w E a³). The adhesive term equals
+// 4 F_C x^{3/2}, which is also the rolling stiffness k_R of (6.4).
+inline double jkr_adhesive_force(double E_eff, double w, double contact_radius) {
+  return std::sqrt(8.0 * pi * w * E_eff * contact_radius * contact_radius * contact_radius);
+}
+
 // (2.2): δ/δ_C as a function of x (the forward relation the inversion solves).
 inline double overlap_ratio(double x) { return cbrt_6 * (2.0 * x * x - (4.0 / 3.0) * std::sqrt(x)); }
 
@@ -65,7 +104,7 @@ inline double hertz_force(double E_eff, double contact_radius, double overlap) {
 // -3^{-2/3} δ_C (pulloff, F = -F_C), 0 for w == 0 (Hertz: contact only for δ > 0).
 inline double break_overlap(double E_eff, double w, double R, BreakRule rule) {
   if (!(w > 0.0)) return 0.0;
-  const double delta_C = jkr_scales(E_eff, w, R).delta_C;
+  const double delta_C = std::cbrt(critical_overlap_cubed(E_eff, w, R));
   return rule == BreakRule::neck ? -delta_C : -three_pow_minus_two_thirds * delta_C;
 }
 

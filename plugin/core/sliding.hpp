@@ -46,7 +46,7 @@ inline SlidingForce sliding_force(Vec3& spring, const Vec3& slip_velocity, const
   // (5.6): F_S = F_crit t̂ with t̂ along the trial force (vector form, 12.1: no division by |v_S|);
   // trial_length > F_crit >= 0 here, so t̂ is defined.
   const Vec3 force = trial * (F_crit / trial_length);
-  spring = k_T > 0.0 ? -(force + slip_velocity * eta_T) / k_T : Vec3{0.0, 0.0, 0.0};
+  spring = k_T > 0.0 ? (force + slip_velocity * eta_T) * (-1.0 / k_T) : Vec3{0.0, 0.0, 0.0};
   return {force, F_crit};
 }
 

@@ -83,6 +83,44 @@ TEST(JkrInversion, ClampAtAndBelowMinusOne) {
   EXPECT_NEAR(above, at, 1e-7);
 }
 
+TEST(JkrInversion, DimensionalFormUsedByTheContactLoopAgrees) {
+  // jkr_contact_radius (one cube root, δ_C³ only) against (2.7) in ov form times a0, over the range.
+  for (double w : {1e-6, 0.03, 0.5}) {
+    const double E = 5.4945e8, R = 5e-7;
+    const JkrScales s = jkr_scales(E, w, R);
+    const double dC3 = critical_overlap_cubed(E, w, R);
+    EXPECT_NEAR(std::cbrt(dC3) / s.delta_C, 1.0, 1e-15);
+    EXPECT_NEAR(dC3 / (std::pow(s.a0, 6) / (48.0 * R * R * R)), 1.0, 1e-14);  // δ_C = a0²/(2·6^{1/3} R)
+    double worst = 0.0;
+    for (int k = 0; k <= 3000; ++k) {
+      const double ov = k < 1000 ? -1.0 + std::pow(10.0, -15.0 + 15.0 * k / 1000.0)
+                                 : std::pow(10.0, -6.0 + 12.0 * (k - 1000) / 2000.0);
+      const double a_loop = jkr_contact_radius(ov * s.delta_C, dC3, R);
+      const double a_ref = contact_radius_ratio(ov) * s.a0;
+      worst = std::max(worst, std::fabs(a_loop / a_ref - 1.0));
+      // F_ne from (2.4) with the loop's a against F_C (2.1) with x = a/a0 of the same a.
+      const double x = a_loop / s.a0;
+      const double F_loop = 4.0 / 3.0 * E * std::pow(a_loop, 3) / R - jkr_adhesive_force(E, w, a_loop);
+      EXPECT_NEAR(F_loop / s.F_C, jkr_force_ratio(x), 1e-12 * (4 * x * x * x + 4 * std::pow(x, 1.5))) << ov;
+      EXPECT_NEAR(jkr_adhesive_force(E, w, a_loop) / (4.0 * s.F_C * std::pow(x, 1.5)), 1.0, 1e-13);  // = k_R (6.4)
+    }
+    // Away from the square-root point ov = -1 (where a is ill-conditioned in δ) the two agree to rounding.
+    EXPECT_LT(worst, 2e-7) << "w = " << w;
+    for (int k = 1000; k <= 3000; k += 7) {
+      const double ov = std::pow(10.0, -6.0 + 12.0 * (k - 1000) / 2000.0);
+      EXPECT_NEAR(jkr_contact_radius(ov * s.delta_C, dC3, R) / (contact_radius_ratio(ov) * s.a0), 1.0, 1e-13) << ov;
+    }
+    // Clamp: at and beyond -δ_C the loop's radius is the separation radius 6^{-2/3} a0, finite.
+    for (double ov : {-1.0, -1.0 - 1e-12, -2.0, -1e6}) {
+      const double a = jkr_contact_radius(ov * s.delta_C, dC3, R);
+      ASSERT_TRUE(std::isfinite(a)) << ov;
+      EXPECT_NEAR(a / (std::pow(6.0, -2.0 / 3.0) * s.a0), 1.0, 1e-7) << ov;
+    }
+  }
+  // δ_C³ -> 0 (w underflowing) is the Hertz radius.
+  EXPECT_NEAR(jkr_contact_radius(1e-9, 0.0, 5e-7) / std::sqrt(5e-7 * 1e-9), 1.0, 1e-15);
+}
+
 TEST(JkrInversion, LargeOverlapsReachTheHertzLimit) {
   // For ov -> infinity (2.2) becomes δ/δ_C = 6^{1/3} 2 x²; x must stay finite up to the overflow region.
   for (double ov : {1e8, 1e12, 1e20, 1e29, 1e31, 1e100, 1e200, 1e300}) {
@@ -188,8 +226,9 @@ TEST(Hysteresis, FormationNeckingAndBreakNeckRule) {
   o = compute_contact<NormalOnly>(in, p, ContactRules{}, h);
   EXPECT_TRUE(o.touching);
   EXPECT_NEAR(o.normal_force / s.F_C, -5.0 / 9.0, 1e-5);
-  // Break at δ = -δ_C exactly: zero force, history zeroed.
-  in.overlap = -s.delta_C;
+  // Break at δ = -δ_C (here 1e-14 beyond it: whether δ = -δ_C to the last bit breaks depends on how
+  // δ_C was rounded by the caller, see EdgeValues in test_property): zero force, history zeroed.
+  in.overlap = -s.delta_C * (1.0 + 1e-14);
   o = compute_contact<NormalOnly>(in, p, ContactRules{}, h);
   EXPECT_FALSE(o.touching);
   EXPECT_EQ(o.normal_force, 0.0);
@@ -210,7 +249,7 @@ TEST(Hysteresis, PulloffRuleBreaksAtMaximumTension) {
   ContactOutput o = compute_contact<NormalOnly>(in, p, rules, h);
   EXPECT_TRUE(o.touching);
   EXPECT_NEAR(o.normal_force / s.F_C, -1.0, 1e-9);  // (9.8): F = -F_C at the pull-off point
-  in.overlap = d_break;
+  in.overlap = d_break * (1.0 + 1e-14);
   o = compute_contact<NormalOnly>(in, p, rules, h);
   EXPECT_FALSE(o.touching);
   EXPECT_EQ(h[0], 0.0);

@@ -286,47 +286,54 @@ TEST(EdgeValues, ZeroOverlap) {
 }
 
 TEST(EdgeValues, OverlapAtMinusDeltaC) {
+  // At the break overlap to the last bit the outcome depends on the rounding of δ_C (the host's
+  // break_overlap and the core's may differ by an ulp, e.g. when one is constant-folded): either the
+  // contact breaks cleanly or it is alive with the separation force. 1e-14 beyond it always breaks.
   for (BreakRule rule : {BreakRule::neck, BreakRule::pulloff}) {
     RandomContact c = edge_contact(0.03, 0.5);
     c.rules.break_rule = rule;
-    const double d_break = break_overlap(c.pair.E_eff, c.pair.w, c.input.effective_radius, rule);
-    c.history = overloaded_history();
-    c.input.overlap = d_break;
-    const Evaluation at = run(c);
-    ASSERT_TRUE(check_state(c, at));
-    EXPECT_FALSE(at.out.touching);
-    c.history = overloaded_history();
-    c.input.overlap = std::nextafter(d_break, 0.0);
-    const Evaluation above = run(c);
-    ASSERT_TRUE(check_state(c, above));
-    EXPECT_TRUE(above.out.touching);
     const double F_C = jkr_scales(c.pair.E_eff, c.pair.w, c.input.effective_radius).F_C;
-    EXPECT_NEAR(above.out.elastic_normal_force / F_C, rule == BreakRule::neck ? -5.0 / 9.0 : -1.0, 1e-6);
+    const double F_break = rule == BreakRule::neck ? -5.0 / 9.0 : -1.0;
+    const double d_break = break_overlap(c.pair.E_eff, c.pair.w, c.input.effective_radius, rule);
+    int alive = 0, broken = 0;
+    double delta = d_break * (1.0 + 4e-16);
+    for (int k = 0; k < 12; ++k, delta = std::nextafter(delta, 0.0)) {
+      c.history = overloaded_history();
+      c.input.overlap = delta;
+      const Evaluation r = run(c);
+      ASSERT_TRUE(check_state(c, r)) << k;
+      if (r.out.touching) {
+        ++alive;
+        EXPECT_NEAR(r.out.elastic_normal_force / F_C, F_break, 1e-6) << k;
+      } else {
+        ++broken;
+        EXPECT_EQ(r.after.touch, 0.0);
+      }
+    }
+    EXPECT_GT(alive, 0);
+    EXPECT_GT(broken, 0);
+    c.history = overloaded_history();
+    c.input.overlap = d_break * (1.0 + 1e-14);
+    EXPECT_FALSE(run(c).out.touching);
     c.history = FullHistory{};
-    c.input.overlap = -c.delta_C;  // never touched: nothing
+    c.input.overlap = d_break * (1.0 - 1e-14);  // never touched: nothing, however close
     EXPECT_FALSE(run(c).out.touching);
   }
 }
 
 TEST(EdgeValues, RatioJustBelowMinusOneIsClamped) {
-  // A host whose δ_C differs from the core's by rounding can hand in δ/δ_C a few ulps below -1.
+  // (2.7) in ov form and the loop's dimensional form, a few ulps beyond the separation point.
   RandomContact c = edge_contact(0.03, 0.5);
-  c.history = overloaded_history();
-  double ov = -1.0;
+  const JkrScales s = jkr_scales(c.pair.E_eff, c.pair.w, c.input.effective_radius);
+  const double dC3 = critical_overlap_cubed(c.pair.E_eff, c.pair.w, c.input.effective_radius);
+  double ov = -1.0, delta = -s.delta_C;
   for (int k = 0; k < 8; ++k) {
     ov = std::nextafter(ov, -2.0);
-    const double x = contact_radius_ratio(ov);
-    EXPECT_TRUE(std::isfinite(x));
-    EXPECT_EQ(x, contact_radius_ratio(-1.0));
-  }
-  // Overlaps within a few ulps of -δ_C on the alive side.
-  double delta = -c.delta_C;
-  for (int k = 0; k < 8; ++k) {
-    delta = std::nextafter(delta, 0.0);
-    c.input.overlap = delta;
-    const Evaluation r = run(c);
-    ASSERT_TRUE(check_state(c, r)) << k;
-    EXPECT_TRUE(r.out.touching);
+    delta = std::nextafter(delta, -1.0);
+    EXPECT_EQ(contact_radius_ratio(ov), contact_radius_ratio(-1.0));
+    const double a = jkr_contact_radius(delta, dC3, c.input.effective_radius);
+    ASSERT_TRUE(std::isfinite(a));
+    EXPECT_NEAR(a / (std::pow(6.0, -2.0 / 3.0) * s.a0), 1.0, 1e-7);
   }
 }
 

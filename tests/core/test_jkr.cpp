@@ -255,6 +255,17 @@ TEST(Hysteresis, PulloffRuleBreaksAtMaximumTension) {
   EXPECT_EQ(h[0], 0.0);
 }
 
+TEST(Hysteresis, MaxSeparationIsTheBreakDistance) {
+  // What a host adds to its neighbour cutoff (§3, 12.9): δ_C (neck), 0.480750 δ_C (pulloff), 0 for w = 0.
+  const PairParameters p = same_material(worked_example_material(), DampingRule::exact);
+  const double R = 0.5 * worked_example_radius;
+  const JkrScales s = jkr_scales(p.E_eff, p.w, R);
+  EXPECT_NEAR(max_separation(p.E_eff, p.w, R, BreakRule::neck) / s.delta_C, 1.0, 1e-15);
+  EXPECT_NEAR(max_separation(p.E_eff, p.w, R, BreakRule::pulloff) / s.delta_C, 0.480750, 1e-6);
+  EXPECT_EQ(max_separation(p.E_eff, 0.0, R, BreakRule::neck), 0.0);
+  EXPECT_NEAR(s.delta_C, 1.8377e-9, 1e-13);
+}
+
 TEST(Hysteresis, SingleDoesNotModifyHistory) {
   using All = Effects<true, true, true, true, true>;
   const PairParameters p = same_material(worked_example_material(0.5), DampingRule::exact);

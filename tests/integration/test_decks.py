@@ -215,3 +215,15 @@ def test_pulloff_curve_peaks_at_minus_F_C_and_breaks_where_the_rule_says(lammps,
     curve = np.loadtxt(out / "pulloff.txt")
     assert curve.shape[1] == 5 and len(curve) > 1000
     assert curve[0, 2] == pytest.approx(0.0, abs=0.01 * read_json(out / "params.json")["F_C"])  # starts at F = 0
+
+
+def test_two_ranks_run_under_mpirun_and_agree_with_one(lammps, tmp_path, capsys):
+    serial, parallel = tmp_path / "np1", tmp_path / "np2"
+    assert adpack_run(capsys, "collision", serial, lammps, "--V", "1", "--b", "0.3")[0] == 0
+    code, _, err = adpack_run(capsys, "collision", parallel, lammps, "--V", "1", "--b", "0.3", "--np", "2")
+    assert code == 0, err
+    command = (parallel / "command.txt").read_text()
+    assert "mpirun -np 2" in command
+    one, two = read_json(serial / "result.json"), read_json(parallel / "result.json")
+    assert two["e_n"] == pytest.approx(one["e_n"], rel=1e-9)
+    assert two["vt_final"] == pytest.approx(one["vt_final"], rel=1e-6)

@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 
 from packing import continuation_script, packing_script
-from scene import (EQUILIBRIUM_OVERLAP_RATIO, RADIUS, equal_spheres, header, material_words,
-                   read_dump_local_frames, read_last_dump)
+from scene import (EQUILIBRIUM_OVERLAP_RATIO, RADIUS, WORK_OF_ADHESION, JkrScales, effective_modulus,
+                   equal_spheres, header, material_words, read_dump_frames, read_dump_local_frames,
+                   read_last_dump, sphere_mass)
 
 STEPS = 2000
 DIAMETER = 2 * RADIUS
@@ -134,3 +135,58 @@ def test_rotating_pair_keeps_spring_history_through_list_rebuilds(lammps, tmp_pa
     deviation = np.abs(rebuilt - reference).max() / DIAMETER
     print(f"newton {newton}, {ranks} rank(s), list rebuilt every step: max |dx| / d = {deviation:.3e}")
     assert deviation < 1e-10
+
+
+def wall_drift_script() -> str:
+    """Three spheres stuck to the wall z = 0, drifting at 2 m/s along periodic x across the rank boundary
+    (processors 2 1 1) while they swing into the neck and back (pushed off the wall at 0.20-0.22 m/s, below the
+    wall's sticking speed 0.24 m/s) and rock on loaded rolling and twisting springs (sliding off, so that
+    the drift is not braked)."""
+    wall = JkrScales(R=RADIUS, m_eff=sphere_mass(), E_eff=effective_modulus(), w=WORK_OF_ADHESION)
+    z0 = RADIUS - 0.2 * wall.delta_C
+    box = (0.0, 8 * RADIUS, -4 * RADIUS, 16 * RADIUS, 0.0, 6 * RADIUS)
+    start = header(box, boundary="p f f", extra_atom_modify="sort 0 0")
+    lines = [start.replace("region box", "processors * 1 1\nregion box", 1)]
+    for k in range(3):
+        lines.append(f"create_atoms 1 single {(1.0 + 2.5 * k) * RADIUS!r} {4.0 * k * RADIUS!r} {z0!r}")
+    lines += [
+        f"set type 1 diameter {2 * RADIUS!r}",
+        "set type 1 density 2500",
+        "set atom 1 vx 2.0 vz 0.2 omega 3e4 -2e4 5e4",
+        "set atom 2 vx 2.0 vz 0.21 omega -1e4 4e4 -3e4",
+        "set atom 3 vx 2.0 vz 0.22 omega 2e4 1e4 8e4",
+        "pair_style jkr/marshall sliding off",
+        f"pair_coeff * * {material_words(e=0.9)}",
+        f"fix wall all wall/jkr/marshall zplane 0.0 NULL {material_words(e=0.9)} sliding off",
+        f"neighbor {0.2 * RADIUS!r} bin",
+        "timestep 1e-10",
+        "fix integrate all nve/sphere",
+        "dump traj all custom 20 traj.dump id xu y z omegax omegay omegaz",
+        "dump_modify traj format float %.17g sort id",
+        "run 20000",
+        "write_dump all custom final.dump id xu y z vx vy vz omegax omegay omegaz modify format float %.17g",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def test_wall_history_migrates_with_atoms(lammps, tmp_path):
+    """The per-atom wall history (touch flag of the neck, rolling and twisting springs) must travel with the
+    atom to the other rank: 2 ranks reproduce the serial run."""
+    wall = JkrScales(R=RADIUS, m_eff=sphere_mass(), E_eff=effective_modulus(), w=WORK_OF_ADHESION)
+    for ranks in (1, 2):
+        lammps.run(wall_drift_script(), tmp_path / f"np{ranks}", np=ranks)
+    serial = read_dump_frames(tmp_path / "np1" / "traj.dump")
+    overlap = RADIUS - serial[:, :, 3]
+    print(f"overlap range {overlap.min() / wall.delta_C:.3f} .. {overlap.max() / wall.delta_C:.3f} delta_C, "
+          f"x travelled {(serial[-1, :, 1] - serial[0, :, 1]).min() / RADIUS:.2f} r")
+    assert overlap.min() < -0.3 * wall.delta_C, "the spheres must swing into the neck"
+    assert overlap.min() > -wall.delta_C, "the necks must hold"
+    # the 2 ranks split x at 0 (= 8 r) and 4 r: 4 r of travel crosses one of them
+    assert (serial[-1, :, 1] - serial[0, :, 1]).min() > 3.9 * RADIUS, "every sphere must cross a rank boundary"
+    a = read_last_dump(tmp_path / "np1" / "final.dump")
+    b = read_last_dump(tmp_path / "np2" / "final.dump")
+    position_deviation = np.abs(a[:, 1:4] - b[:, 1:4]).max() / DIAMETER
+    spin_deviation = np.abs(a[:, 7:10] - b[:, 7:10]).max() / np.abs(a[:, 7:10]).max()
+    print(f"2 ranks vs 1: max |dx| / d = {position_deviation:.3e}, max |d omega| / |omega| = {spin_deviation:.3e}")
+    assert position_deviation < 1e-10
+    assert spin_deviation < 1e-10

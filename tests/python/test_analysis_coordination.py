@@ -111,3 +111,29 @@ def test_coordination_over_frames(tmp_path):
     np.testing.assert_allclose(analysis.results.mean_all, [5.5, 5.5])
     np.testing.assert_allclose(analysis.results.mean_slab, [6.0, 6.0])
     assert analysis.timesteps == [0, 5]
+
+
+def test_neighbour_backends_agree(tmp_path):
+    from adpack.analysis.neighbours import pairs_within, self_pairs_within
+
+    positions = random_sequential_addition(0.3, 8.0, 12.0, 0.5, seed=6)
+    path = write_packing_dump(tmp_path / "rsa.dump", positions, np.full(len(positions), 0.5), [0, 0, -1], [8, 8, 14])
+    frame = read_last_atom_frame(path)
+    by_mda, d_mda = self_pairs_within(frame.positions, 1.6, frame.box, backend="mdanalysis")
+    by_tree, d_tree = self_pairs_within(frame.positions, 1.6, frame.box, backend="scipy")
+    assert len(by_mda) > 1000
+    assert set(map(tuple, by_mda)) == set(map(tuple, by_tree))
+    # brute force with the minimum image in x, y only
+    delta = frame.positions[None] - frame.positions[:, None]
+    delta[..., :2] -= 8.0 * np.round(delta[..., :2] / 8.0)
+    distance = np.sqrt((delta**2).sum(-1))
+    assert len(by_mda) == np.sum(np.triu(distance < 1.6, k=1))
+    reference = frame.positions[:50]
+    cross_mda, _ = pairs_within(reference, frame.positions, 3.0, frame.box, backend="mdanalysis")
+    cross_tree, _ = pairs_within(reference, frame.positions, 3.0, frame.box, backend="scipy")
+    assert set(map(tuple, cross_mda)) == set(map(tuple, cross_tree))
+    assert len(cross_tree) == np.sum(distance[:50] < 3.0)
+    with pytest.raises(ValueError, match="backend"):
+        self_pairs_within(frame.positions, 1.0, frame.box, backend="kd")
+    with pytest.raises(ValueError, match="half the periodic box"):
+        self_pairs_within(frame.positions, 4.5, frame.box)

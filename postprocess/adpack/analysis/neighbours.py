@@ -4,9 +4,14 @@ A deposited packing lives on a floor in a box that LAMMPS calls ``pp pp fm``:
 periodic in the two horizontal directions, open (fixed or shrink-wrapped)
 vertically.  Pairs are found with ``MDAnalysis.lib.distances``
 (``capped_distance`` / ``self_capped_distance``, grid search with the minimum
-image convention), which needs a fully periodic box; an open direction is
-made safe by giving it a period larger than the packing plus twice the cutoff,
-so no pair is ever connected through it.  Coordinates are scaled to order one
+image convention) or with scipy's periodic ``cKDTree``; both need a fully
+periodic box, so an open direction is made safe by giving it a period larger
+than the packing plus twice the cutoff, and no pair is ever connected through
+it.  Measured on 10 700 spheres (2 cores): MDAnalysis finds the contact pairs
+(cutoff d) in 0.02 s against 0.08 s for the tree, but the g(r) pairs of 4 300
+references within 5 d (1.5 million pairs) take 10.7 s against 0.5 s; so the
+default backend is MDAnalysis for self pairs (contacts) and the tree for
+reference–configuration pairs (g(r)).  Coordinates are scaled to order one
 before the search and every distance is recomputed in float64 afterwards:
 
 .. math::
@@ -20,8 +25,13 @@ so the result does not depend on MDAnalysis' internal precision.
 
 from __future__ import annotations
 
+from typing import Literal
+
 import numpy as np
 from MDAnalysis.lib.distances import capped_distance, self_capped_distance
+from scipy.spatial import cKDTree
+
+Backend = Literal["mdanalysis", "scipy"]
 
 from ..readers.lammps_text import Box
 
@@ -37,6 +47,7 @@ def _search_frame(points: list[np.ndarray], box: Box, cutoff: float, periodic: n
     for p in points:
         shifted = p - lower
         shifted = np.where(periodic, np.mod(shifted, lengths), shifted)
+        shifted = np.where(periodic & (shifted >= lengths), 0.0, shifted)  # mod can round up to L itself
         scaled.append(shifted / scale)
     # an open dimension gets a period longer than the packing plus two cutoffs: no pair wraps through it
     dimensions = np.r_[np.where(periodic, lengths / scale, search_lengths / scale + 1.0), 90.0, 90.0, 90.0]
@@ -72,7 +83,11 @@ def periodic_flags(box: Box, periodic: tuple[bool, bool, bool] | None) -> np.nda
 
 
 def self_pairs_within(
-    positions: np.ndarray, cutoff: float, box: Box, periodic: tuple[bool, bool, bool] | None = None
+    positions: np.ndarray,
+    cutoff: float,
+    box: Box,
+    periodic: tuple[bool, bool, bool] | None = None,
+    backend: Backend = "mdanalysis",
 ) -> tuple[np.ndarray, np.ndarray]:
     """All pairs i < j of ``positions`` closer than ``cutoff``.
 
@@ -84,6 +99,8 @@ def self_pairs_within(
     box : Box
     periodic : tuple of bool, optional
         Periodicity per dimension; default from the box's boundary flags.
+    backend : {"mdanalysis", "scipy"}
+        Search implementation (same pairs; see the module docstring for speed).
 
     Returns
     -------
@@ -95,7 +112,12 @@ def self_pairs_within(
     if positions.shape[0] < 2:
         return np.empty((0, 2), dtype=np.int64), np.empty(0)
     (scaled,), dimensions = _search_frame([positions], box, cutoff, flags)
-    pairs = self_capped_distance(scaled, 1.0 + 1e-6, box=dimensions, return_distances=False)
+    if backend == "mdanalysis":
+        pairs = self_capped_distance(scaled, 1.0 + 1e-6, box=dimensions, return_distances=False)
+    elif backend == "scipy":
+        pairs = cKDTree(scaled, boxsize=dimensions[:3]).query_pairs(1.0 + 1e-6, output_type="ndarray")
+    else:
+        raise ValueError(f"neighbour search backend must be 'mdanalysis' or 'scipy', not {backend!r}")
     pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
     separation = minimum_image(positions[pairs[:, 1]] - positions[pairs[:, 0]], box, flags)
     distances = np.sqrt(np.einsum("ij,ij->i", separation, separation))
@@ -110,14 +132,26 @@ def pairs_within(
     cutoff: float,
     box: Box,
     periodic: tuple[bool, bool, bool] | None = None,
+    backend: Backend = "scipy",
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Pairs (i in reference, j in configuration) closer than ``cutoff`` (self pairs included at distance 0)."""
+    """Pairs (i in reference, j in configuration) closer than ``cutoff`` (self pairs included at distance 0).
+
+    Same parameters as :func:`self_pairs_within`; the default backend is the tree.
+    """
     flags = periodic_flags(box, periodic)
     _check(box, flags, cutoff)
     if reference.shape[0] == 0 or configuration.shape[0] == 0:
         return np.empty((0, 2), dtype=np.int64), np.empty(0)
     (ref_scaled, conf_scaled), dimensions = _search_frame([reference, configuration], box, cutoff, flags)
-    pairs = capped_distance(ref_scaled, conf_scaled, 1.0 + 1e-6, box=dimensions, return_distances=False)
+    if backend == "mdanalysis":
+        pairs = capped_distance(ref_scaled, conf_scaled, 1.0 + 1e-6, box=dimensions, return_distances=False)
+    elif backend == "scipy":
+        reference_tree = cKDTree(ref_scaled, boxsize=dimensions[:3])
+        configuration_tree = cKDTree(conf_scaled, boxsize=dimensions[:3])
+        found = reference_tree.sparse_distance_matrix(configuration_tree, 1.0 + 1e-6, output_type="ndarray")
+        pairs = np.column_stack([found["i"], found["j"]])
+    else:
+        raise ValueError(f"neighbour search backend must be 'mdanalysis' or 'scipy', not {backend!r}")
     pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
     separation = minimum_image(configuration[pairs[:, 1]] - reference[pairs[:, 0]], box, flags)
     distances = np.sqrt(np.einsum("ij,ij->i", separation, separation))

@@ -32,8 +32,8 @@ def packing_figure(frame: AtomFrame, z_per_sphere: np.ndarray, slab: tuple[float
     view.scatter(
         positions[order, 0], positions[order, 1], positions[order, 2],
         c=z_per_sphere[order], cmap=cmap, norm=norm,
-        # marker area in points^2: a sphere of diameter 2r spans about 2r/extent of a ~300 pt wide axis
-        s=(2.0 * radii[order] / extent * 300.0) ** 2,
+        # marker area in points^2: the projected box spans about 200 pt of the axis, a sphere 2r/extent of it
+        s=(2.0 * radii[order] / extent * 200.0) ** 2,
         depthshade=True, edgecolors="k", linewidths=0.1,
     )
     lo, hi = frame.box.lo, frame.box.hi

@@ -30,8 +30,14 @@ def z_colours(z_max: int) -> tuple[ListedColormap, BoundaryNorm]:
 
 
 def new_figure(width: float = 6.4, height: float = 4.6) -> Figure:
-    """A figure that is not registered with pyplot (no global state)."""
-    return Figure(figsize=(width, height), dpi=DPI, layout="constrained")
+    """A figure that is not registered with pyplot (no global state).
+
+    Fixed margins instead of a layout engine: constrained layout measured most of
+    the rendering time (several text-extent passes per tick label).
+    """
+    figure = Figure(figsize=(width, height), dpi=DPI)
+    figure.subplots_adjust(left=0.11, right=0.97, bottom=0.12, top=0.9, wspace=0.28)
+    return figure
 
 
 def save_png_atomic(figure: Figure, path: str | os.PathLike) -> Path:

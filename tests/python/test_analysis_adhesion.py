@@ -57,8 +57,8 @@ def test_phi_fit_values():
             assert phi_reference(ad) == pytest.approx(phi, abs=0.06)  # the fit's scatter in Fig. 3
 
 
-def test_summary_keeps_the_requested_ad():
+def test_summary_keeps_the_deck_ad():
     summary = adhesion_summary({"rp": 1e-6, "rho": 2500, "w": 0.03, "U0": 0.5, "Ad": 47.0})
     assert summary["Ad"] == pytest.approx(48.0) and summary["regime"] == "asymptotic"
-    assert summary["Ad_requested"] == 47.0
+    assert summary["Ad_from_params"] == 47.0
     assert summary["Z_reference"] == pytest.approx(3.915 - 1.113 * np.log10(48.0))

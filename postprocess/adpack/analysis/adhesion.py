@@ -109,5 +109,5 @@ def adhesion_summary(params: dict) -> dict:
         "Z_reference": float(z_reference(ad)) if ad > 0 else None,
     }
     if "Ad" in params:
-        summary["Ad_requested"] = float(params["Ad"])
+        summary["Ad_from_params"] = float(params["Ad"])  # as the deck computed it, for comparison
     return summary

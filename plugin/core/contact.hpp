@@ -67,17 +67,24 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
   if (!was_touching && delta < 0.0) return out;  // (3.1): no force before first touch
 
   const double R = in.effective_radius;
+  // JKR unless adhesion is off or w = 0 (D7); a w so small that δ_C³ underflows (w < ~1e-140 J/m²)
+  // is w = 0 too, so that the JKR formulas never see δ_C = 0.
   bool jkr = false;
-  if constexpr (Fx::adhesion) jkr = p.w > 0.0;
+  double delta_C_cubed = 0.0;
+  if constexpr (Fx::adhesion) {
+    if (p.w > 0.0) {
+      delta_C_cubed = critical_overlap_cubed(p.E_eff, p.w, R);  // (2.5)
+      jkr = delta_C_cubed > 0.0;
+    }
+  }
 
   // §2 / D7: contact radius a, elastic normal force F_ne, sliding limit F_crit (5.5), and the
   // adhesive part 4 F_C x^{3/2} of F_ne, which is the rolling stiffness (6.4) (0 in the Hertz branch).
   double a = 0.0, F_ne = 0.0, F_crit = 0.0, F_C = 0.0, F_adhesive = 0.0;
   bool alive;
   if (jkr) {
-    // One cube root for a compressed contact: δ_C³ (2.5) and the dimensional (2.7); δ_C itself is
-    // needed only for the break test of a necked contact (§3, D1).
-    const double delta_C_cubed = critical_overlap_cubed(p.E_eff, p.w, R);
+    // One cube root for a compressed contact, in the dimensional (2.7); δ_C itself is needed only for
+    // the break test of a necked contact (§3, D1).
     alive = true;
     if (delta < 0.0) {
       const double delta_C = std::cbrt(delta_C_cubed);

@@ -87,8 +87,13 @@ Evaluation run(const RandomContact& c, bool update = true) {
   if (!finite(r.after)) return ::testing::AssertionFailure() << "non-finite history";
   const double delta = c.input.overlap;
   const double d_break = break_overlap(c.pair.E_eff, c.pair.w, c.input.effective_radius, c.rules.break_rule);
-  if (o.touching && delta <= d_break) return ::testing::AssertionFailure() << "alive at δ = " << delta << " <= " << d_break;
-  if (o.touching && c.delta_C > 0.0 && delta <= -c.delta_C) return ::testing::AssertionFailure() << "alive below -δ_C";
+  // Beyond the break overlap by more than rounding (the host's δ_C and the core's may differ in the last
+  // bits, e.g. when one of them is constant-folded): no contact.
+  constexpr double rounding = 1e-14;
+  if (o.touching && delta <= d_break * (1.0 + rounding))
+    return ::testing::AssertionFailure() << "alive at δ = " << delta << " <= " << d_break;
+  if (o.touching && c.delta_C > 0.0 && delta <= -c.delta_C * (1.0 + rounding))
+    return ::testing::AssertionFailure() << "alive below -δ_C";
   if (!o.touching) {
     if (o.normal_force != 0.0 || norm2(o.force_i) != 0.0 || norm2(o.torque_i) != 0.0 || norm2(o.torque_j) != 0.0)
       return ::testing::AssertionFailure() << "force without contact";
@@ -296,8 +301,8 @@ TEST(EdgeValues, OverlapAtMinusDeltaC) {
     const double F_break = rule == BreakRule::neck ? -5.0 / 9.0 : -1.0;
     const double d_break = break_overlap(c.pair.E_eff, c.pair.w, c.input.effective_radius, rule);
     int alive = 0, broken = 0;
-    double delta = d_break * (1.0 + 4e-16);
-    for (int k = 0; k < 12; ++k, delta = std::nextafter(delta, 0.0)) {
+    double delta = d_break * (1.0 + 1.2e-15);  // about 5 ulps beyond, then 24 ulps inwards
+    for (int k = 0; k < 24; ++k, delta = std::nextafter(delta, 0.0)) {
       c.history = overloaded_history();
       c.input.overlap = delta;
       const Evaluation r = run(c);
@@ -435,6 +440,28 @@ TEST(EdgeValues, ExtremeStoredSpringsAreClampedNotLost) {
     } else {
       EXPECT_NEAR(norm(r.after.sliding / size), 1.0, 1e-12);  // tiny springs keep their length
       EXPECT_NEAR(norm(r.after.rolling / size), 1.0, 1e-12);
+    }
+  }
+}
+
+TEST(EdgeValues, VanishinglySmallAdhesionIsHertz) {
+  // w > 0 but so small that δ_C³ underflows: no 0/0 at δ = 0, and the Hertz result (D7).
+  for (double w : {1e-150, 1e-200, 1e-300}) {
+    for (double delta : {0.0, 1e-12, 1e-9}) {
+      RandomContact c = edge_contact(0.03, 0.5);
+      c.pair.w = w;  // directly: mix() would square w and underflow to w = 0 itself
+      c.delta_C = 0.0;
+      c.history = overloaded_history();
+      c.input.overlap = delta;
+      const Evaluation r = run(c);
+      ASSERT_TRUE(finite(r.out)) << w << " " << delta;
+      if (delta > 0.0) {
+        RandomContact h = c;
+        h.pair.w = 0.0;
+        const Evaluation hertz = run(h);
+        EXPECT_NEAR(r.out.elastic_normal_force / hertz.out.elastic_normal_force, 1.0, 1e-12) << w << " " << delta;
+        EXPECT_NEAR(r.out.contact_radius / hertz.out.contact_radius, 1.0, 1e-12) << w << " " << delta;
+      }
     }
   }
 }

@@ -59,7 +59,7 @@ def wall_and_run_lines(steps: int, restart_file: str | None, e: float, skin: flo
         "thermo 500",
         f"run {steps}",
         "write_dump all custom final.dump id xu yu zu vx vy vz modify format float %.17g",
-        f"dump states all local 1 contacts.dump c_contacts",
+        "dump states all local 1 contacts.dump c_contacts",
         "run 0",
     ]
     if restart_file:

@@ -6,7 +6,6 @@ every step whatever the speed. Measured: the most tensile force (-F_C), the over
 breaks (-delta_C for `break neck`, -3^{-2/3} delta_C for `break pulloff`), the JKR curve F(delta) and a(delta)
 along the way, and single() (compute pair/local) against the force the pair style applied.
 """
-import math
 
 import numpy as np
 import pytest

@@ -230,6 +230,11 @@ def analyse_run(
     return result
 
 
+def _best_error(bootstrap: float | None, fisher: float | None) -> float | None:
+    """The bootstrap error when there is one (it includes the theta-beta coupling), else the conditional Fisher one."""
+    return bootstrap if bootstrap is not None else fisher
+
+
 def _force_keys(forces: ForceAnalysis) -> dict:
     out = {
         "n_contacts": forces.n_contacts,
@@ -237,22 +242,21 @@ def _force_keys(forces: ForceAnalysis) -> dict:
         "n_repulsive": forces.n_repulsive,
         "mean_normal_force": forces.mean_normal_force,
         "mean_tangential_force": forces.mean_tangential_force,
-        "fn_theta": forces.normal.theta,
-        "fn_theta_error": forces.normal.theta_error,
-        "fn_beta": forces.normal.beta,
-        "fn_beta_error": forces.normal.beta_error,
-        "ft_theta": forces.tangential.theta if forces.tangential else None,
-        "ft_theta_error": forces.tangential.theta_error if forces.tangential else None,
-        "ft_beta": forces.tangential.beta if forces.tangential else None,
-        "ft_beta_error": forces.tangential.beta_error if forces.tangential else None,
-        "force_fits": {
-            "normal": forces.normal.as_dict(),
-            "tangential": forces.tangential.as_dict() if forces.tangential else None,
-            "attractive": forces.attractive.as_dict(),
-            "repulsive": forces.repulsive.as_dict(),
-        },
-        "force_distributions": {**forces.histograms, "signed_normal": forces.signed_normal},
+        "force_error_method": "bootstrap over contacts if computed, else inverse Fisher information with the other exponent fixed",
     }
+    for prefix, fit in (("fn", forces.normal), ("ft", forces.tangential)):
+        out[f"{prefix}_theta"] = fit.theta if fit else None
+        out[f"{prefix}_theta_error"] = _best_error(fit.theta_error_bootstrap, fit.theta_error) if fit else None
+        out[f"{prefix}_beta"] = fit.beta if fit else None
+        out[f"{prefix}_beta_error"] = _best_error(fit.beta_error_bootstrap, fit.beta_error) if fit else None
+        out[f"{prefix}_fit_ranges"] = {"theta": fit.as_dict()["small_range"], "beta": fit.as_dict()["large_range"]} if fit else None
+    out["force_fits"] = {
+        "normal": forces.normal.as_dict(),
+        "tangential": forces.tangential.as_dict() if forces.tangential else None,
+        "attractive": forces.attractive.as_dict(),
+        "repulsive": forces.repulsive.as_dict(),
+    }
+    out["force_distributions"] = {**forces.histograms, "signed_normal": forces.signed_normal}
     return out
 
 

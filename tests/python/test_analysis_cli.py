@@ -118,3 +118,17 @@ def test_bad_params_json_is_named(tmp_path, capsys):
     (tmp_path / "run" / "params.json").write_text("{not json")
     assert main(["analyze", str(tmp_path / "run")]) == 2
     assert "cannot read parameters file" in capsys.readouterr().err
+
+
+def test_force_errors_and_ranges_are_reported(tmp_path):
+    make_run(tmp_path / "run")
+    assert main(["analyze", str(tmp_path / "run"), "--no-figures", "--bootstrap", "30",
+                 "--small-force-range", "0,0.6", "--large-force-range", "1.2,inf"]) == 0
+    result = json.loads((tmp_path / "run" / "analysis.json").read_text())
+    normal = result["force_fits"]["normal"]
+    assert result["fn_fit_ranges"] == {"theta": [0.0, 0.6], "beta": [1.2, None]}
+    assert result["fn_theta_error"] == normal["theta_error_bootstrap"] > 0
+    assert result["ft_beta_error"] == result["force_fits"]["tangential"]["beta_error_bootstrap"] > 0
+    # the synthetic normal forces are gamma-distributed with theta = 0.879 (a few hundred contacts: loose)
+    assert abs(result["fn_theta"] - 0.879) < 4 * result["fn_theta_error"]
+    assert result["n_attractive"] + result["n_repulsive"] == result["n_contacts"]

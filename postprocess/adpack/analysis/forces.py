@@ -32,7 +32,10 @@ density truncated to that range,
 so no binning enters the fit.  Uncertainties: the inverse Fisher information of
 each one-parameter likelihood, :math:`\sigma_\theta^2 = 1/(n_s \mathrm{Var}[\ln f])`,
 :math:`\sigma_\beta^2 = 1/(n_l \mathrm{Var}[f])` (variances under the fitted
-truncated model), and optionally a bootstrap over the contacts.  The binned
+truncated model; conditional on the other exponent, so too small by the
+coupling of the two: on 2·10⁵ gamma samples σ_β came out 0.0019 against a
+bootstrap spread of 0.0029), and optionally a bootstrap over the contacts,
+which ``adpack analyze`` reports when it has one.  The binned
 P(f) (log-spaced bins, density per unit f) is returned for plotting.
 """
 

@@ -7,7 +7,7 @@ from pathlib import Path
 from .adhesion_map import adhesion_figure
 from .distributions import coordination_figure, force_figure, rdf_figure
 from .packing_view import packing_figure
-from .style import save_png_atomic
+from .style import save_png_atomic, save_pngs_atomic
 
 #: file names of the per-run figures
 FIGURE_NAMES = {
@@ -41,7 +41,7 @@ def run_figures(run) -> dict:
 def save_figures(figures: dict, out_dir: Path, names: dict | None = None) -> list[Path]:
     """Save each figure atomically as PNG into ``out_dir``; return the paths."""
     names = names or FIGURE_NAMES
-    return [save_png_atomic(figure, Path(out_dir) / names[key]) for key, figure in figures.items()]
+    return save_pngs_atomic({Path(out_dir) / names[key]: figure for key, figure in figures.items()})
 
 
 __all__ = [
@@ -54,4 +54,5 @@ __all__ = [
     "run_figures",
     "save_figures",
     "save_png_atomic",
+    "save_pngs_atomic",
 ]

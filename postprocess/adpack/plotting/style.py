@@ -40,18 +40,35 @@ def new_figure(width: float = 6.4, height: float = 4.6) -> Figure:
     return figure
 
 
-def save_png_atomic(figure: Figure, path: str | os.PathLike) -> Path:
-    """Render to a temporary PNG in the target folder, then rename over the target."""
-    target = Path(path)
+def render_png(figure: Figure, target: Path) -> Path:
+    """Render to a temporary PNG next to ``target`` and return its path (the caller renames it)."""
     target.parent.mkdir(parents=True, exist_ok=True)
     handle, temporary = tempfile.mkstemp(prefix=f".{target.stem}.", suffix=".png", dir=target.parent)
     os.close(handle)
     try:
         figure.savefig(temporary, format="png", dpi=DPI)
         os.chmod(temporary, default_file_mode())
-        os.replace(temporary, target)
     except BaseException:
-        if os.path.exists(temporary):
-            os.unlink(temporary)
+        os.unlink(temporary)
         raise
-    return target
+    return Path(temporary)
+
+
+def save_pngs_atomic(figures: dict[Path, Figure]) -> list[Path]:
+    """Render every figure first, then rename them all into place: a failure leaves no new file."""
+    rendered: list[tuple[Path, Path]] = []
+    try:
+        for target, figure in figures.items():
+            rendered.append((render_png(figure, Path(target)), Path(target)))
+    except BaseException:
+        for temporary, _ in rendered:
+            temporary.unlink(missing_ok=True)
+        raise
+    for temporary, target in rendered:
+        os.replace(temporary, target)
+    return [target for _, target in rendered]
+
+
+def save_png_atomic(figure: Figure, path: str | os.PathLike) -> Path:
+    """Render to a temporary PNG in the target folder, then rename over the target."""
+    return save_pngs_atomic({Path(path): figure})[0]

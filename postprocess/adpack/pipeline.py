@@ -204,6 +204,11 @@ def analyse_run(
     }
     if len(history["timestep"]) > 1:
         summary["history"] = history
+    if not (frame.box.periodic[0] and frame.box.periodic[1]):
+        summary["warning"] = (
+            f"box boundary {' '.join(frame.box.boundary)} is not periodic in x and y: phi_slab uses the box area "
+            "Lx Ly and the neighbour search has no images in the non-periodic directions"
+        )
     if params:
         try:
             summary.update(adhesion_summary(params))

@@ -12,7 +12,7 @@ w = 30 mJ/m^2 (JKR), same effects off: energy = kinetic + U(x) of §9.2 (U = 0 a
   averaged over whole oscillation periods, drifts by < 1e-6 of the oscillation energy (E - U_min);
 - a pair bouncing at V = 0.3 m/s loses exactly the hysteresis energy (9.1) 0.935503 F_C delta_C, within the
   O(F_C V dt) errors of the force jumps at formation and break (12.4): measured at the deck's time step and at
-  1/16 of it.
+  1/16 of it; at formation (both pairs) the energy does not change beyond (8/9) F_C V dt.
 """
 import math
 
@@ -154,6 +154,12 @@ def test_stuck_jkr_pair_conserves_energy(lammps, tmp_path):
     print(f"stuck pair, dt = {dt:.4g} s ({len(starts)} oscillations in {STEPS} steps): energy averaged over "
           f"{periods} periods drifts by {drift:.3g} of the oscillation energy {oscillation:.4g} J; "
           f"within a period it fluctuates by {fluctuation:.3g}")
+    # formation: U = 0 at first touch, so the energy right after it is the impact energy, up to the
+    # force jump (-8/9 F_C) acting over the part of the step after touch, <= (8/9) F_C V dt (12.4)
+    formed = int(np.argmax(touching))
+    formation_change = abs(energy[formed] - trace.ke[0])
+    print(f"  energy change at formation {formation_change / (scales.F_C * speed * dt):.3g} F_C V dt")
+    assert formation_change < 8 / 9 * scales.F_C * speed * dt
     assert len(starts) > 500
     assert drift < 1e-6
     assert fluctuation < 1e-2
@@ -171,6 +177,10 @@ def test_bouncing_jkr_pair_loses_the_hysteresis_energy(lammps, tmp_path, refinem
     assert np.isfinite(ov).all() and np.isfinite(trace.ke).all()
     assert ov[-1] < -1.5, "the pair did not separate"
     ke0 = trace.ke[0]
+    energy, touching = jkr_energy(trace, scales)
+    formed = int(np.argmax(touching))
+    formation_change = abs(energy[formed] - ke0)
+    assert formation_change < 8 / 9 * scales.F_C * speed * dt  # 12.4, as for the stuck pair
     loss = (ke0 - trace.ke[-1]) / (scales.F_C * scales.delta_C)
     jump = speed * dt / scales.delta_C
     print(f"bouncing pair, dt = {dt:.4g} s (V dt/delta_C = {jump:.3g}): energy lost {loss:.5f} F_C delta_C "

@@ -19,7 +19,9 @@ from scene import (EQUILIBRIUM_OVERLAP_RATIO, MU, RADIUS, THETA, JkrScales, effe
 TWIST_COEFF = 3 * math.pi / 16  # D3 default
 
 
-def test_sliding_rolling_twisting_limits(lammps, tmp_path):
+@pytest.mark.parametrize("twist_coeff", [TWIST_COEFF, 2.0 / 3.0], ids=["3pi/16", "2/3"])
+def test_sliding_rolling_twisting_limits(lammps, tmp_path, twist_coeff):
+    """The twisting prefactor c_t is the default 3 pi/16 (D3) or set with twist_limit (2/3, LAMMPS's)."""
     s = equal_spheres()
     gap = 2 * RADIUS - EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
     dt, steps, every = 1e-10, 5000, 50
@@ -35,7 +37,7 @@ set type 1 density 2500
 set atom 2 vx 0.01
 set atom 4 omega 0 1e5 0
 set atom 6 omega 0 0 1e5
-pair_style jkr/marshall
+pair_style jkr/marshall {"" if twist_coeff == TWIST_COEFF else f"twist_limit {twist_coeff!r}"}
 pair_coeff * * {material_words(e=0.5)}
 neighbor {0.2 * RADIUS!r} bin
 timestep {dt!r}
@@ -65,10 +67,10 @@ run {steps}
         F_crit = MU * np.abs(F_ne + 2 * s.F_C)
         limit = {"sliding": F_crit,
                  "rolling": 4 * s.F_C * x**1.5 * THETA * s.R,
-                 "twisting": TWIST_COEFF * radius * F_crit}[name]
+                 "twisting": twist_coeff * radius * F_crit}[name]
         value = series(atom, column)
         equilibrium_limit = {"sliding": 2 * MU * s.F_C, "rolling": 4 * s.F_C * THETA * s.R,
-                             "twisting": TWIST_COEFF * s.a0 * 2 * MU * s.F_C}[name]
+                             "twisting": twist_coeff * s.a0 * 2 * MU * s.F_C}[name]
         late = slice(len(value) * 3 // 4, None)
         print(f"{name}: first sample {value[1] / limit[1]:.4f} of the limit, last {value[-1]:.6e} "
               f"(limit {limit[-1]:.6e}, equilibrium value {equilibrium_limit:.6e})")

@@ -50,3 +50,18 @@ def test_unlike_types_mix_or_take_explicit_coefficients(lammps, tmp_path):
     print(f"mixed e = {measured[0]:.5f} (sqrt(0.45) = {0.45 ** 0.5:.5f}), explicit e = {measured[1]:.5f} (0.8)")
     assert measured[0] == pytest.approx(0.45 ** 0.5, rel=0.01)
     assert measured[1] == pytest.approx(0.8, rel=0.01)
+
+
+def test_marshall_damping_rule_gives_the_tsuji_polynomial_restitution(lammps, tmp_path):
+    """`damping marshall` uses alpha = Tsuji's polynomial (4.3) with m* (D2): the restitution obtained is then
+    not e but the value of the physics.md §4 table (0.616 for e = 0.5, 0.928 for e = 0.9)."""
+    kinds = [ImpactType(1, RADIUS, DENSITY), ImpactType(2, RADIUS, DENSITY)]
+    coeffs = "\n".join(f"pair_coeff {k} {k} {material_words(w=0.0, e=e)}" for k, e in ((1, 0.5), (2, 0.9)))
+    script, impacts = impact_script(kinds, [[0.5], [0.5]], "pair_style jkr/marshall damping marshall", coeffs, "",
+                                    DT, STEPS)
+    lammps.run(script, tmp_path)
+    velocity = {int(row[0]): row[5:8] for row in read_last_dump(tmp_path / "final.dump")}
+    measured = [(velocity[id2][0] - velocity[id1][0]) / speed for _, id1, id2, speed in impacts]
+    print(f"marshall rule: e = 0.5 -> {measured[0]:.4f}, e = 0.9 -> {measured[1]:.4f}")
+    assert measured[0] == pytest.approx(0.616, abs=0.002)
+    assert measured[1] == pytest.approx(0.928, abs=0.002)

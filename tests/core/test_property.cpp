@@ -189,10 +189,8 @@ TEST(Property, MillionRandomStates) {
                     << ", w = " << c.pair.w << ", E = " << c.pair.E_eff << ")";
       continue;
     }
-    if ((k & 3) == 0) {
-      const ::testing::AssertionResult newton = check_newton(c, r);
-      if (!newton) { ++failures; ADD_FAILURE() << "sample " << k << ": " << newton.message(); }
-    }
+    const ::testing::AssertionResult newton = check_newton(c, r);
+    if (!newton) { ++failures; ADD_FAILURE() << "sample " << k << ": " << newton.message(); }
     if (!r.out.touching) continue;
     ++alive;
     const Limits l = limits_of(c, r.out);

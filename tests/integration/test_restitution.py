@@ -12,12 +12,16 @@ STEPS = 14000  # > 2 contact times at the slowest speed
 SPEEDS = [0.1, 1.0]
 
 
-def test_restitution_equals_e_without_adhesion(lammps, tmp_path):
+@pytest.mark.parametrize("style, w", [("pair_style jkr/marshall", 0.0),
+                                      ("pair_style jkr/marshall adhesion off", 0.03)],
+                         ids=["w=0", "adhesion off"])
+def test_restitution_equals_e_without_adhesion(lammps, tmp_path, style, w):
+    """w = 0, or `adhesion off` with w = 0.03 J/m^2 (the Hertz branch D7 either way)."""
     kinds = [ImpactType(1, RADIUS, DENSITY), ImpactType(2, RADIUS, DENSITY), ImpactType(3, RADIUS, DENSITY, wall=True)]
     expected = [0.5, 0.9, 0.9]
-    coeffs = "\n".join(f"pair_coeff {k} {k} {material_words(w=0.0, e=e)}" for k, e in zip((1, 2, 3), expected))
-    script, impacts = impact_script(kinds, [SPEEDS] * 3, "pair_style jkr/marshall", coeffs,
-                                    material_words(w=0.0, e=0.9), DT, STEPS)
+    coeffs = "\n".join(f"pair_coeff {k} {k} {material_words(w=w, e=e)}" for k, e in zip((1, 2, 3), expected))
+    wall = material_words(w=w, e=0.9) + (" adhesion off" if "off" in style else "")
+    script, impacts = impact_script(kinds, [SPEEDS] * 3, style, coeffs, wall, DT, STEPS)
     lammps.run(script, tmp_path)
     atoms = read_last_dump(tmp_path / "final.dump")
     velocity = {int(row[0]): row[5:8] for row in atoms}

@@ -147,6 +147,7 @@ void PairJkrMarshall::coeff(int narg, char **arg)
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  if (ilo > jhi) std::swap(ilo, jlo), std::swap(ihi, jhi);    // pair_coeff 2 1 means the pair 1 2
 
   keywords::MaterialInput input;
   int iarg = 2;

@@ -38,7 +38,7 @@ def test_restitution_equals_e_without_adhesion(lammps, tmp_path, style, w):
 
 def test_unlike_types_mix_or_take_explicit_coefficients(lammps, tmp_path):
     """D9: an unset pair 1-2 mixes e geometrically (sqrt(0.5 * 0.9) = 0.6708); an explicit pair_coeff 4 3
-    uses its own e = 0.8 (core::same_material). Types 2 and 3 carry the same materials as 1 and 4's partner."""
+    uses its own e = 0.8 (core::same_material). Types 1 and 3 have e = 0.5, types 2 and 4 e = 0.9; 1 hits 2, 3 hits 4."""
     kinds = [ImpactType(1, RADIUS, DENSITY, partner_type=2), ImpactType(3, RADIUS, DENSITY, partner_type=4)]
     coeffs = "\n".join([
         f"pair_coeff 1 1 {material_words(w=0.0, e=0.5)}",

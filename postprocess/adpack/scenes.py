@@ -109,7 +109,7 @@ RULES: dict[str, Rule] = {
     "L_rp": Rule("float", low=2.0, low_open=True), "H_L": _positive(), "seed": Rule("int", low=1),
     "insert_clearance": _positive(), "settle_speed": _positive(), "settle_periods": _positive(),
     "settle_disp": _positive(), "max_steps": _nonnegative("int"), "thermo_every": _nonnegative("int"),
-    "dump_every": _nonnegative("int"),
+    "dump_every": _nonnegative("int"), "restart_every": _nonnegative("int"),
     # collision
     "r1": _positive(), "r2": _positive(), "V": _positive(), "b": Rule("float", low=0.0, high=1.0, high_open=True),
     "gap": _positive(), "t_max_factor": _positive(), "print_every": _nonnegative("int"),

@@ -116,10 +116,10 @@ def test_small_deposition_met_its_settle_criterion(small_deposition):
     log = (out / "log.lammps").read_text()
     assert f"adpack deposition: all {N_SMALL} particles injected" in log
     settled = re.search(r"settled \((speed|displacement) criterion\) at step (\d+), t = (\S+) s: "
-                        r"max speed (\S+) m/s, largest window-mean move (\S+) rp", log)
+                        r"max speed (\S+) m/s(, largest window-mean move (\S+) rp)?", log)
     assert settled, log[-2000:]
     if settled.group(1) == "displacement":
-        assert float(settled.group(5)) < p["settle_disp"]
+        assert float(settled.group(6)) < p["settle_disp"]
     else:
         assert float(settled.group(4)) < p["settle_speed"] * p["U0"]
     # it cannot settle before the last particle has landed

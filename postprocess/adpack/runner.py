@@ -172,8 +172,9 @@ def run(args: argparse.Namespace) -> int:
     scenes.deck_path(args.scene)  # unknown scene -> ParameterError
     values = parse_scene_parameters(list(getattr(args, "extra", []) or []))
     if args.list_params:
+        notes = scenes.deck_variable_notes(args.scene)
         for name, default in scenes.deck_variables(args.scene).items():
-            print(f"--{name:<18} {default}")
+            print(f"--{name:<17} {default:<20} {notes[name]}".rstrip())
         return 0
     assignments = resolve_parameters(args.scene, values, args.Ad)
     if args.np < 1:

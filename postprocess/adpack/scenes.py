@@ -37,7 +37,7 @@ MODEL_SNIPPET = "model.lmp"
 #: deck variables the runner sets itself (paths), not user parameters
 RUNNER_VARIABLES = frozenset({"inputs", "plugin"})
 
-_INDEX_LINE = re.compile(r"^\s*variable\s+(\w+)\s+index\s+(\S+)")
+_INDEX_LINE = re.compile(r"^\s*variable\s+(\w+)\s+index\s+(\S+)(?:\s*#\s*(.*))?")
 
 
 class ParameterError(ValueError):
@@ -140,15 +140,24 @@ def deck_variables(scene: str) -> dict[str, str]:
     Read from the deck's and the snippet's top-level ``variable NAME index VALUE`` lines; the first
     definition wins (LAMMPS ignores a later ``index`` definition of a set variable).
     """
-    names: dict[str, str] = {}
+    return {name: default for name, (default, _) in _deck_index_lines(scene).items()}
+
+
+def deck_variable_notes(scene: str) -> dict[str, str]:
+    """name -> the deck's comment on that variable (empty if none)."""
+    return {name: note for name, (_, note) in _deck_index_lines(scene).items()}
+
+
+def _deck_index_lines(scene: str) -> dict[str, tuple[str, str]]:
+    found: dict[str, tuple[str, str]] = {}
     for path in (deck_path(scene), inputs_dir() / MODEL_SNIPPET):
         for line in path.read_text().splitlines():
             match = _INDEX_LINE.match(line)
-            if match and match.group(1) not in names:
-                names[match.group(1)] = match.group(2)
+            if match and match.group(1) not in found:
+                found[match.group(1)] = (match.group(2), (match.group(3) or "").strip())
     for name in RUNNER_VARIABLES:
-        names.pop(name, None)
-    return names
+        found.pop(name, None)
+    return found
 
 
 def validate(scene: str, values: dict[str, str]) -> None:

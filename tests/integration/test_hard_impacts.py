@@ -7,7 +7,7 @@ Asserted, per impact:
 - no blow-up: the deck separates the pair and every reported number is finite;
 - the largest overlap stays below the undamped Hertz estimate (15 m* V_n^2 / (16 E sqrt(R)))^{2/5} + 10 %,
   and equals the overlap of the reference ODE of physics.md §9 (hard_oracle.head_on) within 2 %;
-- the normal restitution e_n equals the effective restitution of that ODE at the same V_n/v* within 1 %
+- the normal restitution e_n (relative normal speed at the break over V_n) equals the effective restitution of that ODE at the same V_n/v* within 1 %
   (head-on) or 2 % (oblique: the contact normal turns during the contact), is below e (adhesion only takes
   energy away), and at V/v* > 1000 is within 1 % of e: the ODE gives e_eff/e = 0.9953 at V/v* = 1650
   (the §9.3 trend: e_eff -> e as V/v* grows), plus 0.5 % for the time discretisation.
@@ -29,7 +29,7 @@ CASES = [(1e-6, 0.0), (1e-6, 0.5), (50e-6, 0.0), (50e-6, 0.5)]
                          ids=[f"r{r * 1e6:g}um-b{b:g}" for r, b in CASES])
 def test_fast_impact(lammps, tmp_path, radius, impact_parameter):
     run_deck(lammps, "collision.lmp", tmp_path,
-             {"V": SPEED, "r1": radius, "r2": radius, "b": impact_parameter})
+             {"V": SPEED, "r1": radius, "r2": radius, "b": impact_parameter, "print_every": 1})
     params = read_json(tmp_path / "params.json")
     result = read_json(tmp_path / "result.json")
     trace = read_table(tmp_path / "collision.txt")
@@ -41,7 +41,16 @@ def test_fast_impact(lammps, tmp_path, radius, impact_parameter):
     oracle = head_on(V_n / v_star, alpha_exact(params["e"]))
     hertz = hertz_max_overlap(params["m_eff"], V_n, params["E_eff"], params["R"])
     max_overlap = float(trace[:, 2].max())
-    e_n = result["e_n"]
+    # normal restitution at the break of the contact (first traced step without contact after it): the
+    # relative velocity along the line of centres then. (The deck's e_n is taken when it detects the
+    # separation, later; for an oblique impact the line of centres keeps turning towards the relative
+    # velocity after the break, so that value grows with the detection delay.)
+    state = trace[:, 5]
+    after_contact = np.nonzero(np.maximum.accumulate(state > 0) & (state == 0))[0]
+    assert after_contact.size, "the contact never ended"
+    e_n = -trace[after_contact[0], 4] / V_n
+    if impact_parameter == 0:
+        assert e_n == pytest.approx(result["e_n"], rel=1e-6)
     print(f"r = {radius:g} m, b = {impact_parameter}: dt = {params['dt']:.4g} s, V_n/v* = {V_n / v_star:.1f}, "
           f"max overlap {max_overlap:.5g} m (ODE {oracle.max_overlap_ratio * delta_C:.5g}, Hertz {hertz:.5g}), "
           f"e_n = {e_n:.5f} (ODE {oracle.restitution:.5f}, e = {params['e']})")

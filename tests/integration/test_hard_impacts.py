@@ -8,7 +8,7 @@ Asserted, per impact:
 - the largest overlap stays below the undamped Hertz estimate (15 m* V_n^2 / (16 E sqrt(R)))^{2/5} + 10 %,
   and equals the overlap of the reference ODE of physics.md §9 (hard_oracle.head_on) within 2 %;
 - the normal restitution e_n (relative normal speed at the break over V_n) equals the effective restitution of that ODE at the same V_n/v* within 1 %
-  (head-on) or 2 % (oblique: the contact normal turns during the contact), is below e (adhesion only takes
+  (head-on and oblique: the normal problem hardly feels the sliding), is below e (adhesion only takes
   energy away), and at V/v* > 1000 is within 1 % of e: the ODE gives e_eff/e = 0.9953 at V/v* = 1650
   (the §9.3 trend: e_eff -> e as V/v* grows), plus 0.5 % for the time discretisation.
 """
@@ -57,7 +57,7 @@ def test_fast_impact(lammps, tmp_path, radius, impact_parameter):
 
     assert max_overlap < 1.1 * hertz
     assert max_overlap == pytest.approx(oracle.max_overlap_ratio * delta_C, rel=0.02)
-    assert e_n == pytest.approx(oracle.restitution, rel=0.01 if impact_parameter == 0 else 0.02)
+    assert e_n == pytest.approx(oracle.restitution, rel=0.01)
     assert e_n < params["e"]
     if V_n / v_star > 1000:
         assert e_n == pytest.approx(params["e"], rel=0.01)

@@ -57,12 +57,15 @@ inline void store_vec3(double* h, const Vec3& v) { h[0] = v.x; h[1] = v.y; h[2] 
 // - not touching and δ < 0: all-zero output, history untouched (the cheap early out, (3.1));
 // - touching and δ <= break_overlap: history zeroed, zero force, touching = false ((3.2), D1);
 // - Fx::adhesion false or w == 0: Hertz branch D7, contact only for δ > 0;
-// - update_history = false: same force, history left as it was (for a host's single()).
+// - update_history = false: the force of the stored springs (no v dt increment) and the history left
+//   as it was — what a host needs for single() (the force applied last step) and for the force
+//   evaluation at the start of a run, which must not advance the springs (LAMMPS setup, restarts).
 template <class Fx>
 ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, const ContactRules& rules,
                               double* history, bool update_history = true) {
   ContactOutput out{};
   const double delta = in.overlap;
+  const double dt = update_history ? in.dt : 0.0;  // spring increments v dt only when advancing
   const bool was_touching = history[Fx::touch_slot] != 0.0;
   if (!was_touching && delta < 0.0) return out;  // (3.1): no force before first touch
 
@@ -129,7 +132,7 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
     const Vec3 slip = sliding_velocity(in.relative_velocity, n, lever_i, lever_j, in.omega_i, in.omega_j);
     Vec3 spring = detail::load_vec3(history + Fx::sliding_slot);
     const SlidingForce sliding = sliding_force(spring, slip, n, tangential_stiffness(p.G_eff, a),
-                                               tangential_damping_coefficient(eta_N), F_crit, in.dt);
+                                               tangential_damping_coefficient(eta_N), F_crit, dt);
     const Vec3& F_S = sliding.force;
     if (update_history) detail::store_vec3(history + Fx::sliding_slot, spring);
     force += F_S;
@@ -143,7 +146,7 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
     const double k_R = F_adhesive;  // (6.4): k_R = 4 F_C x^{3/2}; 0 in the Hertz branch
     Vec3 spring = detail::load_vec3(history + Fx::rolling_slot);
     const RollingTorque rolling = rolling_torque(spring, rolling_velocity(R, in.omega_i, in.omega_j, n), n, k_R,
-                                                 critical_rolling_displacement(p.theta, R), in.dt);
+                                                 critical_rolling_displacement(p.theta, R), dt);
     const Vec3& M_R = rolling.torque_i;
     if (update_history) detail::store_vec3(history + Fx::rolling_slot, spring);
     torque_i += M_R;  // (6.7): M_R,j = -M_R,i
@@ -156,7 +159,7 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
     double spring = history[Fx::twisting_slot];
     const double M_t = twisting_torque(spring, twisting_rate(in.omega_i, in.omega_j, n),
                                        twisting_stiffness(p.G_eff, a), eta_Q,
-                                       critical_twisting_torque(rules.twist_coeff, a, F_crit), in.dt);
+                                       critical_twisting_torque(rules.twist_coeff, a, F_crit), dt);
     if (update_history) history[Fx::twisting_slot] = spring;
     torque_i += n * M_t;  // (7.2): torque on i = M_t n, on j = -M_t n
     torque_j -= n * M_t;

@@ -95,10 +95,10 @@ template <class Fx> void FixWallJkrMarshall::apply_walls()
   const double *radius = atom->radius;
   const double *rmass = atom->rmass;
   const int *mask = atom->mask;
-  // as in the pair style: setup does not advance the history, and then takes the stored springs as they
-  // are (zero increment), so that split and restarted runs follow one trajectory
+  // as in the pair style: setup does not advance the history (core::compute_contact then takes the
+  // stored springs as they are), so that split and restarted runs follow one trajectory
   const bool update_history = update->setupflag == 0;
-  const double dt = update_history ? update->dt : 0.0;
+  const double dt = update->dt;
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;

@@ -342,10 +342,8 @@ core::ContactOutput PairJkrMarshall::contact_of(int i, int j, double *history, b
   in.relative_velocity = vec3(v[i]) - vec3(v[j]);
   in.omega_i = vec3(omega[i]);
   in.omega_j = vec3(omega[j]);
-  // Without a history update the force must come from the stored springs as they are (the force this
-  // contact exerted at the last step): a zero increment v dt gives exactly that, core::compute_contact with
-  // update_history = false would otherwise add v dt to the springs in its force.
-  in.dt = update_history ? update->dt : 0.0;
+  // without a history update core::compute_contact takes the stored springs as they are (no v dt)
+  in.dt = update->dt;
   return core::compute_contact<Fx>(in, pair_parameters[index(atom->type[i], atom->type[j])], model.rules,
                                    history, update_history);
 }

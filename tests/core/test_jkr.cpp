@@ -278,11 +278,20 @@ TEST(Hysteresis, SingleDoesNotModifyHistory) {
   std::copy(h, h + All::history_size, before);
   const ContactOutput single = compute_contact<All>(in, p, ContactRules{}, h, false);
   for (int k = 0; k < All::history_size; ++k) EXPECT_EQ(h[k], before[k]) << k;
+  // Without update the springs are not advanced: the force is that of an updating step with dt = 0,
+  // i.e. of the stored springs, and it differs from a step that adds v dt.
+  ContactInput frozen = in;
+  frozen.dt = 0.0;
+  double h_frozen[All::history_size];
+  std::copy(before, before + All::history_size, h_frozen);
+  const ContactOutput step0 = compute_contact<All>(frozen, p, ContactRules{}, h_frozen, true);
+  EXPECT_EQ(single.force_i.x, step0.force_i.x);
+  EXPECT_EQ(single.force_i.y, step0.force_i.y);
+  EXPECT_EQ(single.torque_i.z, step0.torque_i.z);
+  EXPECT_EQ(single.tangential_force, step0.tangential_force);
   const ContactOutput step = compute_contact<All>(in, p, ContactRules{}, h, true);
-  EXPECT_EQ(single.force_i.x, step.force_i.x);
-  EXPECT_EQ(single.force_i.y, step.force_i.y);
-  EXPECT_EQ(single.torque_i.z, step.torque_i.z);
-  EXPECT_EQ(single.tangential_force, step.tangential_force);
+  EXPECT_NE(single.force_i.x, step.force_i.x);
+  EXPECT_NE(single.torque_i.z, step.torque_i.z);
   // Breaking under single() does not delete the history either.
   in.overlap = -2.0 * s.delta_C;
   std::copy(before, before + All::history_size, h);

@@ -210,10 +210,13 @@ TEST(Property, MillionRandomStates) {
 }
 
 TEST(Property, SingleLeavesHistoryAndGivesTheSameForces) {
+  // Without update the springs are taken as stored: the forces of an updating step with dt = 0.
   std::mt19937_64 rng(7);
   for (int k = 0; k < 100000; ++k) {
     const RandomContact c = random_state(rng);
-    const Evaluation a = run(c, false), b = run(c, true);
+    RandomContact frozen = c;
+    frozen.input.dt = 0.0;
+    const Evaluation a = run(c, false), b = run(frozen, true);
     ASSERT_EQ(a.out.force_i.x, b.out.force_i.x) << k;
     ASSERT_EQ(a.out.torque_j.y, b.out.torque_j.y) << k;
     ASSERT_EQ(a.after.twisting, c.history.twisting) << k;

@@ -3,6 +3,7 @@
 
 #include "version.h"
 
+#include "fix_restart_forces.h"
 #include "fix_wall_jkr_marshall.h"
 #include "pair_jkr_marshall.h"
 
@@ -16,6 +17,11 @@ static Pair *create_pair_jkr_marshall(LAMMPS *lmp)
 static Fix *create_fix_wall_jkr_marshall(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixWallJkrMarshall(lmp, argc, argv);
+}
+
+static Fix *create_fix_restart_forces(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixRestartForces(lmp, argc, argv);
 }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -36,5 +42,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "wall/jkr/marshall";
   plugin.info = "adpack flat z walls with the Marshall-Li adhesive DEM contact";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &create_fix_wall_jkr_marshall;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = FixRestartForces::style_name;
+  plugin.info = "adpack internal: last-step forces in restart files, for restart-exact damped runs";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &create_fix_restart_forces;
   (*register_plugin)(&plugin, lmp);
 }

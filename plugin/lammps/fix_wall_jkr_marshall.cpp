@@ -5,7 +5,6 @@
 #include "atom.h"
 #include "domain.h"
 #include "error.h"
-#include "memory.h"
 #include "update.h"
 
 #include <cstring>
@@ -18,7 +17,8 @@ namespace keywords = adpack::lammps_adapter;
 /* ---------------------------------------------------------------------- */
 
 FixWallJkrMarshall::FixWallJkrMarshall(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), has_lo(false), has_hi(false), lo(0.0), hi(0.0), size_history(0), history(nullptr)
+    FixPerAtomRecord(lmp, narg, arg, "wall/jkr/marshall:history"), has_lo(false), has_hi(false), lo(0.0), hi(0.0),
+    size_history(0)
 {
   const std::string command = "fix wall/jkr/marshall";
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
@@ -45,21 +45,10 @@ FixWallJkrMarshall::FixWallJkrMarshall(LAMMPS *lmp, int narg, char **arg) :
   wall_parameters = core::same_material(input.material(), model.damping_rule);
   size_history = core::history_size(model.effects);
 
-  restart_peratom = 1;
-  create_attribute = 1;
-  FixWallJkrMarshall::grow_arrays(atom->nmax);
-  atom->add_callback(Atom::GROW);
-  atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+  allocate_records(size_history);
 }
 
-FixWallJkrMarshall::~FixWallJkrMarshall()
-{
-  if (copymode) return;
-  atom->delete_callback(id, Atom::GROW);
-  atom->delete_callback(id, Atom::RESTART);
-  memory->destroy(history);
-}
+FixWallJkrMarshall::~FixWallJkrMarshall() = default;
 
 int FixWallJkrMarshall::setmask()
 {
@@ -106,7 +95,7 @@ template <class Fx> void FixWallJkrMarshall::apply_walls()
     const double gap_lo = has_lo ? x[i][2] - lo : HUGE_VAL;
     const double gap_hi = has_hi ? hi - x[i][2] : HUGE_VAL;
     const bool lower = gap_lo <= gap_hi;
-    double *h = history[i];
+    double *h = record[i];
 
     core::ContactInput in;
     in.normal = core::Vec3{0.0, 0.0, lower ? -1.0 : 1.0};
@@ -133,65 +122,4 @@ template <class Fx> void FixWallJkrMarshall::apply_walls()
     torque[i][1] += out.torque_i.y;
     torque[i][2] += out.torque_i.z;
   }
-}
-
-/* ---------------------------------------------------------------------- */
-
-double FixWallJkrMarshall::memory_usage()
-{
-  return static_cast<double>(atom->nmax) * size_history * sizeof(double);
-}
-
-void FixWallJkrMarshall::grow_arrays(int nmax)
-{
-  memory->grow(history, nmax, size_history, "wall/jkr/marshall:history");
-}
-
-void FixWallJkrMarshall::copy_arrays(int i, int j, int /*delflag*/)
-{
-  for (int k = 0; k < size_history; k++) history[j][k] = history[i][k];
-}
-
-void FixWallJkrMarshall::set_arrays(int i)
-{
-  for (int k = 0; k < size_history; k++) history[i][k] = 0.0;
-}
-
-int FixWallJkrMarshall::pack_exchange(int i, double *buf)
-{
-  for (int k = 0; k < size_history; k++) buf[k] = history[i][k];
-  return size_history;
-}
-
-int FixWallJkrMarshall::unpack_exchange(int nlocal, double *buf)
-{
-  for (int k = 0; k < size_history; k++) history[nlocal][k] = buf[k];
-  return size_history;
-}
-
-// Restart record of one atom: its length (read by Modify to step over other fixes' records), then the history.
-int FixWallJkrMarshall::pack_restart(int i, double *buf)
-{
-  buf[0] = size_history + 1;
-  for (int k = 0; k < size_history; k++) buf[k + 1] = history[i][k];
-  return size_history + 1;
-}
-
-void FixWallJkrMarshall::unpack_restart(int nlocal, int nth)
-{
-  double **extra = atom->extra;
-  int m = 0;
-  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
-  for (int k = 0; k < size_history; k++) history[nlocal][k] = extra[nlocal][m++];
-}
-
-int FixWallJkrMarshall::size_restart(int /*nlocal*/)
-{
-  return size_history + 1;
-}
-
-int FixWallJkrMarshall::maxsize_restart()
-{
-  return size_history + 1;
 }

@@ -10,14 +10,14 @@
    restart files (restart_peratom). */
 #pragma once
 
-#include "fix.h"
+#include "fix_per_atom_record.h"
 
 #include "core/contact.hpp"
 #include "jkr_marshall_keywords.h"
 
 namespace LAMMPS_NS {
 
-class FixWallJkrMarshall : public Fix {
+class FixWallJkrMarshall : public FixPerAtomRecord {
  public:
   FixWallJkrMarshall(class LAMMPS *, int, char **);
   ~FixWallJkrMarshall() override;
@@ -26,24 +26,12 @@ class FixWallJkrMarshall : public Fix {
   void setup(int) override;
   void post_force(int) override;
 
-  double memory_usage() override;
-  void grow_arrays(int) override;
-  void copy_arrays(int, int, int) override;
-  void set_arrays(int) override;
-  int pack_exchange(int, double *) override;
-  int unpack_exchange(int, double *) override;
-  int pack_restart(int, double *) override;
-  void unpack_restart(int, int) override;
-  int size_restart(int) override;
-  int maxsize_restart() override;
-
  private:
   adpack::lammps_adapter::ModelSettings model;
   adpack::core::PairParameters wall_parameters;
   bool has_lo, has_hi;
   double lo, hi;    // wall positions along z
-  int size_history;
-  double **history;    // per atom: the history of its wall contact
+  int size_history;    // the per-atom record holds the history of the atom's wall contact
 
   template <class Fx> void apply_walls();
 };

@@ -80,16 +80,34 @@ def test_restart_continues_the_trajectory(lammps, tmp_path, ranks):
     assert deviation < 1e-10
 
 
-def test_restart_with_damping_differs_only_by_the_setup_velocity(lammps, tmp_path):
-    """With damping (e = 0.5) the first force after read_restart is evaluated with the full-step velocity
-    v(n), while the uninterrupted run evaluated it with Verlet's half-step velocity v(n - 1/2); this O(dt)
-    difference in the damping force of one step is LAMMPS's, not the plugin's. It stays small."""
+@pytest.mark.parametrize("ranks", [1, 2])
+def test_restart_with_damping_continues_the_trajectory(lammps, tmp_path, ranks):
+    """With damping (e = 0.5) the forces depend on the velocity. A run that starts recomputes them with
+    the full-step velocity v(n), where the uninterrupted run used Verlet's half-step v(n - 1/2); the
+    plugin's restart-forces fix writes the last step's forces into the restart file and puts them back
+    at the first setup, so the continued run retraces the uninterrupted one."""
     reference = uninterrupted(lammps, tmp_path / "whole", e=0.5)
     lammps.run(packing_script("on", STEPS // 2, restart_file="half.restart", e=0.5), tmp_path / "first")
-    lammps.run(continuation_script("on", STEPS // 2, "half.restart", e=0.5), tmp_path / "first")
+    lammps.run(continuation_script("on", STEPS // 2, "half.restart", e=0.5), tmp_path / "first", np=ranks)
+    log = (tmp_path / "first" / "log.lammps").read_text()
+    assert "forces and torques of the last step restored" in log
     deviation = np.abs(final_positions(tmp_path / "first") - reference).max() / DIAMETER
-    print(f"damped restart: max |dx| / d = {deviation:.3e}")
-    assert deviation < 1e-6
+    print(f"damped restart read by {ranks} rank(s): max |dx| / d = {deviation:.3e}")
+    assert deviation < 1e-10
+
+
+def test_restart_after_changed_velocities_recomputes_the_forces(lammps, tmp_path):
+    """If the state was changed after read_restart (here one velocity), the saved forces no longer belong
+    to it: they are not restored, the run recomputes them (and so departs from the reference)."""
+    reference = uninterrupted(lammps, tmp_path / "whole", e=0.5)
+    lammps.run(packing_script("on", STEPS // 2, restart_file="half.restart", e=0.5), tmp_path / "first")
+    script = continuation_script("on", STEPS // 2, "half.restart", e=0.5)
+    script = script.replace("comm_modify vel yes", "comm_modify vel yes\nset atom 1 vx 1e-3")
+    lammps.run(script, tmp_path / "first")
+    log = (tmp_path / "first" / "log.lammps").read_text()
+    assert "atoms changed since the restart file was written: forces recomputed" in log
+    deviation = np.abs(final_positions(tmp_path / "first") - reference).max() / DIAMETER
+    assert deviation > 1e-6
 
 
 def rotating_pair_script(neigh_modify: str, newton: str) -> str:

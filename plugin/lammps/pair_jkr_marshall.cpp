@@ -8,6 +8,7 @@
 #include "error.h"
 #include "fix_dummy.h"
 #include "fix_neigh_history.h"
+#include "fix_restart_forces.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -28,6 +29,8 @@ namespace keywords = adpack::lammps_adapter;
 namespace {
 
 constexpr int single_quantity_count = 7;    // p1..p7 of compute pair/local, see the header
+// one restart-forces fix serves every instance of the pair style
+constexpr const char *restart_forces_id = "ADPACK_RESTART_FORCES";
 // The timestep warning fires above this fraction of the smallest characteristic time (physics.md 12.5).
 constexpr double timestep_fraction_limit = 0.1;
 
@@ -210,6 +213,9 @@ void PairJkrMarshall::init_style()
     fix_history = dynamic_cast<FixNeighHistory *>(modify->get_fix_by_id(id_history));
     if (!fix_history) error->all(FLERR, "Pair style jkr/marshall lost its fix NEIGH_HISTORY {}", id_history);
   }
+  // restart-exact continuation of damped runs (fix_restart_forces.h); appended, so it is the last fix
+  if (!modify->get_fix_by_id(restart_forces_id))
+    modify->add_fix(fmt::format("{} all {}", restart_forces_id, FixRestartForces::style_name), 1);
 
   gather_particle_sizes();
   report_time_scales();

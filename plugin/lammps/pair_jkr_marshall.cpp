@@ -57,7 +57,7 @@ double break_distance(const core::PairParameters &p, double radius_i, double rad
 /* ---------------------------------------------------------------------- */
 
 PairJkrMarshall::PairJkrMarshall(LAMMPS *lmp) :
-    Pair(lmp), impact_speed(1.0), type_stride(0), size_history(0), fix_dummy(nullptr), fix_history(nullptr),
+    Pair(lmp), impact_speed(1.0), advised_timestep(0.0), type_stride(0), size_history(0), fix_dummy(nullptr), fix_history(nullptr),
     neighprev(0)
 {
   single_enable = 1;
@@ -256,7 +256,6 @@ void PairJkrMarshall::gather_particle_sizes()
 
 void PairJkrMarshall::report_time_scales()
 {
-  if (comm->me != 0) return;
   const int n = atom->ntypes;
   double hertz = HUGE_VAL, oscillation = HUGE_VAL, rayleigh = HUGE_VAL;
   int hertz_i = 0, hertz_j = 0, osc_i = 0, osc_j = 0, rayleigh_type = 0;
@@ -279,8 +278,9 @@ void PairJkrMarshall::report_time_scales()
       }
     }
   }
+  advised_timestep = 0.0;
   if (!std::isfinite(hertz)) {
-    utils::logmesg(lmp, "jkr/marshall: no particles yet, characteristic times not reported\n");
+    if (comm->me == 0) utils::logmesg(lmp, "jkr/marshall: no particles yet, characteristic times not reported\n");
     return;
   }
   std::string text = "jkr/marshall: characteristic times of the smallest particles present:\n";
@@ -292,6 +292,8 @@ void PairJkrMarshall::report_time_scales()
   text += fmt::format("  Rayleigh time (type {}):                             {:.6g} s\n", rayleigh_type,
                       rayleigh);
   const double smallest = std::min({hertz, oscillation, rayleigh});
+  advised_timestep = timestep_fraction_limit * smallest;
+  if (comm->me != 0) return;
   const double dt = update->dt;
   text += fmt::format("  timestep {:.6g} s = {:.4g} of the smallest ({:.6g} s)\n", dt, dt / smallest, smallest);
   utils::logmesg(lmp, text);
@@ -367,6 +369,8 @@ void PairJkrMarshall::compute(int eflag, int vflag)
 
 template <class Fx> void PairJkrMarshall::compute_contacts(int evflag_here)
 {
+  require_finite_inputs();
+  double deepest = -HUGE_VAL;    // largest overlap minus the smaller radius of the pair
   double **x = atom->x;
   double **f = atom->f;
   double **torque = atom->torque;
@@ -413,6 +417,9 @@ template <class Fx> void PairJkrMarshall::compute_contacts(int evflag_here)
         continue;
       }
       touch[jj] = 1;
+      // an overlap beyond the smaller radius puts a centre inside the other sphere: no contact law holds
+      // there, the integration has diverged (physics.md 12.5). Tracked without a branch, checked below.
+      deepest = std::max(deepest, out.overlap - std::min(radius[i], radius[j]));
 
       add_to(f[i], out.force_i);
       add_to(torque[i], out.torque_i);
@@ -425,6 +432,117 @@ template <class Fx> void PairJkrMarshall::compute_contacts(int evflag_here)
                      delx, dely, delz);
     }
   }
+  if (deepest > 0.0) stop_diverged_overlap();
+  require_finite_results<Fx>();
+}
+
+/* ----------------------------------------------------------------------
+   Divergence guards (physics.md 12.5). Once per compute(): positions, velocities and spins of the local
+   atoms before the contacts (a diverged integration upstream), forces and torques after them (a contact
+   that produced a non-finite value; only then the contacts are searched, so the check costs O(nlocal)).
+   Each stops with error->one naming the atoms, the quantity and the advised time step.
+------------------------------------------------------------------------- */
+
+namespace {
+bool finite3(const double *v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+bool finite3(const core::Vec3 &v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+}    // namespace
+
+namespace {
+// Sum of n contiguous doubles (a LAMMPS per-atom array): non-finite if any value is (inf and NaN propagate);
+// four partial sums keep the adds independent. Finite values large enough to overflow the sum (> 1e300)
+// are flagged too, and then the exact per-atom search below finds nothing and the run goes on.
+double checksum(const double *values, int n)
+{
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  int k = 0;
+  for (; k + 4 <= n; k += 4) s0 += values[k], s1 += values[k + 1], s2 += values[k + 2], s3 += values[k + 3];
+  for (; k < n; k++) s0 += values[k];
+  return (s0 + s1) + (s2 + s3);
+}
+}    // namespace
+
+void PairJkrMarshall::require_finite_inputs() const
+{
+  const int nlocal = atom->nlocal;
+  if (nlocal == 0) return;
+  const struct {
+    double **values;
+    const char *name;
+  } inputs[3] = {{atom->x, "position"}, {atom->v, "velocity"}, {atom->omega, "angular velocity"}};
+  for (const auto &input : inputs) {
+    if (std::isfinite(checksum(input.values[0], 3 * nlocal))) continue;
+    for (int i = 0; i < nlocal; i++)
+      if (!finite3(input.values[i]))
+        error->one(FLERR, "jkr/marshall: atom {} has a non-finite {} ({}, {}, {}) at step {}: the integration "
+                   "diverged before this step (timestep {:.6g} s; advised timestep <= {:.6g} s)",
+                   atom->tag[i], input.name, input.values[i][0], input.values[i][1], input.values[i][2],
+                   update->ntimestep, update->dt, advised_timestep);
+  }
+}
+
+template <class Fx> void PairJkrMarshall::require_finite_results()
+{
+  const int nlocal = atom->nlocal;
+  if (nlocal == 0) return;
+  if (std::isfinite(checksum(atom->f[0], 3 * nlocal) + checksum(atom->torque[0], 3 * nlocal))) return;
+  int bad = -1;
+  for (int i = 0; i < nlocal && bad < 0; i++)
+    if (!finite3(atom->f[i]) || !finite3(atom->torque[i])) bad = i;
+  if (bad < 0) return;    // a finite sum that overflowed: nothing is wrong
+
+  // cold path: find the contact of atom `bad` whose output is not finite (history untouched)
+  const tagint *tag = atom->tag;
+  const int *ilist = list->ilist;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      if (i != bad && j != bad) continue;
+      if (!fix_history->firstflag[i][jj]) continue;
+      double history[core::Effects<true, true, true, true, true>::history_size] = {0};
+      const double *stored = &fix_history->firstvalue[i][size_history * jj];
+      for (int k = 0; k < size_history; k++) history[k] = stored[k];
+      const core::ContactOutput out = contact_of<Fx>(i, j, history, false);
+      const char *quantity = !finite3(out.force_i) ? "force" : !finite3(out.torque_i) ? "torque on the first atom"
+          : !finite3(out.torque_j) ? "torque on the second atom" : nullptr;
+      if (!quantity) continue;
+      const core::Vec3 d = vec3(atom->x[j]) - vec3(atom->x[i]);
+      error->one(FLERR, "jkr/marshall: the contact of atoms {} and {} gives a non-finite {} at step {} "
+                 "(force ({}, {}, {}) N, overlap {} m, centre distance {} m, radii {} {} m, relative speed {} m/s; "
+                 "timestep {:.6g} s, advised timestep <= {:.6g} s)", tag[i], tag[j], quantity, update->ntimestep,
+                 out.force_i.x, out.force_i.y, out.force_i.z, out.overlap, core::norm(d), atom->radius[i],
+                 atom->radius[j], core::norm(vec3(atom->v[i]) - vec3(atom->v[j])), update->dt, advised_timestep);
+    }
+  }
+  error->one(FLERR, "jkr/marshall: atom {} has a non-finite force or torque after the contact forces at step {} "
+             "(force ({}, {}, {}) N, torque ({}, {}, {}) N m)", tag[bad], update->ntimestep, atom->f[bad][0],
+             atom->f[bad][1], atom->f[bad][2], atom->torque[bad][0], atom->torque[bad][1], atom->torque[bad][2]);
+}
+
+void PairJkrMarshall::stop_diverged_overlap() const
+{
+  // cold path: find the pair of this rank's list with the deepest overlap beyond the smaller radius
+  const double *const *x = atom->x;
+  const double *radius = atom->radius;
+  int worst_i = -1, worst_j = -1;
+  double worst = 0.0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      const double distance = core::norm(vec3(x[j]) - vec3(x[i]));
+      const double beyond = radius[i] + radius[j] - distance - std::min(radius[i], radius[j]);
+      if (fix_history->firstflag[i][jj] && beyond > worst) worst = beyond, worst_i = i, worst_j = j;
+    }
+  }
+  if (worst_i < 0) error->one(FLERR, "jkr/marshall: an overlap beyond the smaller radius was seen but not found again");
+  const double smaller = std::min(radius[worst_i], radius[worst_j]);
+  error->one(FLERR, "jkr/marshall: atoms {} and {} overlap by {:.6g} m, more than the smaller radius {:.6g} m, at "
+             "step {}: the integration has diverged, or the spheres were placed that way (relative speed {:.6g} m/s; "
+             "timestep {:.6g} s, advised timestep <= {:.6g} s)", atom->tag[worst_i], atom->tag[worst_j],
+             worst + smaller, smaller, update->ntimestep,
+             core::norm(vec3(atom->v[worst_i]) - vec3(atom->v[worst_j])), update->dt, advised_timestep);
 }
 
 /* ----------------------------------------------------------------------

@@ -40,6 +40,7 @@ class PairJkrMarshall : public Pair {
  private:
   adpack::lammps_adapter::ModelSettings model;
   double impact_speed;    // speed of the Hertz contact time in the timestep advice [m/s]
+  double advised_timestep;    // 1/10 of the smallest characteristic time (report_time_scales) [s]
   int type_stride;    // ntypes + 1, set by allocate()
 
   // per type pair (ntypes+1)^2, row-major: the material given by pair_coeff I J, and the constants used
@@ -61,6 +62,10 @@ class PairJkrMarshall : public Pair {
   void allocate();
   void gather_particle_sizes();
   void report_time_scales();
+  // divergence guards (physics.md 12.5): stop with the atoms and the quantity instead of writing NaN
+  void require_finite_inputs() const;
+  template <class Fx> void require_finite_results();
+  [[noreturn]] void stop_diverged_overlap() const;
   double *find_history(int i, int j, bool &swapped);
 };
 

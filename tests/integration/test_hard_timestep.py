@@ -4,14 +4,21 @@
   (9.5) at its impact_speed, JKR period T0 = 6.313 t* (9.6), Rayleigh time); the numbers must equal those
   computed here from physics.md. With the deck's rule (inputs/model.lmp, dt_factor 0.02) there is no
   warning; beyond the advised time step (1/10 of the smallest time) it warns and gives the advice.
+- Divergence: a dense adhesive packing (periodic 4 x 4 x 4 simple cubic, overlap 2e-9 m, random velocities)
+  at 23x and 1160x the advised time step stops within a few steps with an error that names two atoms and
+  the overlap that exceeds the smaller radius; at 5.8x it still runs (no false alarm); the trajectory dump
+  (every step) never holds a NaN. Coincident spheres stop at step 0 the same way. An atom whose position
+  became infinite upstream (fix addforce with an infinite force) stops the run with the atom and the quantity
+  ("non-finite position") before any dump is written with it.
 """
 import math
 import re
 
+import numpy as np
 import pytest
 
 from hard_decks import read_json, run_deck
-from scene import DENSITY, POISSON, RADIUS, YOUNG, equal_spheres
+from scene import DENSITY, POISSON, RADIUS, YOUNG, equal_spheres, header, material_words
 
 ADVICE_FRACTION = 0.1  # the pair style's advised dt / smallest characteristic time
 
@@ -52,3 +59,102 @@ def test_timestep_advice_and_warning(lammps, tmp_path, dt_factor, warns):
     if warns:
         assert float(warning.group(1)) == pytest.approx(params["dt"], rel=1e-5)
         assert float(warning.group(3)) == pytest.approx(ADVICE_FRACTION * smallest, rel=1e-4)
+
+
+LATTICE = 4  # cells per side of the packing that is made to diverge
+ADVISED = 8.65398e-10  # s: 0.1 T_R of r = 1 um (the smallest time of this packing, see above)
+OVERLAP_ERROR = re.compile(r"ERROR.*jkr/marshall: atoms (\d+) and (\d+) overlap by (\S+) m, more than the smaller "
+                           r"radius (\S+) m, at step (\d+)")
+
+
+def packing_script(dt: float) -> str:
+    spacing = 2 * RADIUS - 2e-9
+    side = LATTICE * spacing
+    rng = np.random.default_rng(7)
+    lines = [header((0.0, side, 0.0, side, 0.0, side), boundary="p p p")]
+    grid = [(i, j, k) for i in range(LATTICE) for j in range(LATTICE) for k in range(LATTICE)]
+    for n, cell in enumerate(grid, start=1):
+        p = ((np.array(cell) + 0.5) * spacing).tolist()
+        v = rng.normal(0.0, 0.01, 3).tolist()
+        lines.append(f"create_atoms 1 single {p[0]!r} {p[1]!r} {p[2]!r}")
+        lines.append(f"set atom {n} diameter {2 * RADIUS!r} density {DENSITY!r} vx {v[0]!r} vy {v[1]!r} vz {v[2]!r}")
+    lines += [
+        "pair_style jkr/marshall",
+        f"pair_coeff * * {material_words(e=0.7)}",
+        f"neighbor {0.2 * RADIUS!r} bin",
+        "neigh_modify delay 0 every 1 check yes",
+        f"timestep {dt!r}",
+        "fix integrate all nve/sphere",
+        "dump positions all custom 1 positions.dump id x y z vx vy vz",
+        "thermo 10",
+        "run 300",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def dumped_values(path) -> np.ndarray:
+    rows = [line.split() for line in path.read_text().splitlines() if line[:1].isdigit() and len(line.split()) == 7]
+    return np.array([[float(v) for v in row] for row in rows])
+
+
+@pytest.mark.parametrize("factor,diverges", [(5.8, False), (23.0, True), (1160.0, True)])
+def test_divergence_stops_with_the_atoms_named(lammps, tmp_path, factor, diverges):
+    dt = factor * ADVISED
+    result = lammps.run(packing_script(dt), tmp_path, check=False)
+    values = dumped_values(tmp_path / "positions.dump")
+    assert values.size and np.isfinite(values).all(), "NaN or inf written to the dump"
+    match = OVERLAP_ERROR.search(result.output)
+    print(f"dt = {factor} x advised: exit {result.returncode}; "
+          + (match.group(0) if match else "no error"))
+    if not diverges:
+        assert result.returncode == 0 and match is None
+        return
+    assert result.returncode != 0 and match, result.output[-1500:]
+    i, j = int(match.group(1)), int(match.group(2))
+    assert 1 <= i <= LATTICE**3 and 1 <= j <= LATTICE**3 and i != j
+    assert float(match.group(3)) > float(match.group(4)) == pytest.approx(RADIUS)
+    assert int(match.group(5)) <= 10, "the divergence should be caught within a few steps"
+    assert f"advised timestep <= {ADVISED:.6g} s" in result.output
+
+
+def test_coincident_spheres_stop_at_step_zero(lammps, tmp_path):
+    script = header((-1e-5, 1e-5, -1e-5, 1e-5, -1e-5, 1e-5)) + f"""create_atoms 1 single 0 0 0
+create_atoms 1 single 3e-6 0 0
+create_atoms 1 single 0 0 0
+set type 1 diameter {2 * RADIUS!r} density {DENSITY!r}
+pair_style jkr/marshall
+pair_coeff * * {material_words(e=0.7)}
+neighbor {0.2 * RADIUS!r} bin
+timestep 1e-10
+fix integrate all nve/sphere
+run 10
+"""
+    result = lammps.run(script, tmp_path, check=False)
+    match = OVERLAP_ERROR.search(result.output)
+    assert result.returncode != 0 and match, result.output[-1500:]
+    assert {int(match.group(1)), int(match.group(2))} == {1, 3}
+    assert float(match.group(3)) == pytest.approx(2 * RADIUS) and int(match.group(5)) == 0
+
+
+def test_infinite_position_upstream_is_named(lammps, tmp_path):
+    script = header((-1e-5, 1e-5, -1e-5, 1e-5, -1e-5, 1e-5)) + f"""create_atoms 1 single 0 0 0
+create_atoms 1 single 1.999e-6 0 0
+set type 1 diameter {2 * RADIUS!r} density {DENSITY!r}
+pair_style jkr/marshall
+pair_coeff * * {material_words(e=0.7)}
+neighbor {0.2 * RADIUS!r} bin
+neigh_modify every 1000 delay 0 check no
+timestep 1e-10
+variable infinite equal 1e308*10
+group first id 1
+fix kick first addforce v_infinite 0 0
+fix integrate all nve/sphere
+dump positions all custom 1 positions.dump id x y z vx vy vz
+run 3
+"""
+    result = lammps.run(script, tmp_path, check=False)
+    match = re.search(r"ERROR.*jkr/marshall: atom (\d+) has a non-finite (position|velocity) \((\S+), ", result.output)
+    assert result.returncode != 0 and match, result.output[-1500:]
+    assert int(match.group(1)) == 1 and match.group(3) == "inf"
+    values = dumped_values(tmp_path / "positions.dump")
+    assert np.isfinite(values).all(), "a non-finite value reached the dump"

@@ -31,8 +31,11 @@ namespace {
 constexpr int single_quantity_count = 7;    // p1..p7 of compute pair/local, see the header
 // one restart-forces fix serves every instance of the pair style
 constexpr const char *restart_forces_id = "ADPACK_RESTART_FORCES";
-// The timestep warning fires above this fraction of the smallest characteristic time (physics.md 12.5).
-constexpr double timestep_fraction_limit = 0.1;
+// Advised timestep, physics.md 12.5: dt <= min(t_c/50, T0/50, T_R/5) — the rule the decks apply with
+// dt_factor = 0.02 (inputs/model.lmp). The warning allows 0.1 % for rounding of the decks' own arithmetic.
+constexpr double contact_time_fraction = 1.0 / 50.0;    // of the Hertz contact time and the JKR period
+constexpr double rayleigh_time_fraction = 1.0 / 5.0;
+constexpr double advice_rounding_allowance = 1e-3;
 
 core::Vec3 vec3(const double *v) { return core::Vec3{v[0], v[1], v[2]}; }
 
@@ -291,15 +294,16 @@ void PairJkrMarshall::report_time_scales()
                         oscillation);
   text += fmt::format("  Rayleigh time (type {}):                             {:.6g} s\n", rayleigh_type,
                       rayleigh);
-  const double smallest = std::min({hertz, oscillation, rayleigh});
-  advised_timestep = timestep_fraction_limit * smallest;
+  advised_timestep = std::min({contact_time_fraction * hertz, contact_time_fraction * oscillation,
+                               rayleigh_time_fraction * rayleigh});
   if (comm->me != 0) return;
   const double dt = update->dt;
-  text += fmt::format("  timestep {:.6g} s = {:.4g} of the smallest ({:.6g} s)\n", dt, dt / smallest, smallest);
+  text += fmt::format("  advised timestep min(t_c/50, T0/50, T_R/5) (physics.md 12.5): {:.6g} s\n", advised_timestep);
+  text += fmt::format("  timestep {:.6g} s = {:.4g} of the advised\n", dt, dt / advised_timestep);
   utils::logmesg(lmp, text);
-  if (dt > timestep_fraction_limit * smallest)
-    error->warning(FLERR, "jkr/marshall: timestep {:.6g} s exceeds 1/10 of the smallest characteristic "
-                   "time {:.6g} s; use timestep <= {:.6g}", dt, smallest, timestep_fraction_limit * smallest);
+  if (dt > advised_timestep * (1.0 + advice_rounding_allowance))
+    error->warning(FLERR, "jkr/marshall: timestep {:.6g} s exceeds the advised min(t_c/50, T0/50, T_R/5) "
+                   "(physics.md 12.5); use timestep <= {:.6g}", dt, advised_timestep);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -40,7 +40,7 @@ class PairJkrMarshall : public Pair {
  private:
   adpack::lammps_adapter::ModelSettings model;
   double impact_speed;    // speed of the Hertz contact time in the timestep advice [m/s]
-  double advised_timestep;    // 1/10 of the smallest characteristic time (report_time_scales) [s]
+  double advised_timestep;    // min(t_c/50, T0/50, T_R/5), physics.md 12.5 (report_time_scales) [s]
   int type_stride;    // ntypes + 1, set by allocate()
 
   // per type pair (ntypes+1)^2, row-major: the material given by pair_coeff I J, and the constants used

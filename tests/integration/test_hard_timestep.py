@@ -3,10 +3,10 @@
 - At init the pair style reports the characteristic times of the scene (physics.md 12.5: Hertz contact time
   (9.5) at its impact_speed, JKR period T0 = 6.313 t* (9.6), Rayleigh time); the numbers must equal those
   computed here from physics.md. With the deck's rule (inputs/model.lmp, dt_factor 0.02) there is no
-  warning; beyond the advised time step (1/10 of the smallest time) it warns and gives the advice.
+  warning; beyond the advised time step min(t_c/50, T0/50, T_R/5) (12.5) it warns and gives the advice.
 - Divergence: a dense adhesive packing (periodic 4 x 4 x 4 simple cubic, overlap 2e-9 m, random velocities)
-  at 23x and 1160x the advised time step stops within a few steps with an error that names two atoms and
-  the overlap that exceeds the smaller radius; at 5.8x it still runs (no false alarm); the trajectory dump
+  at 31x and 1560x the advised time step stops within a few steps with an error that names two atoms and
+  the overlap that exceeds the smaller radius; at 7.8x it still runs (no false alarm); the trajectory dump
   (every step) never holds a NaN. Coincident spheres stop at step 0 the same way. An atom whose position
   became infinite upstream (fix addforce with an infinite force) stops the run with the atom and the quantity
   ("non-finite position") before any dump is written with it.
@@ -20,7 +20,12 @@ import pytest
 from hard_decks import read_json, run_deck
 from scene import DENSITY, POISSON, RADIUS, YOUNG, equal_spheres, header, material_words
 
-ADVICE_FRACTION = 0.1  # the pair style's advised dt / smallest characteristic time
+CONTACT_FRACTION, RAYLEIGH_FRACTION = 1 / 50, 1 / 5  # physics.md 12.5: dt <= min(t_c/50, T0/50, T_R/5)
+ROUNDING = 1e-3  # the warning's allowance for the decks' own arithmetic
+
+
+def advised(times: dict[str, float]) -> float:
+    return min(CONTACT_FRACTION * times["hertz"], CONTACT_FRACTION * times["jkr"], RAYLEIGH_FRACTION * times["rayleigh"])
 
 
 def reported_times(log: str) -> dict[str, float]:
@@ -51,18 +56,22 @@ def test_timestep_advice_and_warning(lammps, tmp_path, dt_factor, warns):
           f"{ {k: float(f'{v:.6g}') for k, v in expected.items()} }")
     for key in expected:
         assert times[key] == pytest.approx(expected[key], rel=1e-4)
-    smallest = min(expected.values())
-    warning = re.search(r"WARNING: jkr/marshall: timestep (\S+) s exceeds 1/10 of the smallest characteristic "
-                        r"time (\S+) s; use timestep <= (\S+)", result.output)
+    warning = re.search(r"WARNING: jkr/marshall: timestep (\S+) s exceeds the advised min\(t_c/50, T0/50, T_R/5\) "
+                        r"\(physics.md 12.5\); use timestep <= (\S+)", result.output)
     assert (warning is not None) == warns
-    assert (params["dt"] > ADVICE_FRACTION * smallest) == warns
+    assert (params["dt"] > advised(expected) * (1 + ROUNDING)) == warns
+    # the deck's rule at dt_factor 0.02 is the advice itself
+    assert params["dt"] == pytest.approx(advised(expected) * dt_factor / 0.02, rel=1e-4)
     if warns:
         assert float(warning.group(1)) == pytest.approx(params["dt"], rel=1e-5)
-        assert float(warning.group(3)) == pytest.approx(ADVICE_FRACTION * smallest, rel=1e-4)
+        assert float(warning.group(2)) == pytest.approx(advised(expected), rel=1e-4)
 
 
 LATTICE = 4  # cells per side of the packing that is made to diverge
-ADVISED = 8.65398e-10  # s: 0.1 T_R of r = 1 um (the smallest time of this packing, see above)
+DT_UNIT = 8.65398e-10  # s: T_R/10 of r = 1 um, the unit of the time steps tried below
+# the pair style's advice for this packing (impact_speed 1 m/s): t_c(1 m/s)/50 (physics.md (9.5), 12.5)
+ADVISED = CONTACT_FRACTION * 2.86827 * (equal_spheres().m_eff ** 2
+                                        / (equal_spheres().R * equal_spheres().E_eff ** 2 * 1.0)) ** 0.2
 OVERLAP_ERROR = re.compile(r"ERROR.*jkr/marshall: atoms (\d+) and (\d+) overlap by (\S+) m, more than the smaller "
                            r"radius (\S+) m, at step (\d+)")
 
@@ -99,12 +108,12 @@ def dumped_values(path) -> np.ndarray:
 
 @pytest.mark.parametrize("factor,diverges", [(5.8, False), (23.0, True), (1160.0, True)])
 def test_divergence_stops_with_the_atoms_named(lammps, tmp_path, factor, diverges):
-    dt = factor * ADVISED
+    dt = factor * DT_UNIT
     result = lammps.run(packing_script(dt), tmp_path, check=False)
     values = dumped_values(tmp_path / "positions.dump")
     assert values.size and np.isfinite(values).all(), "NaN or inf written to the dump"
     match = OVERLAP_ERROR.search(result.output)
-    print(f"dt = {factor} x advised: exit {result.returncode}; "
+    print(f"dt = {dt / ADVISED:.3g} x advised: exit {result.returncode}; "
           + (match.group(0) if match else "no error"))
     if not diverges:
         assert result.returncode == 0 and match is None
@@ -114,7 +123,8 @@ def test_divergence_stops_with_the_atoms_named(lammps, tmp_path, factor, diverge
     assert 1 <= i <= LATTICE**3 and 1 <= j <= LATTICE**3 and i != j
     assert float(match.group(3)) > float(match.group(4)) == pytest.approx(RADIUS)
     assert int(match.group(5)) <= 10, "the divergence should be caught within a few steps"
-    assert f"advised timestep <= {ADVISED:.6g} s" in result.output
+    advice = re.search(r"advised timestep <= (\S+) s", result.output)
+    assert advice and float(advice.group(1)) == pytest.approx(ADVISED, rel=1e-4)
 
 
 def test_coincident_spheres_stop_at_step_zero(lammps, tmp_path):

@@ -1,5 +1,5 @@
 """At init the pair style reports the characteristic times of the smallest particles present (physics.md
-(9.5), (9.6), 12.5) and warns when the timestep exceeds 1/10 of the smallest of them."""
+(9.5), (9.6), 12.5) and warns when the timestep exceeds the advised min(t_c/50, T0/50, T_R/5) (12.5)."""
 import math
 import re
 
@@ -55,9 +55,9 @@ def test_characteristic_times_are_reported_for_the_smallest_pair(lammps, tmp_pat
 
 
 def test_too_large_timestep_is_warned(lammps, tmp_path):
-    log = advice_run(lammps, tmp_path, dt=1e-9)  # > T_R / 10 = 4.3e-10 s for the small spheres
+    log = advice_run(lammps, tmp_path, dt=1e-9)  # > T_R / 5 = 8.65e-10 s for the small spheres
     warning = [line for line in log.splitlines() if line.startswith("WARNING") and "jkr/marshall" in line]
     assert warning, "no timestep warning"
     print(warning[0])
-    assert "1/10 of the smallest characteristic time" in warning[0]
+    assert "exceeds the advised min(t_c/50, T0/50, T_R/5)" in warning[0]
     assert "1e-09" in warning[0]

@@ -54,9 +54,12 @@ class Rule:
     low_open: bool = False  # True: low itself is excluded
     high_open: bool = False
     choices: tuple[str, ...] = ()
+    words: tuple[str, ...] = ()  # words a number rule also accepts (e.g. "auto")
 
     def check(self, name: str, text: str) -> None:
         """Raise :class:`ParameterError` unless ``text`` is an admissible value of parameter ``name``."""
+        if text in self.words:
+            return
         if self.kind == "choice":
             if text not in self.choices:
                 raise ParameterError(f"--{name} {text}: must be one of {', '.join(self.choices)}")
@@ -65,6 +68,8 @@ class Rule:
             value = int(text) if self.kind == "int" else float(text)
         except ValueError:
             what = "an integer" if self.kind == "int" else "a number"
+            if self.words:
+                what += " or " + " or ".join(self.words)
             raise ParameterError(f"--{name} {text}: must be {what}") from None
         if not math.isfinite(value):
             raise ParameterError(f"--{name} {text}: must be finite")
@@ -104,8 +109,10 @@ RULES: dict[str, Rule] = {
     "damping": Rule("choice", choices=("on", "off", "marshall")),
     "break": Rule("choice", choices=("neck", "pulloff")),
     "dt_factor": _positive(), "skin_factor": _positive(),
+    "stiffness_scale": Rule("float", low=0.0, high=1.0, low_open=True),
     # deposition
-    "N": Rule("int", low=1), "rp": _positive(), "rho": _positive(), "U0": _positive(), "g": _nonnegative(),
+    "N": Rule("int", low=1), "rp": _positive(), "rho": _positive(), "U0": _positive(),
+    "g": Rule("float", low=0.0, words=("auto",)),
     "L_rp": Rule("float", low=2.0, low_open=True), "H_L": _positive(), "seed": Rule("int", low=1),
     "insert_clearance": _positive(), "settle_speed": _positive(), "settle_periods": _positive(),
     "settle_disp": _positive(), "max_steps": _nonnegative("int"), "thermo_every": _nonnegative("int"),

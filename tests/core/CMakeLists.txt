@@ -11,6 +11,7 @@ set(ADPACK_CORE_TEST_FILES
   test_invariants.cpp
   test_effects.cpp
   test_timescales.cpp
+  test_reduced_stiffness.cpp
 )
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_property.cpp)
   list(APPEND ADPACK_CORE_TEST_FILES test_property.cpp)

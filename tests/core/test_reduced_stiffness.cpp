@@ -1,0 +1,188 @@
+// Reduced-stiffness adhesive DEM (plugin/core/reduced_stiffness.hpp, docs/reduced_stiffness.md): a model
+// material with E lowered by lambda keeps, within 1 % (the derivation says exactly), the two-sphere
+// quantities that shape a packing — the damped critical sticking velocity, the energy of one stick and
+// pull-off cycle, the sliding limit at pull-off and the rolling and twisting limit torques — while its
+// contact time grows as lambda^(-2/5).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/contact.hpp"
+#include "core/reduced_stiffness.hpp"
+#include "test_support.hpp"
+
+using namespace adpack::core;
+using namespace adpack::core::testing;
+
+namespace {
+
+using NormalJkr = Effects<true, true, false, false, false>;
+using NormalUndamped = Effects<true, false, false, false, false>;
+using SlidingOnly = Effects<true, true, true, false, false>;
+using RollingOnly = Effects<true, true, false, true, false>;
+using TwistingOnly = Effects<true, true, false, false, true>;
+
+const double R = 0.5 * worked_example_radius;
+const double m_eff = 0.5 * sphere_mass(worked_example_radius, worked_example_density);
+const Vec3 n_ref{0.0, 0.0, 1.0};
+const Vec3 t_ref{1.0, 0.0, 0.0};
+
+// Head-on impact at speed V from first touch; true if the pair ends up stuck. Velocity Verlet.
+bool sticks(const PairParameters& p, double V) {
+  const double t_star = characteristic_time(p.E_eff, p.w, R, m_eff);
+  const double dt = 2e-4 * t_star;
+  ContactInput in = resting_pair(n_ref, 0.0, worked_example_radius, 2.0 * m_eff, dt);
+  double history[NormalJkr::history_size] = {};
+  double delta = 0.0, rate = V;
+  in.relative_velocity = n_ref * rate;
+  ContactOutput out = compute_contact<NormalJkr>(in, p, ContactRules{}, history);
+  double accel = -out.normal_force / m_eff;
+  bool receding = false;
+  for (double t = 0.0; t < 2000.0 * t_star; t += dt) {
+    const double half_rate = rate + 0.5 * dt * accel;
+    delta += dt * half_rate;
+    in.overlap = delta;
+    in.relative_velocity = n_ref * half_rate;
+    out = compute_contact<NormalJkr>(in, p, ContactRules{}, history);
+    accel = -out.normal_force / m_eff;
+    rate = half_rate + 0.5 * dt * accel;
+    if (!out.touching) return false;
+    if (rate < 0.0) receding = true;
+    if (receding && rate > 0.0) return true;
+  }
+  ADD_FAILURE() << "impact at V = " << V << " not finished";
+  return true;
+}
+
+// Critical sticking velocity [m/s] by bisection.
+double critical_velocity(const PairParameters& p) {
+  double lo = 0.05, hi = 5.0;  // m/s: sticks / bounces for the worked example at e = 0.7
+  EXPECT_TRUE(sticks(p, lo));
+  EXPECT_FALSE(sticks(p, hi));
+  while (hi - lo > 1e-5 * hi) {
+    const double mid = 0.5 * (lo + hi);
+    (sticks(p, mid) ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// Work done on the pair by the elastic normal force from first touch (δ = 0) out to the break, quasi-
+// statically through the core: the energy one stick and pull-off cycle takes from the motion (9.1).
+double stick_pulloff_loss(const PairParameters& p) {
+  const JkrScales s = jkr_scales(p.E_eff, p.w, R);
+  double history[NormalUndamped::history_size] = {};
+  ContactInput in = resting_pair(n_ref, 1e-3 * s.delta_C, worked_example_radius, 2.0 * m_eff, 1e-12);
+  compute_contact<NormalUndamped>(in, p, ContactRules{}, history);  // forms the contact
+  const int steps = 200000;
+  const double d_delta = s.delta_C / steps;
+  double work = 0.0, previous = 0.0;
+  bool first = true;
+  for (int k = 0; k <= steps; ++k) {
+    in.overlap = -k * d_delta * (1.0 - 1e-9);
+    const ContactOutput out = compute_contact<NormalUndamped>(in, p, ContactRules{}, history);
+    EXPECT_TRUE(out.touching) << k;
+    if (!first) work += 0.5 * (out.elastic_normal_force + previous) * d_delta;
+    previous = out.elastic_normal_force;
+    first = false;
+  }
+  return -work;  // the attractive force does negative work on the separating pair
+}
+
+PairParameters physical(double e = 0.7) { return same_material(worked_example_material(e), DampingRule::exact); }
+PairParameters reduced(double lambda, double e = 0.7) {
+  return same_material(reduced_stiffness_material(worked_example_material(e), lambda), DampingRule::exact);
+}
+
+const double lambdas[] = {0.1, 0.01, 0.001};
+
+}  // namespace
+
+TEST(ReducedStiffness, FactorsAreExactlyOneAtLambdaOneAndValidated) {
+  const StiffnessScaling s = stiffness_scaling(1.0);
+  EXPECT_EQ(s.modulus, 1.0);
+  EXPECT_EQ(s.adhesion, 1.0);
+  EXPECT_EQ(s.friction, 1.0);
+  EXPECT_EQ(s.rolling_angle, 1.0);
+  EXPECT_EQ(s.twist_coeff, 1.0);
+  EXPECT_EQ(validate_stiffness_scale(1.0), nullptr);
+  EXPECT_EQ(validate_stiffness_scale(1e-3), nullptr);
+  EXPECT_STREQ(validate_stiffness_scale(0.0), "stiffness_scale");
+  EXPECT_STREQ(validate_stiffness_scale(1.5), "stiffness_scale");
+  EXPECT_STREQ(validate_stiffness_scale(std::nan("")), "stiffness_scale");
+}
+
+TEST(ReducedStiffness, CharacteristicVelocityKeptAndTimeStretched) {
+  const PairParameters p = physical();
+  const double v_star = characteristic_velocity(p.E_eff, p.w, R, m_eff);
+  const double t_star = characteristic_time(p.E_eff, p.w, R, m_eff);
+  for (double lambda : lambdas) {
+    const PairParameters q = reduced(lambda);
+    EXPECT_NEAR(characteristic_velocity(q.E_eff, q.w, R, m_eff) / v_star, 1.0, 1e-12) << lambda;
+    EXPECT_NEAR(characteristic_time(q.E_eff, q.w, R, m_eff) / t_star, std::pow(lambda, -0.4), 1e-12) << lambda;
+  }
+}
+
+TEST(ReducedStiffness, DampedStickingVelocityKept) {
+  const double physical_v = critical_velocity(physical(0.7));
+  EXPECT_NEAR(physical_v / characteristic_velocity(physical().E_eff, physical().w, R, m_eff), 3.3628, 2e-3);
+  for (double lambda : lambdas) {
+    EXPECT_NEAR(critical_velocity(reduced(lambda, 0.7)) / physical_v, 1.0, 1e-2) << "lambda = " << lambda;
+  }
+}
+
+TEST(ReducedStiffness, StickPulloffEnergyKept) {
+  const PairParameters p = physical(1.0);
+  const double loss = stick_pulloff_loss(p);
+  const JkrScales s = jkr_scales(p.E_eff, p.w, R);
+  EXPECT_NEAR(loss / (s.F_C * s.delta_C), 0.935503, 1e-4);  // (9.1)
+  for (double lambda : lambdas) {
+    EXPECT_NEAR(stick_pulloff_loss(reduced(lambda, 1.0)) / loss, 1.0, 1e-2) << "lambda = " << lambda;
+  }
+}
+
+TEST(ReducedStiffness, SlidingLimitAtPulloffKept) {
+  // At the load-controlled pull-off point F_ne = -F_C, so F_crit = mu F_C (5.5).
+  auto limit = [](const PairParameters& p) {
+    const JkrScales s = jkr_scales(p.E_eff, p.w, R);
+    ContactInput in = resting_pair(n_ref, -three_pow_minus_two_thirds * s.delta_C, worked_example_radius,
+                                   2.0 * m_eff, 1e-9);
+    in.relative_velocity = t_ref * 100.0;  // slides in one step
+    double h[SlidingOnly::history_size] = {1.0};  // a necked contact
+    return compute_contact<SlidingOnly>(in, p, ContactRules{}, h).tangential_force;
+  };
+  const PairParameters p = physical();
+  const double F_phys = limit(p);
+  EXPECT_NEAR(F_phys / (p.mu * jkr_scales(p.E_eff, p.w, R).F_C), 1.0, 1e-9);
+  for (double lambda : lambdas) EXPECT_NEAR(limit(reduced(lambda)) / F_phys, 1.0, 1e-2) << lambda;
+}
+
+TEST(ReducedStiffness, RollingAndTwistingLimitTorquesKept) {
+  // At equal x = a/a0 (the equilibrium x = 1 and a necked x): rolling 4 F_C x^(3/2) theta R, twisting
+  // c_t a F_crit with the scaled c_t.
+  for (double ov : {equilibrium_overlap_ratio, -0.9}) {
+    auto torques = [ov](const PairParameters& p, double c_t) {
+      const JkrScales s = jkr_scales(p.E_eff, p.w, R);
+      ContactInput in = resting_pair(n_ref, ov * s.delta_C, worked_example_radius, 2.0 * m_eff, 1e-7);
+      in.omega_i = t_ref * 1e9;  // rolls past the limit in one step
+      double hr[RollingOnly::history_size] = {1.0};
+      const double rolling = compute_contact<RollingOnly>(in, p, ContactRules{}, hr).rolling_torque;
+      in.omega_i = n_ref * 1e9;  // twists past the limit in one step
+      ContactRules rules;
+      rules.twist_coeff = c_t;
+      double ht[TwistingOnly::history_size] = {1.0};
+      const double twisting = compute_contact<TwistingOnly>(in, p, rules, ht).twisting_torque;
+      return std::make_pair(rolling, twisting);
+    };
+    const double c_t = 3.0 * pi / 16.0;
+    const auto phys = torques(physical(), c_t);
+    const PairParameters p = physical();
+    const JkrScales s = jkr_scales(p.E_eff, p.w, R);
+    const double x = contact_radius_ratio(ov);
+    EXPECT_NEAR(phys.first / (4.0 * s.F_C * std::pow(x, 1.5) * p.theta * R), 1.0, 1e-9);
+    for (double lambda : lambdas) {
+      const auto red = torques(reduced(lambda), c_t * stiffness_scaling(lambda).twist_coeff);
+      EXPECT_NEAR(red.first / phys.first, 1.0, 1e-2) << "rolling, lambda = " << lambda << ", ov = " << ov;
+      EXPECT_NEAR(red.second / phys.second, 1.0, 1e-2) << "twisting, lambda = " << lambda << ", ov = " << ov;
+    }
+  }
+}

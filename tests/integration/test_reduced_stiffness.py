@@ -1,0 +1,135 @@
+"""Reduced-stiffness adhesive DEM through LAMMPS (docs/reduced_stiffness.md): ``stiffness_scale`` λ in the
+decks lowers E by λ and rescales w, μ, θ and c_t so that the two-sphere quantities that shape a packing
+keep their physical values. Each is measured scaled against unscaled, within 1 %:
+
+- the deck arithmetic itself (params.json keeps the physical material and adds the model's);
+- the head-on impact: restitution just above the critical sticking velocity (where e_n(V) is steepest, so a
+  shifted V_cr would show at once) and sticking just below it, at e = 0.7;
+- the energy of separating a contact from equilibrium (pull-off deck, 1.5426 F_C δ_C (9.2));
+- the sliding, rolling and twisting limits of a pair at its equilibrium overlap.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from adpack import cli
+from scene import (EQUILIBRIUM_OVERLAP_RATIO, MU, RADIUS, THETA, WORK_OF_ADHESION, YOUNG, equal_spheres,
+                   header, material_words, read_dump_local_frames)
+
+LAMBDAS = (0.01, 0.001)
+
+
+def scaled(lam: float) -> dict[str, float]:
+    """The model material of docs/reduced_stiffness.md."""
+    s = lam ** 0.4
+    return {"E": YOUNG * lam, "w": WORK_OF_ADHESION * s, "mu": MU / s, "theta": THETA / s,
+            "twist_limit": 3 * math.pi / 16 * lam ** 0.2}
+
+
+def run_deck(lammps, capsys, scene: str, out, *params: str) -> dict:
+    code = cli.main(["run", scene, "--out", str(out), "--lmp", str(lammps.lmp), "--plugin", str(lammps.plugin),
+                     *params])
+    captured = capsys.readouterr()
+    assert code == 0, captured.err
+    return json.loads((out / "params.json").read_text())
+
+
+def test_deck_keeps_the_physical_material_and_scales_the_model(lammps, tmp_path, capsys):
+    physical = run_deck(lammps, capsys, "collision", tmp_path / "l1", "--V", "0.6")
+    reduced = run_deck(lammps, capsys, "collision", tmp_path / "l001", "--V", "0.6", "--stiffness_scale", "0.01")
+    want = scaled(0.01)
+    assert (reduced["E"], reduced["w"], reduced["mu"], reduced["theta"]) == (1e9, 0.03, 0.3, 0.01)
+    for key in ("E", "w", "mu", "theta", "twist_limit"):
+        assert reduced[f"{key}_model"] == pytest.approx(want[key], rel=1e-9), key
+    assert physical["E_model"] == physical["E"] and physical["w_model"] == physical["w"]
+    # v* kept, t* and the time step stretched by lambda^(-2/5) (t_c decides at both)
+    assert reduced["v_star"] == pytest.approx(physical["v_star"], rel=1e-9)
+    assert reduced["t_star"] / physical["t_star"] == pytest.approx(0.01 ** -0.4, rel=1e-9)
+    assert reduced["dt"] / physical["dt"] == pytest.approx(0.01 ** -0.4, rel=1e-9)
+    assert reduced["F_C"] / physical["F_C"] == pytest.approx(0.01 ** 0.4, rel=1e-9)
+
+
+@pytest.mark.parametrize("lam", LAMBDAS)
+def test_head_on_impact_outcome_is_kept(lammps, tmp_path, capsys, lam):
+    """V_cr = 3.3628 v* = 0.530 m/s at e = 0.7 (physics.md §9.3): stick at 0.5, and at 0.6 m/s
+    (V/v* = 3.81) the restitution e_n is steep in V, so it pins V_cr. dt_factor 0.002: at the decks' 0.02 a
+    contact forms up to V dt = 0.2 delta_C past delta = 0, and that phase (which differs between the two
+    materials) moves e_n by ~2 % this close to V_cr."""
+    outcomes = {}
+    for name, factor in (("physical", 1.0), ("reduced", lam)):
+        for V in ("0.5", "0.6"):
+            out = tmp_path / f"{name}-{V}"
+            run_deck(lammps, capsys, "collision", out, "--V", V, "--e", "0.7", "--stiffness_scale", repr(factor),
+                     "--dt_factor", "0.002")
+            outcomes[name, V] = json.loads((out / "result.json").read_text())
+    assert outcomes["physical", "0.5"]["stuck"] == 1 and outcomes["reduced", "0.5"]["stuck"] == 1
+    e_phys, e_red = outcomes["physical", "0.6"]["e_n"], outcomes["reduced", "0.6"]["e_n"]
+    assert 0.05 < e_phys < 0.5  # just above V_cr: a weak rebound
+    assert e_red == pytest.approx(e_phys, rel=1e-2)
+
+
+@pytest.mark.parametrize("lam", LAMBDAS)
+def test_separation_energy_is_kept(lammps, tmp_path, capsys, lam):
+    works = {}
+    for name, factor in (("physical", 1.0), ("reduced", lam)):
+        out = tmp_path / name
+        params = run_deck(lammps, capsys, "pulloff", out, "--stiffness_scale", repr(factor))
+        curve = np.loadtxt(out / "pulloff.txt")
+        alive = curve[:, 4] > 0
+        delta, force = curve[alive, 1], curve[alive, 2]
+        works[name] = np.trapezoid(force, delta)  # work of the pulling agent: (-F_N) d(-delta)
+        # (9.2): from equilibrium to the break at -delta_C, 1.542585 F_C delta_C (to the sampling)
+        assert works[name] / (params["F_C"] * params["delta_C"]) == pytest.approx(1.542585, rel=1e-2)
+    assert works["reduced"] == pytest.approx(works["physical"], rel=1e-2)
+
+
+def test_sliding_rolling_and_twisting_limits_are_kept(lammps, tmp_path):
+    """Three pairs at their own equilibrium overlap, dragged, rolled and twisted past their limits (as in
+    test_limits.py); the clamped |F_S|, |M_R|, |M_t| of λ = 0.01 equal the physical ones."""
+    limits = {}
+    for name, lam in (("physical", 1.0), ("reduced", 0.01)):
+        m = scaled(lam)
+        s = equal_spheres(w=m["w"], E=m["E"])
+        gap = 2 * RADIUS - EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
+        dt, steps, every = 1e-10 * lam ** -0.4, 20000, 500
+        script = header((-4 * RADIUS, 28 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 6 * RADIUS)) + f"""
+create_atoms 1 single 0 0 0
+create_atoms 1 single 0 0 {gap!r}
+create_atoms 1 single {10 * RADIUS!r} 0 0
+create_atoms 1 single {10 * RADIUS!r} 0 {gap!r}
+create_atoms 1 single {20 * RADIUS!r} 0 0
+create_atoms 1 single {20 * RADIUS!r} 0 {gap!r}
+set type 1 diameter {2 * RADIUS!r}
+set type 1 density 2500
+set atom 2 vx 0.01
+set atom 4 omega 0 1e5 0
+set atom 6 omega 0 0 1e5
+pair_style jkr/marshall twist_limit {m["twist_limit"]!r}
+pair_coeff * * {material_words(E=m["E"], w=m["w"], mu=m["mu"], theta=m["theta"], e=0.5)}
+neighbor {0.2 * RADIUS!r} bin
+timestep {dt!r}
+compute pl all pair/local p1 p2 p3 p4 p5 p6 p7
+compute ids all property/local patom1 patom2
+dump contacts all local {every} contacts.dump c_ids[1] c_ids[2] c_pl[*]
+dump_modify contacts format float %.17g
+run {steps}
+"""
+        lammps.run(script, tmp_path / name)
+        _, rows = read_dump_local_frames(tmp_path / name / "contacts.dump")[-1]
+
+        def last(atom: int, column: int) -> float:
+            match = rows[(rows[:, 0] == atom) | (rows[:, 1] == atom)]
+            assert len(match) == 1
+            return float(match[0, column])
+
+        limits[name] = {"sliding": last(1, 3), "rolling": last(3, 4), "twisting": last(5, 5)}
+        # each sits at its equilibrium limit: 2 mu F_C, 4 F_C theta R, c_t a0 2 mu F_C (9.9)
+        assert limits[name]["sliding"] == pytest.approx(2 * m["mu"] * s.F_C, rel=1e-3)
+        assert limits[name]["rolling"] == pytest.approx(4 * s.F_C * m["theta"] * s.R, rel=1e-3)
+    for effect in ("sliding", "rolling", "twisting"):
+        assert limits["reduced"][effect] == pytest.approx(limits["physical"][effect], rel=1e-2), effect

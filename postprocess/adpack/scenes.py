@@ -126,6 +126,12 @@ RULES: dict[str, Rule] = {
 }
 
 
+#: rules that differ in one scene: the collision deck chooses the tangential effects itself by default
+SCENE_RULES: dict[str, dict[str, Rule]] = {
+    "collision": {name: Rule("choice", choices=("on", "off", "auto")) for name in ("sliding", "rolling", "twisting")},
+}
+
+
 def _is_number(text: str) -> bool:
     try:
         float(text)
@@ -174,7 +180,7 @@ def validate(scene: str, values: dict[str, str]) -> None:
         if name not in known:
             raise ParameterError(
                 f"unknown parameter --{name} for scene {scene} (its parameters: {', '.join(sorted(known))})")
-        rule = RULES.get(name)
+        rule = SCENE_RULES.get(scene, {}).get(name, RULES.get(name))
         if rule is not None:
             rule.check(name, text)
         elif _is_number(known[name]) and not _is_number(text):

@@ -68,6 +68,11 @@ def test_small_deposition_params_are_the_decks_derived_values(small_deposition):
     assert p["H"] == pytest.approx(1 * p["L"], rel=1e-9)
     # seed section 2.2: U = sqrt(U0^2 + 2 g H), dU = (U - U0)/U0
     assert p["dU"] == pytest.approx(math.sqrt(p["U0"] ** 2 + 2 * p["g"] * p["H"]) / p["U0"] - 1, rel=1e-6)
+    # g = auto: the largest g with dU <= 1 % and p_g/p_i <= 1 % (seed 2.2, 3.1), never below 9.81
+    assert p["g_rule"] == "auto"
+    g_criteria = min(p["U0"] ** 2 * (1.01 ** 2 - 1) / (2 * p["H"]), 0.01 * 3 * p["U0"] ** 2 / (16 * p["rp"]))
+    assert p["g"] == pytest.approx(max(9.81, g_criteria), rel=1e-8)
+    assert p["g"] > 9.81 and p["dU"] == pytest.approx(0.01, rel=1e-6) and p["pg_pi"] < 0.01
     assert p["Ad"] == pytest.approx(p["w"] / (2 * p["rho"] * p["U0"] ** 2 * 0.5 * p["rp"]), rel=1e-9)
     # time step: 0.02 min(t_c, T0, 10 T_R); in flight: fall time / interval particles of volume 4/3 pi rp^3
     assert p["dt"] == pytest.approx(0.02 * min(p["t_hertz"], p["T_jkr"], 10 * p["T_rayleigh"]), rel=1e-8)

@@ -42,15 +42,14 @@ def test_fast_impact(lammps, tmp_path, radius, impact_parameter):
     hertz = hertz_max_overlap(params["m_eff"], V_n, params["E_eff"], params["R"])
     max_overlap = float(trace[:, 2].max())
     # normal restitution at the break of the contact (first traced step without contact after it): the
-    # relative velocity along the line of centres then. (The deck's e_n is taken when it detects the
-    # separation, later; for an oblique impact the line of centres keeps turning towards the relative
-    # velocity after the break, so that value grows with the detection delay.)
+    # relative velocity along the line of centres then. The deck stops at that step (fix halt) and
+    # reports the same; measured later, an oblique pair's line of centres would have turned towards the
+    # relative velocity and e_n would come out too large (0.727 instead of 0.669 at r = 1 um, b = 0.5).
     state = trace[:, 5]
     after_contact = np.nonzero(np.maximum.accumulate(state > 0) & (state == 0))[0]
     assert after_contact.size, "the contact never ended"
     e_n = -trace[after_contact[0], 4] / V_n
-    if impact_parameter == 0:
-        assert e_n == pytest.approx(result["e_n"], rel=1e-6)
+    assert e_n == pytest.approx(result["e_n"], rel=1e-6)
     print(f"r = {radius:g} m, b = {impact_parameter}: dt = {params['dt']:.4g} s, V_n/v* = {V_n / v_star:.1f}, "
           f"max overlap {max_overlap:.5g} m (ODE {oracle.max_overlap_ratio * delta_C:.5g}, Hertz {hertz:.5g}), "
           f"e_n = {e_n:.5f} (ODE {oracle.restitution:.5f}, e = {params['e']})")

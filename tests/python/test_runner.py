@@ -25,7 +25,7 @@ def run_cli(*argv: str) -> int:
 
 def test_deposition_defaults_are_the_seed_table_ii_values():
     defaults = scenes.deck_variables("deposition")
-    seed_table = {"N": 1000, "rp": 1e-6, "rho": 2500, "U0": 0.5, "g": 9.81, "L_rp": 20, "H_L": 4, "w": 0.03,
+    seed_table = {"N": 1000, "rp": 1e-6, "rho": 2500, "U0": 0.5, "L_rp": 20, "H_L": 4, "w": 0.03,
                   "mu": 0.3, "theta": 0.01}
     for name, value in seed_table.items():
         assert float(defaults[name]) == pytest.approx(value, rel=1e-12), name
@@ -96,6 +96,10 @@ def test_Ad_flag_derives_U0_from_the_runs_own_rp_w_rho(capsys, tmp_path):
         (["deposition", "--inputs", "x"], "--inputs is set by adpack run itself"),
         (["deposition", "--np", "0"], "--np 0: must be >= 1"),
         (["deposition", "stray"], "unexpected argument 'stray'"),
+        (["deposition", "--g", "strong"], "--g strong: must be a number or auto"),
+        (["deposition", "--g", "-1"], "--g -1: must be >= 0"),
+        (["deposition", "--stiffness_scale", "0"], "--stiffness_scale 0: must be in (0, 1]"),
+        (["collision", "--stiffness_scale", "2"], "--stiffness_scale 2: must be in (0, 1]"),
     ],
 )
 def test_bad_arguments_stop_before_anything_runs(argv, message, capsys, tmp_path):

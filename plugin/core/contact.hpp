@@ -21,6 +21,10 @@ namespace core {
 struct ContactRules {
   BreakRule break_rule = BreakRule::neck;  // D1
   double twist_coeff = 3.0 * pi / 16.0;    // D3: c_t of M_t,crit = c_t a F_crit
+  // Reduced-stiffness model (reduced_stiffness.hpp): factors on k_R (6.4) and k_Q (7.3) that give the
+  // rolling and twisting springs back their physical stiffness; exactly 1 for the physical material.
+  double rolling_stiffness_factor = 1.0;
+  double twisting_stiffness_factor = 1.0;
 };
 
 struct ContactInput {
@@ -143,7 +147,7 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
   }
 
   if constexpr (Fx::rolling) {
-    const double k_R = F_adhesive;  // (6.4): k_R = 4 F_C x^{3/2}; 0 in the Hertz branch
+    const double k_R = F_adhesive * rules.rolling_stiffness_factor;  // (6.4): 4 F_C x^{3/2}; 0 in the Hertz branch
     Vec3 spring = detail::load_vec3(history + Fx::rolling_slot);
     const RollingTorque rolling = rolling_torque(spring, rolling_velocity(R, in.omega_i, in.omega_j, n), n, k_R,
                                                  critical_rolling_displacement(p.theta, R), dt);
@@ -158,7 +162,7 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
     const double eta_Q = twisting_damping_coefficient(tangential_damping_coefficient(eta_N), a);  // (7.3)
     double spring = history[Fx::twisting_slot];
     const double M_t = twisting_torque(spring, twisting_rate(in.omega_i, in.omega_j, n),
-                                       twisting_stiffness(p.G_eff, a), eta_Q,
+                                       twisting_stiffness(p.G_eff, a) * rules.twisting_stiffness_factor, eta_Q,
                                        critical_twisting_torque(rules.twist_coeff, a, F_crit), dt);
     if (update_history) history[Fx::twisting_slot] = spring;
     torque_i += n * M_t;  // (7.2): torque on i = M_t n, on j = -M_t n

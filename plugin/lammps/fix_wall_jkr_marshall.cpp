@@ -42,7 +42,8 @@ FixWallJkrMarshall::FixWallJkrMarshall(LAMMPS *lmp, int narg, char **arg) :
     iarg += used;
   }
   keywords::require_valid_material(lmp, command, input);
-  wall_parameters = core::same_material(input.material(), model.damping_rule);
+  wall_parameters = core::same_material(model.model_material(input.material()), model.damping_rule);
+  contact_rules = model.contact_rules();
   size_history = core::history_size(model.effects);
 
   allocate_records(size_history);
@@ -110,7 +111,7 @@ template <class Fx> void FixWallJkrMarshall::apply_walls()
     in.omega_j = core::Vec3{0.0, 0.0, 0.0};
     in.dt = dt;
 
-    const core::ContactOutput out = core::compute_contact<Fx>(in, wall_parameters, model.rules, h, update_history);
+    const core::ContactOutput out = core::compute_contact<Fx>(in, wall_parameters, contact_rules, h, update_history);
     if (!out.touching) {
       for (int k = 0; k < size_history; k++) h[k] = 0.0;
       continue;

@@ -28,6 +28,7 @@ class FixWallJkrMarshall : public FixPerAtomRecord {
 
  private:
   adpack::lammps_adapter::ModelSettings model;
+  adpack::core::ContactRules contact_rules;    // the model's rules (model.contact_rules())
   adpack::core::PairParameters wall_parameters;
   bool has_lo, has_hi;
   double lo, hi;    // wall positions along z

@@ -38,7 +38,7 @@ int parse_model_keyword(LAMMPS_NS::LAMMPS *lmp, const std::string &command, int 
   const bool known = strcmp(keyword, "adhesion") == 0 || strcmp(keyword, "damping") == 0 ||
       strcmp(keyword, "sliding") == 0 || strcmp(keyword, "rolling") == 0 ||
       strcmp(keyword, "twisting") == 0 || strcmp(keyword, "break") == 0 ||
-      strcmp(keyword, "twist_limit") == 0;
+      strcmp(keyword, "twist_limit") == 0 || strcmp(keyword, "stiffness_scale") == 0;
   if (!known) return 0;
   if (iarg + 1 >= narg) lmp->error->all(FLERR, "{}: keyword {} needs a value", command, keyword);
   const char *value = arg[iarg + 1];
@@ -66,6 +66,12 @@ int parse_model_keyword(LAMMPS_NS::LAMMPS *lmp, const std::string &command, int 
       settings.rules.break_rule = core::BreakRule::pulloff;
     else
       lmp->error->all(FLERR, "{}: keyword break expects neck or pulloff, not '{}'", command, value);
+  } else if (strcmp(keyword, "stiffness_scale") == 0) {
+    const double lambda = numeric(FLERR, value, false, lmp);
+    if (core::validate_stiffness_scale(lambda))
+      lmp->error->all(FLERR, "{}: stiffness_scale = {} must be in (0, 1] (1 = the physical material)", command,
+                      value);
+    settings.stiffness_scale = lambda;
   } else {    // twist_limit
     const double c_t = numeric(FLERR, value, false, lmp);
     if (!(c_t >= 0.0) || !std::isfinite(c_t))

@@ -1,12 +1,13 @@
 /* adpack LAMMPS adapter: the keywords shared by pair_style jkr/marshall and fix wall/jkr/marshall.
    Effects and rules (design.md, "LAMMPS interface"):
      adhesion on|off  damping on|off|marshall  sliding on|off  rolling on|off  twisting on|off
-     break neck|pulloff  twist_limit <c_t>
+     break neck|pulloff  twist_limit <c_t>  stiffness_scale <lambda> (reduced-stiffness model, 0 < lambda <= 1)
    Material (pair_coeff / wall): E <Pa> nu <-> w <J/m^2> e <-> mu <-> theta <rad>, any order, all six required.
    Parsing only: the physics behind each value lives in plugin/core. */
 #pragma once
 
 #include "core/contact.hpp"
+#include "core/reduced_stiffness.hpp"
 
 #include <string>
 
@@ -18,10 +19,18 @@ namespace adpack {
 namespace lammps_adapter {
 
 // Which effects are compiled into the contact loop, and the rules they follow.
+// `rules` and the materials are the user's (physical) values; with stiffness_scale < 1 the contact law
+// runs the reduced model of core/reduced_stiffness.hpp, built by contact_rules() and model_material().
 struct ModelSettings {
   core::EffectFlags effects{true, true, true, true, true};
   core::DampingRule damping_rule = core::DampingRule::exact;
   core::ContactRules rules{};
+  double stiffness_scale = 1.0;
+  core::ContactRules contact_rules() const { return core::reduced_stiffness_rules(rules, stiffness_scale); }
+  core::Material model_material(const core::Material &physical) const
+  {
+    return core::reduced_stiffness_material(physical, stiffness_scale);
+  }
 };
 
 // If arg[iarg] is an effect or rule keyword, reads it (and its value) into `settings` and returns the

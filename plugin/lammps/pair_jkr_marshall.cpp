@@ -191,15 +191,18 @@ void PairJkrMarshall::init_style()
                "(ghost atoms must carry velocities); found comm_modify vel no");
 
   // The constants of every type pair: explicit pair_coeff I J uses its own material; I != J
-  // without pair_coeff mixes the two types' materials (D9).
+  // without pair_coeff mixes the two types' materials (D9); both of the model material when
+  // stiffness_scale < 1 (the reduction commutes with D9's mixing).
+  contact_rules = model.contact_rules();
   const int n = atom->ntypes;
   for (int i = 1; i <= n; i++)
     for (int j = i; j <= n; j++) {
       core::PairParameters p;
       if (setflag[i][j])
-        p = core::same_material(given_material[index(i, j)], model.damping_rule);
+        p = core::same_material(model.model_material(given_material[index(i, j)]), model.damping_rule);
       else
-        p = core::mix(given_material[index(i, i)], given_material[index(j, j)], model.damping_rule);
+        p = core::mix(model.model_material(given_material[index(i, i)]),
+                      model.model_material(given_material[index(j, j)]), model.damping_rule);
       pair_parameters[index(i, j)] = pair_parameters[index(j, i)] = p;
     }
 
@@ -264,7 +267,7 @@ void PairJkrMarshall::report_time_scales()
   int hertz_i = 0, hertz_j = 0, osc_i = 0, osc_j = 0, rayleigh_type = 0;
   for (int i = 1; i <= n; i++) {
     if (!std::isfinite(min_radius[i])) continue;    // no atom of type i
-    const core::Material &m = given_material[index(i, i)];
+    const core::Material m = model.model_material(given_material[index(i, i)]);
     const double density = min_mass[i] / (4.0 / 3.0 * core::pi * std::pow(min_radius[i], 3));
     const double t_r = core::rayleigh_time(min_radius[i], density, core::shear_modulus(m.E, m.nu), m.nu);
     if (t_r < rayleigh) rayleigh = t_r, rayleigh_type = i;
@@ -356,7 +359,7 @@ core::ContactOutput PairJkrMarshall::contact_of(int i, int j, double *history, b
   in.omega_j = vec3(omega[j]);
   // without a history update core::compute_contact takes the stored springs as they are (no v dt)
   in.dt = update->dt;
-  return core::compute_contact<Fx>(in, pair_parameters[index(atom->type[i], atom->type[j])], model.rules,
+  return core::compute_contact<Fx>(in, pair_parameters[index(atom->type[i], atom->type[j])], contact_rules,
                                    history, update_history);
 }
 
@@ -631,26 +634,27 @@ void PairJkrMarshall::write_restart_settings(FILE *fp)
                         model.effects.rolling, model.effects.twisting,
                         model.damping_rule == core::DampingRule::marshall,
                         model.rules.break_rule == core::BreakRule::pulloff};
-  const double values[2] = {model.rules.twist_coeff, impact_speed};
+  const double values[3] = {model.rules.twist_coeff, impact_speed, model.stiffness_scale};
   fwrite(flags, sizeof(int), 7, fp);
-  fwrite(values, sizeof(double), 2, fp);
+  fwrite(values, sizeof(double), 3, fp);
 }
 
 void PairJkrMarshall::read_restart_settings(FILE *fp)
 {
   int flags[7];
-  double values[2];
+  double values[3];
   if (comm->me == 0) {
     utils::sfread(FLERR, flags, sizeof(int), 7, fp, nullptr, error);
-    utils::sfread(FLERR, values, sizeof(double), 2, fp, nullptr, error);
+    utils::sfread(FLERR, values, sizeof(double), 3, fp, nullptr, error);
   }
   MPI_Bcast(flags, 7, MPI_INT, 0, world);
-  MPI_Bcast(values, 2, MPI_DOUBLE, 0, world);
+  MPI_Bcast(values, 3, MPI_DOUBLE, 0, world);
   model.effects = core::EffectFlags{flags[0] != 0, flags[1] != 0, flags[2] != 0, flags[3] != 0, flags[4] != 0};
   model.damping_rule = flags[5] ? core::DampingRule::marshall : core::DampingRule::exact;
   model.rules.break_rule = flags[6] ? core::BreakRule::pulloff : core::BreakRule::neck;
   model.rules.twist_coeff = values[0];
   impact_speed = values[1];
+  model.stiffness_scale = values[2];
 }
 
 void PairJkrMarshall::write_restart(FILE *fp)

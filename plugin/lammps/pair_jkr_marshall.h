@@ -39,6 +39,7 @@ class PairJkrMarshall : public Pair {
 
  private:
   adpack::lammps_adapter::ModelSettings model;
+  adpack::core::ContactRules contact_rules;    // the model's rules (model.contact_rules()), set at init
   double impact_speed;    // speed of the Hertz contact time in the timestep advice [m/s]
   double advised_timestep;    // min(t_c/50, T0/50, T_R/5), physics.md 12.5 (report_time_scales) [s]
   int type_stride;    // ntypes + 1, set by allocate()

@@ -148,6 +148,8 @@ def analyse_run(
     if frame.n_atoms < 2:
         raise ValueError(f"{atoms_path}: the last frame (timestep {frame.timestep}) has {frame.n_atoms} atoms; nothing to analyse")
     packing = analyse_packing(frame)
+    packing_max = analyse_packing(frame, floor=packing.floor,
+                                  h=float(np.max(frame.positions[:, 2] + frame.radii) - packing.floor))
     history["timestep"].append(frame.timestep)
     history["n_atoms"].append(frame.n_atoms)
     history["h"].append(packing.h)
@@ -176,6 +178,7 @@ def analyse_run(
         "definitions": {
             "h": "mean top (z + r) of the exposed spheres (no higher sphere within horizontal distance r_i + r_j) above the floor",
             "floor": "lowest sphere bottom min(z - r)",
+            "h_max, phi_slab_hmax": "the same with h = the highest sphere top above the floor",
             "phi_slab": "exact sphere volume (caps) in floor + [0.3 h, 0.8 h] over Lx Ly times slab thickness",
             "Z_geometric": f"centre distance < (r_i + r_j)(1 + {options.contact_tolerance:g}); mean over centres in the slab",
             "Z_network": "contacts with state 1 (compressed) or 2 (necked) in the contact dump; mean over centres in the slab",
@@ -194,6 +197,9 @@ def analyse_run(
         "slab": [packing.slab_lower, packing.slab_upper],
         "phi_slab": packing.phi_slab,
         "n_exposed": packing.n_exposed,
+        # the seed's "h as packing height" read as the highest sphere top (an alternative reading)
+        "h_max": packing_max.h,
+        "phi_slab_hmax": packing_max.phi_slab,
         **_z_keys("Z_geometric", geometric),
         "gr": rdf.as_dict() if rdf is not None else {"r": [], "g": [], "note": rdf_note},
         "dump_column_means": {

@@ -1,7 +1,7 @@
 // Reduced-stiffness adhesive DEM (plugin/core/reduced_stiffness.hpp, docs/reduced_stiffness.md): a model
 // material with E lowered by lambda keeps, within 1 % (the derivation says exactly), the two-sphere
 // quantities that shape a packing — the damped critical sticking velocity, the energy of one stick and
-// pull-off cycle, the sliding limit at pull-off and the rolling and twisting limit torques — while its
+// pull-off cycle, the sliding limit at pull-off, the rolling and twisting limit torques and springs — while its
 // contact time grows as lambda^(-2/5).
 #include <gtest/gtest.h>
 
@@ -102,8 +102,9 @@ TEST(ReducedStiffness, FactorsAreExactlyOneAtLambdaOneAndValidated) {
   EXPECT_EQ(s.modulus, 1.0);
   EXPECT_EQ(s.adhesion, 1.0);
   EXPECT_EQ(s.friction, 1.0);
-  EXPECT_EQ(s.rolling_angle, 1.0);
   EXPECT_EQ(s.twist_coeff, 1.0);
+  EXPECT_EQ(s.rolling_stiffness, 1.0);
+  EXPECT_EQ(s.twisting_stiffness, 1.0);
   EXPECT_EQ(validate_stiffness_scale(1.0), nullptr);
   EXPECT_EQ(validate_stiffness_scale(1e-3), nullptr);
   EXPECT_STREQ(validate_stiffness_scale(0.0), "stiffness_scale");
@@ -156,33 +157,53 @@ TEST(ReducedStiffness, SlidingLimitAtPulloffKept) {
   for (double lambda : lambdas) EXPECT_NEAR(limit(reduced(lambda)) / F_phys, 1.0, 1e-2) << lambda;
 }
 
-TEST(ReducedStiffness, RollingAndTwistingLimitTorquesKept) {
-  // At equal x = a/a0 (the equilibrium x = 1 and a necked x): rolling 4 F_C x^(3/2) theta R, twisting
-  // c_t a F_crit with the scaled c_t.
+TEST(ReducedStiffness, RollingAndTwistingSpringsAndLimitsKept) {
+  // At equal x = a/a0 (the equilibrium x = 1 and a necked x): the limit torques, rolling 4 F_C x^(3/2)
+  // theta R and twisting c_t a F_crit, and the elastic torques of a small rotation (the springs k_R and
+  // k_Q, which the reduced model keeps physical).
   for (double ov : {equilibrium_overlap_ratio, -0.9}) {
-    auto torques = [ov](const PairParameters& p, double c_t) {
+    auto torques = [ov](const PairParameters& p, const ContactRules& rules, double omega, double dt) {
       const JkrScales s = jkr_scales(p.E_eff, p.w, R);
-      ContactInput in = resting_pair(n_ref, ov * s.delta_C, worked_example_radius, 2.0 * m_eff, 1e-7);
-      in.omega_i = t_ref * 1e9;  // rolls past the limit in one step
+      ContactInput in = resting_pair(n_ref, ov * s.delta_C, worked_example_radius, 2.0 * m_eff, dt);
+      in.omega_i = t_ref * omega;
       double hr[RollingOnly::history_size] = {1.0};
-      const double rolling = compute_contact<RollingOnly>(in, p, ContactRules{}, hr).rolling_torque;
-      in.omega_i = n_ref * 1e9;  // twists past the limit in one step
-      ContactRules rules;
-      rules.twist_coeff = c_t;
+      const double rolling = compute_contact<RollingOnly>(in, p, rules, hr).rolling_torque;
+      in.omega_i = n_ref * omega;
       double ht[TwistingOnly::history_size] = {1.0};
       const double twisting = compute_contact<TwistingOnly>(in, p, rules, ht).twisting_torque;
       return std::make_pair(rolling, twisting);
     };
-    const double c_t = 3.0 * pi / 16.0;
-    const auto phys = torques(physical(), c_t);
     const PairParameters p = physical();
     const JkrScales s = jkr_scales(p.E_eff, p.w, R);
     const double x = contact_radius_ratio(ov);
-    EXPECT_NEAR(phys.first / (4.0 * s.F_C * std::pow(x, 1.5) * p.theta * R), 1.0, 1e-9);
+    // Undamped spring increments: e = 1 leaves eta_Q = 0, so the elastic twisting torque is k_Q Omega dt.
+    const PairParameters p_elastic = physical(1.0);
+    const auto limit_phys = torques(p, ContactRules{}, 1e9, 1e-7);       // past both limits in one step
+    const auto spring_phys = torques(p_elastic, ContactRules{}, 1e2, 1e-9);  // 1e-7 rad: elastic
+    EXPECT_NEAR(limit_phys.first / (4.0 * s.F_C * std::pow(x, 1.5) * p.theta * R), 1.0, 1e-9);
+    EXPECT_NEAR(spring_phys.first / (4.0 * s.F_C * std::pow(x, 1.5) * R * 1e-7), 1.0, 1e-9);
+    EXPECT_LT(spring_phys.first, 1e-3 * limit_phys.first);
     for (double lambda : lambdas) {
-      const auto red = torques(reduced(lambda), c_t * stiffness_scaling(lambda).twist_coeff);
-      EXPECT_NEAR(red.first / phys.first, 1.0, 1e-2) << "rolling, lambda = " << lambda << ", ov = " << ov;
-      EXPECT_NEAR(red.second / phys.second, 1.0, 1e-2) << "twisting, lambda = " << lambda << ", ov = " << ov;
+      const ContactRules rules = reduced_stiffness_rules(ContactRules{}, lambda);
+      const auto limit_red = torques(reduced(lambda), rules, 1e9, 1e-7);
+      const auto spring_red = torques(reduced(lambda, 1.0), rules, 1e2, 1e-9);
+      EXPECT_NEAR(limit_red.first / limit_phys.first, 1.0, 1e-2) << "rolling limit, lambda = " << lambda;
+      EXPECT_NEAR(limit_red.second / limit_phys.second, 1.0, 1e-2) << "twisting limit, lambda = " << lambda;
+      EXPECT_NEAR(spring_red.first / spring_phys.first, 1.0, 1e-2) << "rolling spring, lambda = " << lambda;
+      EXPECT_NEAR(spring_red.second / spring_phys.second, 1.0, 1e-2) << "twisting spring, lambda = " << lambda;
     }
   }
+}
+
+TEST(ReducedStiffness, PhysicalRulesAreBitwiseUnchangedAtLambdaOne) {
+  const ContactRules r = reduced_stiffness_rules(ContactRules{}, 1.0);
+  EXPECT_EQ(r.twist_coeff, ContactRules{}.twist_coeff);
+  EXPECT_EQ(r.rolling_stiffness_factor, 1.0);
+  EXPECT_EQ(r.twisting_stiffness_factor, 1.0);
+  const Material m = reduced_stiffness_material(worked_example_material(0.7), 1.0);
+  const Material w = worked_example_material(0.7);
+  EXPECT_EQ(m.E, w.E);
+  EXPECT_EQ(m.w, w.w);
+  EXPECT_EQ(m.mu, w.mu);
+  EXPECT_EQ(m.theta, w.theta);
 }

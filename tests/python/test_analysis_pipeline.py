@@ -77,3 +77,24 @@ def test_non_periodic_box_is_flagged(tmp_path):
     # without images: 4 layers of 2 * 4 * 3 in-plane bonds and 3 * 16 vertical ones, 144 bonds on 64 spheres
     # (5.5 with the periodic images)
     assert run.summary["Z_geometric_mean_all"] == pytest.approx(2 * 144 / 64)
+
+
+def test_height_as_the_highest_top_is_reported_beside_the_exposed_mean(tmp_path):
+    """One sphere on top of a 6 x 6 x 8 cubic stack: h (mean exposed top) hardly moves, h_max is that
+    sphere's top, and phi_slab_hmax is the volume fraction of the slab 0.3 h_max .. 0.8 h_max."""
+    positions, lo, hi = simple_cubic(6, 8, D)
+    radii = np.full(len(positions), 0.5 * D * (1 + 1e-6))
+    top = positions[:, 2].max()
+    extra = np.array([[positions[0, 0], positions[0, 1], top + 2.0 * D]])  # a gap of one diameter above the stack
+    positions = np.vstack([positions, extra])
+    radii = np.append(radii, 0.5 * D)
+    hi = hi.copy()
+    hi[2] = top + 3 * D
+    (tmp_path / "atoms.dump").write_text(atoms_frame_text(100, lo, hi, sphere_columns(positions, radii)))
+    run = analyse_run(tmp_path / "atoms.dump", options=AnalysisOptions(n_bootstrap=0))
+    floor = run.summary["floor"]
+    assert run.summary["h_max"] == pytest.approx(top + 2.5 * D - floor, rel=1e-9)  # = 10 d
+    assert run.summary["h"] < 8.1 * D < run.summary["h_max"]
+    # slab 0.3 * 10 d .. 0.8 * 10 d = 3 d .. 8 d holds layers 4..8 whole: phi = pi/6; with h (8 d) the
+    # slab 2.4 d .. 6.4 d, also pi/6 to the caps' symmetry
+    assert run.summary["phi_slab_hmax"] == pytest.approx(np.pi / 6, rel=1e-3)

@@ -24,7 +24,25 @@ def adhesion_figure(points: Sequence[dict], title: str = "") -> Figure:
     phi_axes = figure.add_subplot(1, 2, 1)
     z_axes = figure.add_subplot(1, 2, 2)
     known = [p for p in points if p.get("Ad") is not None and p["Ad"] > 0]
-    ads = [p["Ad"] for p in known]
+    _draw_references(phi_axes, z_axes, [p["Ad"] for p in known], SEED_TABLE_III)
+    for k, p in enumerate(known):
+        label = p.get("label") or f"run {k + 1}"
+        phi_axes.plot(p["Ad"], p["phi_slab"], "o", ms=6, label=label if len(known) <= 8 else None)
+        z_axes.plot(p["Ad"], p["Z_geometric_mean"], "o", ms=6, label=f"{label} (geometric)" if len(known) <= 8 else None)
+        if p.get("Z_network_mean") is not None:
+            z_axes.plot(p["Ad"], p["Z_network_mean"], "s", ms=5, mfc="none", color=z_axes.lines[-1].get_color(),
+                        label=f"{label} (network)" if len(known) <= 8 else None)
+    _finish_axes(phi_axes, z_axes)
+    if not known:
+        phi_axes.set_title("no run parameters: Ad unknown")
+    if title:
+        figure.suptitle(title)
+    return figure
+
+
+def _draw_references(phi_axes, z_axes, ads: Sequence[float], table: Sequence[Sequence[float]]) -> None:
+    """Seed eq. 10 and the Z fit (solid where they describe the seed's data, dashed elsewhere), Table III
+    (rows of Ad, φ, Z), the regime bounds and the reference levels, over a log-Ad range covering ``ads``."""
     lo = min([1e-4] + [a / 3 for a in ads])
     hi = max([1e3] + [a * 3 for a in ads])
     ad = np.geomspace(lo, hi, 400)
@@ -40,9 +58,9 @@ def adhesion_figure(points: Sequence[dict], title: str = "") -> Figure:
     z_axes.plot(ad[z_valid], z_curve[z_valid], "r-", lw=1.2, label="seed: 3.915 − 1.113 log10 Ad")
     for part in (ad < 1.0, ad > 20.0):
         z_axes.plot(ad[part], z_curve[part], "r--", lw=0.8)
-    table = np.array(SEED_TABLE_III)
-    phi_axes.plot(table[:, 0], table[:, 1], "x", color="grey", label="seed Table III")
-    z_axes.plot(table[:, 0], table[:, 2], "x", color="grey", label="seed Table III")
+    rows = np.array([[float(v) for v in row[:3]] for row in table])
+    phi_axes.plot(rows[:, 0], rows[:, 1], "x", color="grey", label="seed Table III")
+    z_axes.plot(rows[:, 0], rows[:, 2], "x", color="grey", label="seed Table III")
     for level in (4, 6):
         z_axes.axhline(level, color="grey", ls="--", lw=0.6)
     for axes in (phi_axes, z_axes):
@@ -50,13 +68,10 @@ def adhesion_figure(points: Sequence[dict], title: str = "") -> Figure:
             axes.axvline(bound, color="grey", lw=0.5, ls=":")
     for name, x in (("RCP", 1e-3), ("RLP", 0.1), ("adhesion", 4.5), ("asymptotic", 100.0)):
         phi_axes.text(x, 0.02, name, ha="center", fontsize=7, color="grey")
-    for k, p in enumerate(known):
-        label = p.get("label") or f"run {k + 1}"
-        phi_axes.plot(p["Ad"], p["phi_slab"], "o", ms=6, label=label if len(known) <= 8 else None)
-        z_axes.plot(p["Ad"], p["Z_geometric_mean"], "o", ms=6, label=f"{label} (geometric)" if len(known) <= 8 else None)
-        if p.get("Z_network_mean") is not None:
-            z_axes.plot(p["Ad"], p["Z_network_mean"], "s", ms=5, mfc="none", color=z_axes.lines[-1].get_color(),
-                        label=f"{label} (network)" if len(known) <= 8 else None)
+
+
+def _finish_axes(phi_axes, z_axes) -> None:
+    """Log Ad axes, the fixed φ and Z ranges, labels and legends."""
     phi_axes.set_xscale("log")
     z_axes.set_xscale("log")
     phi_axes.set_ylim(0.0, 0.7)
@@ -67,8 +82,49 @@ def adhesion_figure(points: Sequence[dict], title: str = "") -> Figure:
     z_axes.set_ylabel("mean Z")
     phi_axes.legend(fontsize=7)
     z_axes.legend(fontsize=7)
-    if not known:
-        phi_axes.set_title("no run parameters: Ad unknown")
+
+
+def study_figure(cases: Sequence, table: Sequence[dict] | None = None, title: str = "") -> Figure:
+    """φ(Ad) and Z(Ad) of a study's cases, mean ± standard error over the seeds, with the seed's fits and Table III.
+
+    Parameters
+    ----------
+    cases : sequence of adpack.study.CaseSummary
+        ``Ad``, ``means`` and ``sems`` (keys ``phi_slab``, ``Z_geometric_mean``, ``Z_network_mean``); cases
+        without a positive Ad or without a mean φ are skipped.
+    table : sequence of dict, optional
+        Rows of seed Table III (keys ``Ad``, ``phi``, ``Z``); default the values in
+        :data:`adpack.analysis.adhesion.SEED_TABLE_III`.
+    title : str
+    """
+    figure = new_figure(11.0, 4.6)
+    phi_axes = figure.add_subplot(1, 2, 1)
+    z_axes = figure.add_subplot(1, 2, 2)
+    known = [c for c in cases if c.Ad is not None and c.Ad > 0 and np.isfinite(c.means.get("phi_slab", np.nan))]
+    rows = SEED_TABLE_III if table is None else [(float(r["Ad"]), float(r["phi"]), float(r["Z"])) for r in table]
+    _draw_references(phi_axes, z_axes, [c.Ad for c in known], rows)
+
+    def error(case, key: str) -> float:
+        value = case.sems.get(key)
+        return 0.0 if value is None or not np.isfinite(value) else float(value)
+
+    if known:
+        ad = np.array([c.Ad for c in known])
+        order = np.argsort(ad)
+        ad = ad[order]
+        ordered = [known[i] for i in order]
+        phi_axes.errorbar(ad, [c.means["phi_slab"] for c in ordered], yerr=[error(c, "phi_slab") for c in ordered],
+                          fmt="o-", ms=5, lw=0.8, capsize=3, color="C0", label="this study (mean ± s.e.)")
+        z_axes.errorbar(ad, [c.means.get("Z_geometric_mean", np.nan) for c in ordered],
+                        yerr=[error(c, "Z_geometric_mean") for c in ordered], fmt="o-", ms=5, lw=0.8, capsize=3,
+                        color="C0", label="this study, geometric")
+        network = [c.means.get("Z_network_mean", np.nan) for c in ordered]
+        if np.isfinite(network).any():
+            z_axes.errorbar(ad, network, yerr=[error(c, "Z_network_mean") for c in ordered], fmt="s--", ms=5,
+                            mfc="none", lw=0.8, capsize=3, color="C1", label="this study, network")
+    else:
+        phi_axes.set_title("no analysed case with a known Ad")
+    _finish_axes(phi_axes, z_axes)
     if title:
         figure.suptitle(title)
     return figure

@@ -15,6 +15,7 @@ from typing import Sequence
 SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "run": ("adpack.runner", "run a scene (deposition, collision, pulloff) in LAMMPS"),
     "analyze": ("adpack.analyze_cmd", "analyse a run folder or dumps: numbers and figures"),
+    "study": ("adpack.study_cmd", "sweep the deposition scene over cases x seeds: resumable, table and figure"),
 }
 
 

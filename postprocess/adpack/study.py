@@ -1,0 +1,975 @@
+r"""Sweeps of the deposition scene over cases × seeds: plan, run (resumably), analyse, summarise.
+
+A *study* is a list of :class:`Case` (each a triple rp, U0, w, SI) times ``K`` seeds, with the same
+pass-through deck parameters for every run.  Every (case, seed) pair is a :class:`Job` whose run folder,
+``DIR/runs/<case label>/seed-<seed>/``, is an ordinary ``adpack run deposition`` folder.  The study
+
+1. describes itself in ``DIR/study.json`` (cases, seeds, pass-through parameters) and refuses a folder that
+   holds a different study (unless forced);
+2. sorts the run folders: finished and analysed (``run.json`` with ``returncode == 0`` and
+   ``analysis.json``) are skipped; finished but not analysed are analysed; unfinished ones (no ``run.json``,
+   a non-zero ``returncode``, or parameters of another study) are moved aside into
+   ``DIR/failed/<label>-seed-<seed>-<n>`` and run again;
+3. runs the pending jobs, ``jobs`` at a time, each one LAMMPS rank (the launcher is injectable);
+4. analyses each finished run (:func:`adpack.pipeline.analyse_run` -> ``analysis.json``);
+5. writes ``study_runs.csv`` (one row per run), ``study.csv`` (one row per case: mean and standard error over
+   the seeds) and the figure ``study_phi_Z_vs_Ad.png``, all atomically.
+
+The adhesion number is Ad = w / (2 rho U0^2 R), R = rp / 2 (:func:`adpack.scenes.adhesion_number`).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+import threading
+import time
+from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
+from dataclasses import asdict, dataclass, field
+from datetime import datetime
+from importlib import resources
+from pathlib import Path
+from typing import Callable, Iterable, Sequence, TextIO
+
+import numpy as np
+
+from . import __version__, scenes
+from .pipeline import AnalysisOptions, analyse_run, find_dump
+from .results_io import write_csv_atomic, write_json_atomic
+
+SCENE = "deposition"
+STUDY_FILE = "study.json"
+RUNS_CSV = "study_runs.csv"
+CASES_CSV = "study.csv"
+FIGURE_FILE = "study_phi_Z_vs_Ad.png"
+ANALYSIS_FILE = "analysis.json"
+COLLECT_FILE = "collected.json"
+
+#: the seed paper's density (Table II), used to turn the presets' Ad into (rp, U0, w)
+SEED_RHO = 2500.0
+#: lowest injection speed of the fig3 preset (the seed's own runs at Ad = 80 - 500 used 0.2 m/s)
+FIG3_MIN_U0 = 0.2
+
+#: per-run quantities taken from analysis.json (CSV columns, and averaged per case)
+QUANTITIES = ("phi_slab", "Z_geometric_mean", "Z_network_mean", "fn_theta", "fn_beta", "ft_theta", "ft_beta")
+#: per-case columns: quantity name -> column stem (``<stem>_mean``, ``<stem>_sem``)
+CASE_STEMS = {"phi_slab": "phi", "Z_geometric_mean": "Z_geometric", "Z_network_mean": "Z_network",
+              "fn_theta": "fn_theta", "fn_beta": "fn_beta", "ft_theta": "ft_theta", "ft_beta": "ft_beta"}
+
+#: deck variables a study sets itself for every run
+STUDY_VARIABLES = ("seed", "rp", "U0", "w")
+
+
+class StudyError(Exception):
+    """Bad study input or a conflicting study folder; the message names the offending option or folder."""
+
+
+# --- cases and presets ------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Case:
+    """One point of a study: the particle radius, injection speed and work of adhesion (SI).
+
+    Attributes
+    ----------
+    label : str
+        Folder-safe name, unique within the study (``runs/<label>/``).
+    rp : float
+        Particle radius [m].
+    U0 : float
+        Injection speed [m/s].
+    w : float
+        Work of adhesion [J/m²].
+    """
+
+    label: str
+    rp: float
+    U0: float
+    w: float
+
+    def adhesion_number(self, rho: float) -> float:
+        """Ad = w / (2 rho U0² R), R = rp / 2, with particle density ``rho`` [kg/m³]."""
+        return scenes.adhesion_number(self.w, rho, self.U0, self.rp)
+
+    def assignments(self) -> dict[str, str]:
+        """The deck variables this case sets (text as passed to LAMMPS)."""
+        return {"rp": _number_text(self.rp), "U0": _number_text(self.U0), "w": _number_text(self.w)}
+
+
+@dataclass(frozen=True)
+class Preset:
+    """A named list of cases with a one-line description and deck values it fixes.
+
+    Attributes
+    ----------
+    name : str
+    description : str
+        One line: what the cases are and how they were chosen.
+    cases : tuple of Case
+    params : tuple of (str, str)
+        Deck variables the preset fixes for every run (they cannot be passed through).
+    """
+
+    name: str
+    description: str
+    cases: tuple[Case, ...]
+    params: tuple[tuple[str, str], ...] = ()
+
+
+def _number_text(value: float) -> str:
+    return f"{value:.12g}"
+
+
+def _ad_label(Ad: float) -> str:
+    return f"Ad{Ad:g}"
+
+
+def triple_label(rp: float, U0: float, w: float) -> str:
+    """The label of an explicit (rp, U0, w) case: ``rp<rp>_U0<U0>_w<w>``."""
+    return f"rp{rp:g}_U0{U0:g}_w{w:g}"
+
+
+def _case_from_ad(label: str, Ad: float, rp: float, w: float, rho: float) -> Case:
+    return Case(label, rp, scenes.injection_speed_for(Ad, w, rho, rp), w)
+
+
+def fig3_case(Ad: float, rp: float = 1e-6, w: float = 0.03, rho: float = SEED_RHO,
+              min_U0: float = FIG3_MIN_U0) -> Case:
+    """The fig3 rule: rp and w fixed, U0 from Ad; where that U0 is below ``min_U0``, U0 = ``min_U0`` and w from Ad.
+
+    Parameters
+    ----------
+    Ad : float
+        Adhesion number (> 0).
+    rp, w, rho : float
+        Radius [m], work of adhesion [J/m²] and density [kg/m³] of the base case.
+    min_U0 : float
+        Lowest admitted injection speed [m/s].
+    """
+    U0 = scenes.injection_speed_for(Ad, w, rho, rp)
+    if U0 < min_U0:
+        U0 = min_U0
+        w = Ad * 2.0 * rho * U0 ** 2 * 0.5 * rp
+    return Case(_ad_label(Ad), rp, U0, w)
+
+
+_TABLE1 = (
+    Case("a-Ad48", 1e-6, 0.5, 0.03),
+    Case("b-Ad9.6", 5e-6, 0.5, 0.03),
+    Case("c-Ad4.8", 10e-6, 0.5, 0.03),
+)
+
+FIG3_AD = (1e-3, 1e-2, 0.1, 0.5, 1.0, 2.4, 4.8, 9.6, 20.0, 48.0, 100.0, 500.0)
+
+PRESETS: dict[str, Preset] = {
+    preset.name: preset
+    for preset in (
+        Preset("table1",
+               "seed Table I rows with L = 20 rp (N = 1000 in the seed): rp = 1, 5, 10 um, U0 = 0.5 m/s, "
+               "w = 30 mJ/m^2 (Table III cases a, b, c: Ad = 48, 9.6, 4.8)",
+               _TABLE1, (("L_rp", "20"),)),
+        Preset("table3",
+               "seed Table III cases a-e (Ad = 48, 9.6, 4.8, 2.4, 0.96): a, b, c as table1; d and e with "
+               "rp = 1 um, w = 30 mJ/m^2 and U0 = sqrt(w / (2 rho Ad R)) (2.236 and 3.536 m/s)",
+               _TABLE1 + (_case_from_ad("d-Ad2.4", 2.4, 1e-6, 0.03, SEED_RHO),
+                          _case_from_ad("e-Ad0.96", 0.96, 1e-6, 0.03, SEED_RHO)),
+               (("L_rp", "20"),)),
+        Preset("fig3",
+               "phi(Ad) and Z(Ad) over Ad = 1e-3 ... 500 (12 values): rp = 1 um, w = 30 mJ/m^2, "
+               "U0 = sqrt(w / (2 rho Ad R)); where that is below 0.2 m/s (Ad > 150), U0 = 0.2 m/s and "
+               "w = 2 rho U0^2 R Ad (the seed: w = 50-250 mJ/m^2 at 0.2 m/s)",
+               tuple(fig3_case(Ad) for Ad in FIG3_AD)),
+    )
+}
+
+
+def preset_listing(rho: float = SEED_RHO) -> str:
+    """Text of ``--list-presets``: each preset, its description and its cases."""
+    lines = []
+    for preset in PRESETS.values():
+        lines.append(f"{preset.name}: {preset.description}")
+        if preset.params:
+            lines.append("  fixed: " + " ".join(f"--{k} {v}" for k, v in preset.params))
+        for case in preset.cases:
+            lines.append(f"  {case.label:<10} rp = {case.rp:.4g} m  U0 = {case.U0:.4g} m/s  w = {case.w:.4g} J/m^2  "
+                         f"Ad = {case.adhesion_number(rho):.4g}")
+    return "\n".join(lines)
+
+
+def seed_table(number: int) -> list[dict[str, str]]:
+    """Rows of the seed paper's Table I (``number = 1``) or III (``3``) shipped with the package.
+
+    Returns
+    -------
+    list of dict
+        Column name -> text, comment lines (``#``) skipped.
+    """
+    text = (resources.files("adpack") / "data" / f"seed_table{number}.csv").read_text(encoding="utf-8")
+    body = "\n".join(line for line in text.splitlines() if line.strip() and not line.startswith("#"))
+    return list(csv.DictReader(io.StringIO(body)))
+
+
+# --- the study specification -------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class StudySpec:
+    """Everything that defines a study (and is compared with an existing ``study.json``).
+
+    Attributes
+    ----------
+    name : str
+        Preset name, or ``custom``.
+    cases : tuple of Case
+    seeds : int
+        Seeds per case.
+    params : dict
+        Pass-through deck variables (plus a preset's fixed ones), the same for every run.
+    """
+
+    name: str
+    cases: tuple[Case, ...]
+    seeds: int
+    params: dict[str, str] = field(default_factory=dict)
+
+    def seed(self, case_index: int, k: int) -> int:
+        """Seed of run ``k`` of case ``case_index`` (see :func:`seed_for`)."""
+        return seed_for(case_index, k)
+
+    def rho(self) -> float:
+        """Particle density of the runs (pass-through or the deck default)."""
+        return float(self.params.get("rho", scenes.deck_variables(SCENE)["rho"]))
+
+    def N(self) -> int:
+        """Number of particles of the runs (pass-through or the deck default)."""
+        return int(self.params.get("N", scenes.deck_variables(SCENE)["N"]))
+
+    def identity(self) -> dict:
+        """The comparable part of ``study.json``."""
+        return {"scene": SCENE, "cases": [asdict(c) for c in self.cases], "seeds": self.seeds,
+                "params": dict(sorted(self.params.items()))}
+
+    def description(self) -> dict:
+        """The content of ``study.json``."""
+        rho = self.rho()
+        return {
+            "adpack_version": __version__,
+            "name": self.name,
+            **self.identity(),
+            "case_details": [
+                {**asdict(c), "Ad": c.adhesion_number(rho), "seeds": [self.seed(i, k) for k in range(self.seeds)]}
+                for i, c in enumerate(self.cases)
+            ],
+            "seed_rule": "seed = 1000 + 7919 k + 104729 i (case index i, run k, both from 0)",
+            "layout": "runs/<label>/seed-<seed>/ (adpack run folders); failed/ holds unfinished folders moved aside",
+        }
+
+
+def seed_for(case_index: int, k: int) -> int:
+    """Deterministic seed of run ``k`` (0-based) of case ``case_index`` (0-based): 1000 + 7919 k + 104729 i (≥ 1)."""
+    if case_index < 0 or k < 0:
+        raise ValueError(f"seed_for: indices must be >= 0, got case {case_index}, run {k}")
+    return 1000 + 7919 * k + 104729 * case_index
+
+
+def _parse_positive(option: str, text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise StudyError(f"{option} {text}: must be a number") from None
+    if not (math.isfinite(value) and value > 0):
+        raise StudyError(f"{option} {text}: must be > 0")
+    return value
+
+
+def parse_ad_list(text: str) -> list[float]:
+    """``"48,2.4"`` -> ``[48.0, 2.4]``; every value finite and > 0, none twice."""
+    items = [item.strip() for item in text.split(",")]
+    if not text.strip() or any(not item for item in items):
+        raise StudyError(f"--Ad {text!r}: expected a comma-separated list of adhesion numbers, e.g. 48,9.6,4.8")
+    values = [_parse_positive("--Ad", item) for item in items]
+    for i, value in enumerate(values):
+        if value in values[:i]:
+            raise StudyError(f"--Ad {value:g} given twice")
+    return values
+
+
+def parse_case(text: str) -> tuple[float, float, float]:
+    """``"1e-6,0.5,0.03"`` -> (rp, U0, w), SI, each > 0."""
+    items = [item.strip() for item in text.split(",")]
+    if len(items) != 3 or not all(items):
+        raise StudyError(f"--case {text!r}: expected rp,U0,w (three numbers, SI), e.g. --case 1e-6,0.5,0.03")
+    rp, U0, w = (_parse_positive(f"--case {text!r}:", item) for item in items)
+    return rp, U0, w
+
+
+def build_spec(*, preset: str | None = None, ad: str | None = None, case: Sequence[str] | None = None,
+               seeds: int = 3, extra: Sequence[str] = ()) -> StudySpec:
+    """Check the command-line input and return the study it describes.
+
+    Exactly one source of cases: ``preset``, ``ad`` (a comma-separated Ad list, U0 derived with the runs'
+    rp, w, rho) or ``case`` (repeatable ``rp,U0,w``).  ``extra`` holds the pass-through ``--NAME VALUE`` deck
+    parameters, validated against the deposition deck.
+
+    Raises
+    ------
+    StudyError
+        Naming the offending option or value.
+    """
+    from .runner import RunError, parse_scene_parameters
+
+    given = [name for name, value in (("--preset", preset), ("--Ad", ad), ("--case", case)) if value]
+    if not given:
+        raise StudyError("no cases: give --preset NAME, --Ad A1,A2,... or --case rp,U0,w "
+                         f"(presets: {', '.join(PRESETS)})")
+    if len(given) > 1:
+        raise StudyError(f"give one source of cases, not {' and '.join(given)} "
+                         "(--preset, --Ad and --case exclude each other)")
+    if seeds < 1:
+        raise StudyError(f"--seeds {seeds}: must be >= 1")
+    try:
+        params = parse_scene_parameters(list(extra))
+        scenes.validate(SCENE, params)
+    except (RunError, scenes.ParameterError) as exc:
+        raise StudyError(str(exc)) from None
+    if "seed" in params:
+        raise StudyError("--seed is set by adpack study for every run (use --seeds K for the number of seeds)")
+    if "U0" in params:
+        raise StudyError(f"--U0 {params['U0']}: the injection speed is set by each case (--Ad, --case or --preset)")
+    defaults = scenes.deck_variables(SCENE)
+    rho = float(params.get("rho", defaults["rho"]))
+    if preset:
+        if preset not in PRESETS:
+            raise StudyError(f"unknown preset '{preset}' (known presets: {', '.join(PRESETS)})")
+        chosen = PRESETS[preset]
+        fixed = dict(chosen.params)
+        for name in ("rp", "w", "rho", *fixed):
+            if name in params:
+                what = f"{name} = {fixed[name]}" if name in fixed else "rp, U0 and w of each case, for rho = 2500"
+                raise StudyError(f"--{name} {params[name]}: preset {preset} fixes {what}; "
+                                 "use --case or --Ad for other values")
+        return StudySpec(preset, chosen.cases, seeds, {**params, **fixed})
+    if ad:
+        rp = float(params.pop("rp", defaults["rp"]))
+        w = float(params.pop("w", defaults["w"]))
+        cases = []
+        for value in parse_ad_list(ad):
+            try:
+                cases.append(_case_from_ad(_ad_label(value), value, rp, w, rho))
+            except scenes.ParameterError as exc:
+                raise StudyError(str(exc)) from None
+        return StudySpec("custom", tuple(cases), seeds, params)
+    for name in ("rp", "w"):
+        if name in params:
+            raise StudyError(f"--{name} {params[name]}: each --case sets rp, U0 and w")
+    triples = [parse_case(text) for text in case or ()]
+    cases = []
+    for rp, U0, w in triples:
+        label = triple_label(rp, U0, w)
+        if any(c.label == label for c in cases):
+            raise StudyError(f"--case {rp:g},{U0:g},{w:g} given twice")
+        cases.append(Case(label, rp, U0, w))
+    return StudySpec("custom", tuple(cases), seeds, params)
+
+
+# --- jobs and their run folders ------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Job:
+    """One run of a study: a case, its seed, its run folder and every deck variable passed to it."""
+
+    case: Case
+    case_index: int
+    k: int
+    seed: int
+    folder: Path
+    assignments: dict[str, str] = field(hash=False)
+
+    @property
+    def name(self) -> str:
+        """``<label>-seed-<seed>`` (progress lines, the failed/ folder)."""
+        return f"{self.case.label}-seed-{self.seed}"
+
+    def run_arguments(self) -> list[str]:
+        """The ``adpack run`` arguments after the program name: ``run deposition --out FOLDER --NAME VALUE ...``."""
+        argv = ["run", SCENE, "--out", str(self.folder)]
+        for name, value in self.assignments.items():
+            argv += [f"--{name}", value]
+        return argv
+
+
+def make_jobs(spec: StudySpec, out: Path) -> list[Job]:
+    """Every (case, seed) job of ``spec`` with its run folder under ``out/runs`` (absolute), case by case."""
+    root = Path(out).absolute() / "runs"
+    jobs = []
+    for i, case in enumerate(spec.cases):
+        for k in range(spec.seeds):
+            seed = spec.seed(i, k)
+            assignments = {**spec.params, **case.assignments(), "seed": str(seed)}
+            jobs.append(Job(case, i, k, seed, root / case.label / f"seed-{seed}", assignments))
+    return jobs
+
+
+def _read_json(path: Path) -> dict | None:
+    try:
+        data = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+    return data if isinstance(data, dict) else None
+
+
+def folder_state(job: Job) -> str:
+    """State of a job's run folder.
+
+    Returns
+    -------
+    str
+        ``"absent"`` (no folder), ``"done"`` (run.json returncode 0 and analysis.json), ``"finished"``
+        (returncode 0, not analysed), ``"unfinished"`` (anything else: no run.json, a non-zero returncode,
+        or a run.json whose assignments are not this job's).
+    """
+    if not job.folder.exists():
+        return "absent"
+    run = _read_json(job.folder / "run.json")
+    if run is None or run.get("returncode") != 0:
+        return "unfinished"
+    recorded = run.get("assignments")
+    if isinstance(recorded, dict) and {k: str(v) for k, v in recorded.items()} != job.assignments:
+        return "unfinished"
+    return "done" if (job.folder / ANALYSIS_FILE).is_file() else "finished"
+
+
+def move_aside(folder: Path, failed_dir: Path, name: str) -> Path:
+    """Move ``folder`` to ``failed_dir/<name>-<n>`` (first free n ≥ 1) and return the new path."""
+    failed_dir.mkdir(parents=True, exist_ok=True)
+    n = 1
+    while (failed_dir / f"{name}-{n}").exists():
+        n += 1
+    target = failed_dir / f"{name}-{n}"
+    shutil.move(str(folder), str(target))
+    return target
+
+
+# --- launching -----------------------------------------------------------------------------------------------------
+
+#: a launcher runs one job to completion (creating its run folder) and returns the exit code
+Launcher = Callable[[Job], int]
+
+
+def adpack_executable() -> str:
+    """The ``adpack`` command for printed plans: the one next to this Python if installed there, else on PATH."""
+    local = Path(sys.executable).parent / "adpack"
+    if local.is_file():
+        return str(local.absolute())
+    found = shutil.which("adpack")
+    return str(Path(found).absolute()) if found else "adpack"
+
+
+@dataclass
+class SubprocessLauncher:
+    """Runs each job as ``python -m adpack.cli run deposition ... --out FOLDER`` (one LAMMPS rank).
+
+    Attributes
+    ----------
+    lmp, plugin : Path or None
+        Passed as ``--lmp`` / ``--plugin`` when given (else ``adpack run`` finds them).
+    log_dir : Path
+        The output of each ``adpack run`` goes to ``log_dir/<label>-seed-<seed>.log`` (LAMMPS's own screen
+        output is in the run folder's screen.txt).
+    """
+
+    lmp: Path | None
+    plugin: Path | None
+    log_dir: Path
+
+    def command(self, job: Job) -> list[str]:
+        """The argument vector that runs ``job``."""
+        return [sys.executable, "-m", "adpack.cli", *job.run_arguments(), *_tool_arguments(self.lmp, self.plugin)]
+
+    def __call__(self, job: Job) -> int:
+        self.log_dir.mkdir(parents=True, exist_ok=True)
+        env = dict(os.environ, PYTHONUNBUFFERED="1")
+        with open(self.log_dir / f"{job.name}.log", "a") as log:
+            return subprocess.run(self.command(job), stdout=log, stderr=subprocess.STDOUT, env=env,
+                                  stdin=subprocess.DEVNULL).returncode
+
+
+def _tool_arguments(lmp: Path | None, plugin: Path | None) -> list[str]:
+    argv: list[str] = []
+    if lmp is not None:
+        argv += ["--lmp", str(Path(lmp).absolute())]
+    if plugin is not None:
+        argv += ["--plugin", str(Path(plugin).absolute())]
+    return argv
+
+
+def plan_commands(jobs: Iterable[Job], lmp: Path | None = None, plugin: Path | None = None) -> list[str]:
+    """One shell-quoted ``adpack run deposition ... --out FOLDER`` line per job."""
+    program = adpack_executable()
+    return [shlex.join([program, *job.run_arguments(), *_tool_arguments(lmp, plugin)]) for job in jobs]
+
+
+def check_tools(lmp: Path | None, plugin: Path | None) -> None:
+    """Raise :class:`StudyError` unless LAMMPS and the plugin exist (as ``adpack run`` would look them up)."""
+    for given, env_name, default, what in (
+        (lmp, "ADPACK_LMP", scenes.REPO_ROOT / "build" / "lmp", "LAMMPS (lmp)"),
+        (plugin, "ADPACK_PLUGIN", scenes.REPO_ROOT / "build" / "adpackplugin.so", "the adpack plugin"),
+    ):
+        path = Path(given) if given is not None else Path(os.environ.get(env_name, default))
+        if not path.exists():
+            raise StudyError(f"{what} not found at {path}: run `bash scripts/setup.sh` (or pass --lmp/--plugin)")
+
+
+# --- records and statistics --------------------------------------------------------------------------------------------
+
+
+@dataclass
+class RunRecord:
+    """The headline numbers of one run of a study (a row of ``study_runs.csv``).
+
+    ``status`` is ``ok``, ``failed`` (LAMMPS or ``adpack run`` exited non-zero), ``missing`` (the launcher left
+    no run.json) or ``analysis_failed``.
+    """
+
+    label: str
+    rp: float
+    U0: float
+    w: float
+    Ad: float | None
+    seed: int | None
+    N: int | None
+    phi_slab: float | None = None
+    Z_geometric_mean: float | None = None
+    Z_network_mean: float | None = None
+    fn_theta: float | None = None
+    fn_beta: float | None = None
+    ft_theta: float | None = None
+    ft_beta: float | None = None
+    wall_time_s: float | None = None
+    status: str = "ok"
+    folder: str = ""
+
+    COLUMNS = ("label", "rp", "U0", "w", "Ad", "seed", "N", *QUANTITIES, "wall_time_s", "status", "folder")
+
+    def row(self) -> list:
+        """Values in the order of :attr:`COLUMNS`."""
+        return [getattr(self, name) for name in self.COLUMNS]
+
+
+@dataclass
+class CaseSummary:
+    """Mean and standard error over a case's successful runs (a row of ``study.csv``).
+
+    ``means[q]`` and ``sems[q]`` for each quantity ``q`` of :data:`QUANTITIES`; the standard error is the sample
+    standard deviation (ddof = 1) over sqrt(n), NaN for n < 2; ``counts[q]`` is n (runs with a value).
+    """
+
+    label: str
+    rp: float
+    U0: float
+    w: float
+    Ad: float | None
+    N: int | None
+    n_runs: int
+    n_ok: int
+    means: dict[str, float] = field(default_factory=dict)
+    sems: dict[str, float] = field(default_factory=dict)
+    counts: dict[str, int] = field(default_factory=dict)
+
+    @staticmethod
+    def columns() -> list[str]:
+        """Header of ``study.csv``."""
+        head = ["label", "rp", "U0", "w", "Ad", "N", "n_runs", "n_ok"]
+        for q in QUANTITIES:
+            head += [f"{CASE_STEMS[q]}_mean", f"{CASE_STEMS[q]}_sem"]
+        return head
+
+    def row(self) -> list:
+        """Values in the order of :meth:`columns`."""
+        values: list = [self.label, self.rp, self.U0, self.w, self.Ad, self.N, self.n_runs, self.n_ok]
+        for q in QUANTITIES:
+            values += [self.means.get(q), self.sems.get(q)]
+        return values
+
+
+def mean_and_sem(values: Sequence[float]) -> tuple[float, float]:
+    """Mean and standard error (sample std, ddof = 1, over sqrt(n)); (NaN, NaN) for none, sem NaN for one."""
+    data = np.asarray([v for v in values if v is not None and math.isfinite(v)], dtype=float)
+    if data.size == 0:
+        return math.nan, math.nan
+    if data.size == 1:
+        return float(data[0]), math.nan
+    return float(data.mean()), float(data.std(ddof=1) / math.sqrt(data.size))
+
+
+def summarise_cases(records: Sequence[RunRecord]) -> list[CaseSummary]:
+    """One :class:`CaseSummary` per case label, in order of first appearance; only ``ok`` runs enter."""
+    order: list[str] = []
+    groups: dict[str, list[RunRecord]] = {}
+    for record in records:
+        if record.label not in groups:
+            order.append(record.label)
+            groups[record.label] = []
+        groups[record.label].append(record)
+    summaries = []
+    for label in order:
+        runs = groups[label]
+        ok = [r for r in runs if r.status == "ok"]
+        first = runs[0]
+        ads = [r.Ad for r in ok if r.Ad is not None] or [r.Ad for r in runs if r.Ad is not None]
+        summary = CaseSummary(label, first.rp, first.U0, first.w, float(np.mean(ads)) if ads else None,
+                              first.N, len(runs), len(ok))
+        for q in QUANTITIES:
+            values = [getattr(r, q) for r in ok if getattr(r, q) is not None]
+            summary.means[q], summary.sems[q] = mean_and_sem(values)
+            summary.counts[q] = sum(1 for v in values if math.isfinite(v))
+        summaries.append(summary)
+    return summaries
+
+
+def _finite_or_none(value) -> float | None:
+    if value is None:
+        return None
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        return None
+    return number if math.isfinite(number) else None
+
+
+def record_from_folder(folder: Path, label: str, case: Case | None = None, status: str | None = None) -> RunRecord:
+    """Build the :class:`RunRecord` of a run folder from its params.json, run.json and analysis.json.
+
+    ``case`` gives rp, U0, w when params.json lacks them; ``status`` overrides the one derived from the files.
+    """
+    params = _read_json(folder / "params.json") or {}
+    run = _read_json(folder / "run.json") or {}
+    analysis = _read_json(folder / ANALYSIS_FILE)
+
+    def param(name: str, fallback: float | None) -> float:
+        value = _finite_or_none(params.get(name))
+        return value if value is not None else (fallback if fallback is not None else math.nan)
+
+    rp = param("rp", case.rp if case else None)
+    U0 = param("U0", case.U0 if case else None)
+    w = param("w", case.w if case else None)
+    seed = params.get("seed")
+    N = params.get("N")
+    record = RunRecord(label, rp, U0, w, None, int(seed) if seed is not None else None,
+                       int(N) if N is not None else None, wall_time_s=_finite_or_none(run.get("wall_time_s")),
+                       folder=str(folder))
+    if analysis is not None:
+        record.Ad = _finite_or_none(analysis.get("Ad"))
+        for q in QUANTITIES:
+            setattr(record, q, _finite_or_none(analysis.get(q)))
+    if record.Ad is None and all(math.isfinite(x) for x in (rp, U0, w)):
+        rho = _finite_or_none(params.get("rho")) or float(scenes.deck_variables(SCENE)["rho"])
+        record.Ad = scenes.adhesion_number(w, rho, U0, rp)
+    if status is not None:
+        record.status = status
+    elif run.get("returncode") != 0:
+        record.status = "failed" if run else "missing"
+    elif analysis is None:
+        record.status = "analysis_failed"
+    return record
+
+
+def analyse_folder(folder: Path, options: AnalysisOptions | None = None) -> dict:
+    """Analyse a finished run folder and write its ``analysis.json`` atomically; return the summary.
+
+    Raises
+    ------
+    FileNotFoundError, ValueError, adpack.readers.DumpFormatError
+        If the dumps are missing or unreadable.
+    """
+    params = _read_json(folder / "params.json")
+    atoms = find_dump(folder, "final_atoms.dump", "*atoms*.dump")
+    contacts = find_dump(folder, "final_contacts.dump", "*contacts*.dump")
+    if atoms is None:
+        raise FileNotFoundError(f"{folder}: no final_atoms.dump")
+    result = analyse_run(atoms, contacts, params, options)
+    result.summary["run_dir"] = str(folder)
+    write_json_atomic(folder / ANALYSIS_FILE, result.summary)
+    return result.summary
+
+
+def write_outputs(out: Path, records: Sequence[RunRecord], title: str, figure: bool = True) -> list[CaseSummary]:
+    """Write ``study_runs.csv``, ``study.csv`` and (``figure``) ``study_phi_Z_vs_Ad.png`` into ``out``."""
+    cases = summarise_cases(records)
+    figure_object = None
+    if figure:
+        from .plotting import save_png_atomic
+        from .plotting.adhesion_map import study_figure
+
+        figure_object = study_figure(cases, seed_table(3), title=title)
+    write_csv_atomic(out / RUNS_CSV, RunRecord.COLUMNS, [r.row() for r in records])
+    write_csv_atomic(out / CASES_CSV, CaseSummary.columns(), [c.row() for c in cases])
+    if figure_object is not None:
+        save_png_atomic(figure_object, out / FIGURE_FILE)
+    return cases
+
+
+# --- running a study ----------------------------------------------------------------------------------------------------
+
+
+@dataclass
+class StudyOutcome:
+    """What one invocation did: counts of skipped, analysed-only, moved-aside, run and failed jobs."""
+
+    records: list[RunRecord]
+    cases: list[CaseSummary]
+    skipped: int = 0
+    analysed_only: int = 0
+    moved_aside: list[Path] = field(default_factory=list)
+    launched: int = 0
+    failed: int = 0
+
+
+def check_study_folder(out: Path, spec: StudySpec, force: bool) -> None:
+    """Refuse ``out`` if its study.json describes another study (unless ``force``)."""
+    existing = _read_json(out / STUDY_FILE) if (out / STUDY_FILE).exists() else None
+    if (out / STUDY_FILE).exists() and existing is None:
+        if not force:
+            raise StudyError(f"{out / STUDY_FILE} is unreadable: not a study folder? (--force overwrites it)")
+        return
+    if existing is None or force:
+        return
+    theirs = {key: existing.get(key) for key in spec.identity()}
+    mine = json.loads(json.dumps(spec.identity()))
+    if theirs != mine:
+        differences = [key for key in mine if theirs.get(key) != mine[key]]
+        raise StudyError(f"--out {out} holds a different study (its {', '.join(differences)} differ from this "
+                         "command's): choose another --out, or --force to reuse the folder")
+
+
+class _Progress:
+    """Plain-text progress lines (one per start and end of a job) with an overall ETA."""
+
+    def __init__(self, total: int, jobs: int, stream: TextIO):
+        self.total, self.jobs, self.stream = total, jobs, stream
+        self.started = self.finished = 0
+        self.walls: list[float] = []
+        self.lock = threading.Lock()
+
+    def _print(self, text: str) -> None:
+        with self.lock:
+            print(text, file=self.stream, flush=True)
+
+    def start(self, job: Job) -> None:
+        with self.lock:
+            self.started += 1
+            count = self.started
+        self._print(f"start {job.case.label} seed {job.seed} ({count}/{self.total})")
+
+    def end(self, job: Job, wall: float, record: RunRecord) -> None:
+        self.finished += 1
+        self.walls.append(wall)
+        remaining = self.total - self.finished
+        eta = float(np.mean(self.walls)) * remaining / max(1, min(self.jobs, remaining or 1))
+        phi = f"{record.phi_slab:.4f}" if record.phi_slab is not None else "-"
+        z = f"{record.Z_geometric_mean:.3f}" if record.Z_geometric_mean is not None else "-"
+        self._print(f"end   {job.case.label} seed {job.seed}: {record.status}, {wall:.1f} s, phi = {phi}, Z = {z} "
+                    f"({self.finished}/{self.total} done, ETA {_duration(eta) if remaining else '0 s'})")
+
+
+def _duration(seconds: float) -> str:
+    if seconds < 90:
+        return f"{seconds:.0f} s"
+    if seconds < 5400:
+        return f"{seconds / 60:.1f} min"
+    return f"{seconds / 3600:.1f} h"
+
+
+def run_study(spec: StudySpec, out: Path, jobs: int, launcher: Launcher | None = None, *,
+              lmp: Path | None = None, plugin: Path | None = None, force: bool = False,
+              options: AnalysisOptions | None = None, figure: bool = True,
+              stream: TextIO | None = None) -> StudyOutcome:
+    """Run (or continue) a study in ``out`` and write its tables and figure.
+
+    Parameters
+    ----------
+    spec : StudySpec
+    out : Path
+        Study folder.
+    jobs : int
+        Concurrent runs (≥ 1).
+    launcher : callable, optional
+        ``launcher(job) -> exit code``; default :class:`SubprocessLauncher` (``adpack run`` in a subprocess).
+    lmp, plugin : Path, optional
+        LAMMPS and plugin for the default launcher.
+    force : bool
+        Reuse an ``out`` that holds another study's study.json.
+    options : AnalysisOptions, optional
+        Analysis of each run.
+    figure : bool
+        Write ``study_phi_Z_vs_Ad.png``.
+    stream : text stream, optional
+        Progress lines (default stdout).
+
+    Raises
+    ------
+    StudyError
+        ``jobs < 1``, a conflicting study folder or missing LAMMPS, before anything is created.
+    """
+    stream = stream or sys.stdout
+    if jobs < 1:
+        raise StudyError(f"--jobs {jobs}: must be >= 1")
+    out = Path(out).absolute()
+    check_study_folder(out, spec, force)
+    all_jobs = make_jobs(spec, out)
+    states = {job: folder_state(job) for job in all_jobs}
+    pending = [job for job in all_jobs if states[job] in ("absent", "unfinished")]
+    if launcher is None:
+        if pending:
+            check_tools(lmp, plugin)
+        launcher = SubprocessLauncher(lmp, plugin, out / "logs")
+
+    out.mkdir(parents=True, exist_ok=True)
+    write_json_atomic(out / STUDY_FILE, spec.description())
+    outcome = StudyOutcome([], [])
+    records: dict[Job, RunRecord] = {}
+    for job in all_jobs:
+        state = states[job]
+        if state == "done":
+            outcome.skipped += 1
+            records[job] = record_from_folder(job.folder, job.case.label, job.case)
+        elif state == "finished":
+            outcome.analysed_only += 1
+            records[job] = _analyse_job(job, options, stream)
+        elif state == "unfinished":
+            target = move_aside(job.folder, out / "failed", job.name)
+            outcome.moved_aside.append(target)
+            print(f"moved unfinished {job.folder} aside to {target}", file=stream, flush=True)
+    if outcome.skipped or outcome.analysed_only:
+        print(f"{outcome.skipped + outcome.analysed_only} of {len(all_jobs)} runs already finished "
+              f"({outcome.analysed_only} analysed now); {len(pending)} to run with {jobs} at a time",
+              file=stream, flush=True)
+
+    progress = _Progress(len(pending), jobs, stream)
+
+    def execute(job: Job) -> tuple[int, float]:
+        progress.start(job)
+        started = time.monotonic()
+        code = launcher(job)
+        return code, time.monotonic() - started
+
+    if pending:
+        with ThreadPoolExecutor(max_workers=jobs) as pool:
+            futures: dict[Future, Job] = {pool.submit(execute, job): job for job in pending}
+            try:
+                remaining = set(futures)
+                while remaining:
+                    done, remaining = wait(remaining, return_when=FIRST_COMPLETED)
+                    for future in sorted(done, key=lambda f: pending.index(futures[f])):
+                        job = futures[future]
+                        code, wall = future.result()
+                        outcome.launched += 1
+                        if code == 0 and folder_state(job) in ("finished", "done"):
+                            record = _analyse_job(job, options, stream)
+                        else:
+                            status = "failed" if (job.folder / "run.json").exists() or code != 0 else "missing"
+                            record = record_from_folder(job.folder, job.case.label, job.case, status=status)
+                        if record.status != "ok":
+                            outcome.failed += 1
+                        records[job] = record
+                        progress.end(job, record.wall_time_s if record.wall_time_s is not None else wall, record)
+            except BaseException:
+                for future in futures:
+                    future.cancel()
+                raise
+    outcome.records = [records[job] for job in all_jobs]
+    outcome.cases = write_outputs(out, outcome.records, f"study {spec.name}: {len(spec.cases)} cases × "
+                                                        f"{spec.seeds} seeds", figure)
+    return outcome
+
+
+def _analyse_job(job: Job, options: AnalysisOptions | None, stream: TextIO) -> RunRecord:
+    try:
+        analyse_folder(job.folder, options)
+    except Exception as exc:  # noqa: BLE001 - any analysis failure is recorded, the study goes on
+        print(f"analysis of {job.folder} failed: {exc}", file=stream, flush=True)
+        return record_from_folder(job.folder, job.case.label, job.case, status="analysis_failed")
+    return record_from_folder(job.folder, job.case.label, job.case)
+
+
+# --- collecting run folders from anywhere ------------------------------------------------------------------------------
+
+
+def check_run_folder(folder: Path) -> None:
+    """Raise :class:`StudyError` naming ``folder`` unless it is a finished run folder.
+
+    A finished run folder has params.json, run.json with ``returncode == 0``, final_atoms.dump and
+    final_contacts.dump (or their single ``*atoms*``/``*contacts*`` dump).
+    """
+    if not folder.is_dir():
+        raise StudyError(f"--collect {folder}: not a folder")
+    if _read_json(folder / "params.json") is None:
+        raise StudyError(f"--collect {folder}: not a run folder (no readable params.json)")
+    run = _read_json(folder / "run.json")
+    if run is None:
+        raise StudyError(f"--collect {folder}: not a finished run (no readable run.json)")
+    if run.get("returncode") != 0:
+        raise StudyError(f"--collect {folder}: the run failed (run.json returncode {run.get('returncode')})")
+    try:
+        atoms = find_dump(folder, "final_atoms.dump", "*atoms*.dump")
+        contacts = find_dump(folder, "final_contacts.dump", "*contacts*.dump")
+    except FileNotFoundError as exc:
+        raise StudyError(f"--collect {folder}: {exc}") from None
+    if atoms is None or contacts is None:
+        raise StudyError(f"--collect {folder}: not a finished run (no final_atoms.dump / final_contacts.dump)")
+
+
+def collect(folders: Sequence[Path], out: Path, options: AnalysisOptions | None = None, figure: bool = True,
+            stream: TextIO | None = None) -> StudyOutcome:
+    """Gather finished run folders into a study summary in ``out``.
+
+    Every folder is checked first (:func:`check_run_folder`); a bad one stops everything before anything is
+    written.  Folders without analysis.json are analysed (written into the run folder).  Runs are grouped into
+    cases by their (rp, U0, w), labelled ``rp<rp>_U0<U0>_w<w>``, in order of first appearance.
+    """
+    stream = stream or sys.stdout
+    folders = [Path(f).absolute() for f in folders]
+    for folder in folders:
+        check_run_folder(folder)
+    records = []
+    analysed = 0
+    for folder in folders:
+        params = _read_json(folder / "params.json") or {}
+        label = triple_label(float(params.get("rp", math.nan)), float(params.get("U0", math.nan)),
+                             float(params.get("w", math.nan)))
+        status = None
+        if not (folder / ANALYSIS_FILE).is_file():
+            try:
+                analyse_folder(folder, options)
+                analysed += 1
+            except Exception as exc:  # noqa: BLE001
+                print(f"analysis of {folder} failed: {exc}", file=stream, flush=True)
+                status = "analysis_failed"
+        records.append(record_from_folder(folder, label, status=status))
+    out = Path(out).absolute()
+    out.mkdir(parents=True, exist_ok=True)
+    write_json_atomic(out / COLLECT_FILE, {"adpack_version": __version__, "folders": [str(f) for f in folders]})
+    cases = write_outputs(out, records, f"{len(records)} collected runs", figure)
+    outcome = StudyOutcome(records, cases, skipped=len(folders) - analysed, analysed_only=analysed)
+    outcome.failed = sum(1 for r in records if r.status != "ok")
+    return outcome
+
+
+def default_study_folder(name: str) -> Path:
+    """``studies/<name>-<YYYYmmdd-HHMMSS>`` under the current directory, suffixed if taken."""
+    stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
+    folder = Path("studies") / f"{name}-{stamp}"
+    suffix = 2
+    while folder.exists():
+        folder = Path("studies") / f"{name}-{stamp}-{suffix}"
+        suffix += 1
+    return folder

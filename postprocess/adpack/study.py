@@ -184,7 +184,7 @@ PRESETS: dict[str, Preset] = {
                (("L_rp", "20"),)),
         Preset("fig3",
                "phi(Ad) and Z(Ad) over Ad = 1e-3 ... 500 (12 values): rp = 1 um, w = 30 mJ/m^2, "
-               "U0 = sqrt(w / (2 rho Ad R)); where that is below 0.2 m/s (Ad > 150), U0 = 0.2 m/s and "
+               "U0 = sqrt(w / (2 rho Ad R)); where that is below 0.2 m/s (Ad > 300), U0 = 0.2 m/s and "
                "w = 2 rho U0^2 R Ad (the seed: w = 50-250 mJ/m^2 at 0.2 m/s)",
                tuple(fig3_case(Ad) for Ad in FIG3_AD)),
     )

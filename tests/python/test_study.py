@@ -111,8 +111,8 @@ def test_fig3_preset_spans_the_adhesion_numbers_with_U0_at_least_0p2():
     assert all(c.U0 >= 0.2 * (1 - 1e-12) for c in cases)
     assert all(c.rp == 1e-6 for c in cases)
     raised = [c for c in cases if c.w != 0.03]
-    # only where w = 30 mJ/m^2 would need U0 < 0.2 m/s (Ad > 150): there U0 = 0.2 and w from Ad
-    assert raised and all(c.adhesion_number(2500.0) > 150 and c.U0 == 0.2 and c.w > 0.03 for c in raised)
+    # only where w = 30 mJ/m^2 would need U0 < 0.2 m/s (Ad > 300): there U0 = 0.2 and w from Ad
+    assert raised and all(c.adhesion_number(2500.0) > 300 and c.U0 == 0.2 and c.w > 0.03 for c in raised)
     assert study.fig3_case(500.0).w == pytest.approx(0.05, rel=1e-12)
 
 

@@ -662,8 +662,7 @@ def record_from_folder(folder: Path, label: str, case: Case | None = None, statu
     rp = param("rp", case.rp if case else None)
     U0 = param("U0", case.U0 if case else None)
     w = param("w", case.w if case else None)
-    seed = params.get("seed")
-    N = params.get("N")
+    seed, N = _finite_or_none(params.get("seed")), _finite_or_none(params.get("N"))
     record = RunRecord(label, rp, U0, w, None, int(seed) if seed is not None else None,
                        int(N) if N is not None else None, wall_time_s=_finite_or_none(run.get("wall_time_s")),
                        folder=str(folder))
@@ -928,13 +927,30 @@ def check_run_folder(folder: Path) -> None:
         raise StudyError(f"--collect {folder}: not a finished run (no final_atoms.dump / final_contacts.dump)")
 
 
+def collected_label(folder: Path) -> str:
+    """Case label of a collected run folder.
+
+    A folder laid out by a study (``.../runs/<label>/seed-<seed>``) keeps its study's case label; any other is
+    labelled by its parameters, ``rp<rp>_U0<U0>_w<w>`` (:func:`triple_label`).
+    """
+    if folder.name.startswith("seed-") and folder.parent.parent.name == "runs":
+        return folder.parent.name
+    params = _read_json(folder / "params.json") or {}
+
+    def value(name: str) -> float:
+        number = _finite_or_none(params.get(name))
+        return math.nan if number is None else number
+
+    return triple_label(value("rp"), value("U0"), value("w"))
+
+
 def collect(folders: Sequence[Path], out: Path, options: AnalysisOptions | None = None, figure: bool = True,
             stream: TextIO | None = None) -> StudyOutcome:
     """Gather finished run folders into a study summary in ``out``.
 
     Every folder is checked first (:func:`check_run_folder`); a bad one stops everything before anything is
     written.  Folders without analysis.json are analysed (written into the run folder).  Runs are grouped into
-    cases by their (rp, U0, w), labelled ``rp<rp>_U0<U0>_w<w>``, in order of first appearance.
+    cases by :func:`collected_label`, in order of first appearance.
     """
     stream = stream or sys.stdout
     folders = [Path(f).absolute() for f in folders]
@@ -943,9 +959,7 @@ def collect(folders: Sequence[Path], out: Path, options: AnalysisOptions | None 
     records = []
     analysed = 0
     for folder in folders:
-        params = _read_json(folder / "params.json") or {}
-        label = triple_label(float(params.get("rp", math.nan)), float(params.get("U0", math.nan)),
-                             float(params.get("w", math.nan)))
+        label = collected_label(folder)
         status = None
         if not (folder / ANALYSIS_FILE).is_file():
             try:

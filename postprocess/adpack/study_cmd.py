@@ -82,11 +82,15 @@ def _run(args: argparse.Namespace) -> int:
     out = args.out if args.out is not None else study.default_study_folder(spec.name)
     if args.plan:
         study.check_study_folder(Path(out).absolute(), spec, args.force)
-        jobs = [job for job in study.make_jobs(spec, out) if study.folder_state(job) != "done"]
+        states = {job: study.folder_state(job) for job in study.make_jobs(spec, out)}
+        jobs = [job for job, state in states.items() if state in ("absent", "unfinished")]
         for job in jobs:
-            if study.folder_state(job) == "unfinished":
+            if states[job] == "unfinished":
                 print(f"# {job.folder} exists unfinished: move it aside before running its command "
                       "(adpack study does that itself)", file=sys.stderr)
+        print(f"# {len(jobs)} of {len(states)} runs pending in study folder {Path(out).absolute()}; afterwards "
+              f"run the same adpack study command with --out {Path(out).absolute()} to analyse and summarise them",
+              file=sys.stderr)
         for line in study.plan_commands(jobs, args.lmp, args.plugin):
             print(line)
         return 0

@@ -241,12 +241,17 @@ def test_plan_prints_one_adpack_run_command_per_pending_run(tmp_path, capsys):
 def test_plan_leaves_out_finished_runs(tmp_path, capsys):
     out = tmp_path / "study"
     spec = small_spec()
-    done = study.make_jobs(spec, out)[1]
+    jobs = study.make_jobs(spec, out)
+    done, finished = jobs[1], jobs[2]
     write_fake_run(done.folder, done.assignments)
     (done.folder / "analysis.json").write_text("{}")
+    write_fake_run(finished.folder, finished.assignments)  # finished, not analysed: the study analyses it
     assert run_cli("--Ad", "48,2.4", "--N", "12", "--seeds", "2", "--plan", "--out", str(out)) == 0
-    lines = capsys.readouterr().out.splitlines()
-    assert len(lines) == 3 and not any(str(done.folder) in line for line in lines)
+    captured = capsys.readouterr()
+    lines = captured.out.splitlines()
+    assert len(lines) == 2
+    assert not any(str(done.folder) in line or str(finished.folder) in line for line in lines)
+    assert f"2 of 4 runs pending in study folder {out.absolute()}" in captured.err
 
 
 # --- statistics ------------------------------------------------------------------------------------------------
@@ -417,6 +422,17 @@ def test_collect_gathers_run_folders_from_anywhere(tmp_path, capsys):
     assert len((out / "study_runs.csv").read_text().splitlines()) == 1 + 4
     assert (out / "study_phi_Z_vs_Ad.png").is_file()
     assert "4 runs in 2 cases" in capsys.readouterr().out
+
+
+def test_collect_of_a_studys_run_folders_gives_the_studys_case_table(tmp_path, capsys):
+    out = tmp_path / "study"
+    study.run_study(small_spec(), out, 2, FakeLauncher(), options=FAST, figure=False)
+    folders = sorted((out / "runs").glob("*/seed-*"), reverse=True)  # another order: cases by first appearance
+    assert run_cli("--collect", *map(str, folders), "--out", str(tmp_path / "again"), "--no-figure") == 0
+    collected = (tmp_path / "again" / "study.csv").read_text().splitlines()
+    original = (out / "study.csv").read_text().splitlines()
+    assert collected[0] == original[0] and sorted(collected[1:]) == sorted(original[1:])
+    assert [line.split(",")[0] for line in collected[1:]] == ["Ad48", "Ad2.4"]
 
 
 @pytest.mark.parametrize("breakage", ["no_params", "no_run_json", "failed", "no_dumps", "not_a_folder"])

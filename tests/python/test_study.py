@@ -2,7 +2,8 @@
 
 The runs are faked: an injected launcher writes what ``adpack run`` would (params.json, synthetic final dumps,
 run.json) and counts its calls, so the tests see exactly which runs the study launches.  The real LAMMPS study
-is in tests/integration/test_study.py.
+is in tests/integration/test_study_lammps.py (a separate basename: pytest imports both
+folders' tests as top-level modules, so two test_study.py would clash).
 """
 
 from __future__ import annotations

@@ -30,7 +30,7 @@ def particles() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def packing_script(newton: str, steps: int, restart_file: str | None = None, e: float = 0.5,
-                   skin: float = 0.02 * RADIUS) -> str:
+                   skin: float = 0.02 * RADIUS, model_keywords: str = "") -> str:
     positions, radii, velocities = particles()
     lines = [header((0.0, BOX_XY, 0.0, BOX_XY, 0.0, BOX_Z), boundary="p p f", newton=newton,
                     extra_atom_modify="sort 0 0")]
@@ -39,16 +39,17 @@ def packing_script(newton: str, steps: int, restart_file: str | None = None, e: 
     for k, (r, v) in enumerate(zip(radii.tolist(), velocities.tolist()), start=1):
         lines.append(f"set atom {k} diameter {2 * r!r} density 2500 vx {v[0]!r} vy {v[1]!r} vz {v[2]!r}")
     lines += [
-        "pair_style jkr/marshall",
+        f"pair_style jkr/marshall {model_keywords}".rstrip(),
         f"pair_coeff * * {material_words(e=e)}",
-        *wall_and_run_lines(steps, restart_file, e, skin),
+        *wall_and_run_lines(steps, restart_file, e, skin, model_keywords),
     ]
     return "\n".join(lines) + "\n"
 
 
-def wall_and_run_lines(steps: int, restart_file: str | None, e: float, skin: float = 0.02 * RADIUS) -> list[str]:
+def wall_and_run_lines(steps: int, restart_file: str | None, e: float, skin: float = 0.02 * RADIUS,
+                       model_keywords: str = "") -> list[str]:
     lines = [
-        f"fix walls all wall/jkr/marshall zplane 0.0 {BOX_Z!r} {material_words(e=e)}",
+        f"fix walls all wall/jkr/marshall zplane 0.0 {BOX_Z!r} {material_words(e=e)} {model_keywords}".rstrip(),
         # by default a thin skin, so that lists are rebuilt (and histories handed over, atoms exchanged)
         # every few hundred steps
         f"neighbor {skin!r} bin",
@@ -67,12 +68,14 @@ def wall_and_run_lines(steps: int, restart_file: str | None, e: float, skin: flo
     return lines
 
 
-def continuation_script(newton: str, steps: int, restart_file: str, e: float = 0.5) -> str:
-    """Reads the restart file and runs on (the pair style and its coefficients come from the file)."""
+def continuation_script(newton: str, steps: int, restart_file: str, e: float = 0.5,
+                        wall_keywords: str = "") -> str:
+    """Reads the restart file and runs on (the pair style and its coefficients come from the file; the
+    wall fix is defined again, with ``wall_keywords``)."""
     return "\n".join([
         "plugin load ${plugin}",
         f"read_restart {restart_file}",
         "comm_modify vel yes",
         f"newton {newton}",
-        *wall_and_run_lines(steps, None, e),
+        *wall_and_run_lines(steps, None, e, model_keywords=wall_keywords),
     ]) + "\n"

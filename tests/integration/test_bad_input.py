@@ -38,6 +38,12 @@ CASES = {
                               ["unknown keyword 'gamma'"]),
     "unknown style keyword": (dict(pair_style="pair_style jkr/marshall cohesion on"), ["unknown keyword 'cohesion'"]),
     "bad effect value": (dict(pair_style="pair_style jkr/marshall rolling maybe"), ["rolling", "'maybe'"]),
+    "stiffness scale zero": (dict(pair_style="pair_style jkr/marshall stiffness_scale 0"),
+                             ["stiffness_scale = 0", "(0, 1]"]),
+    "stiffness scale above one": (dict(pair_style="pair_style jkr/marshall stiffness_scale 1.5"),
+                                  ["stiffness_scale = 1.5"]),
+    "wall stiffness scale": (dict(wall=f"fix wall all wall/jkr/marshall zplane 0 NULL {material_words()} "
+                                       "stiffness_scale -1"), ["fix wall/jkr/marshall", "stiffness_scale = -1"]),
     "bad break rule": (dict(pair_style="pair_style jkr/marshall break never"), ["break", "'never'"]),
     "bad impact speed": (dict(pair_style="pair_style jkr/marshall impact_speed -1"), ["impact_speed = -1"]),
     "missing type pair": (dict(ntypes=2, pair_coeff=f"pair_coeff 1 1 {material_words()}"),

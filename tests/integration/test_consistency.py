@@ -80,6 +80,24 @@ def test_restart_continues_the_trajectory(lammps, tmp_path, ranks):
     assert deviation < 1e-10
 
 
+def test_restart_keeps_the_stiffness_scale(lammps, tmp_path):
+    """stiffness_scale is a pair style setting written to the restart file: the continued reduced-stiffness
+    run retraces its uninterrupted self, which differs from the physical one (so a lost setting would show)."""
+    keywords = "stiffness_scale 0.01"
+    reduced = tmp_path / "reduced"
+    lammps.run(packing_script("on", STEPS, e=1.0, model_keywords=keywords), reduced)
+    physical = uninterrupted(lammps, tmp_path / "physical", e=1.0)
+    lammps.run(packing_script("on", STEPS // 2, restart_file="half.restart", e=1.0, model_keywords=keywords),
+               tmp_path / "first")
+    lammps.run(continuation_script("on", STEPS // 2, "half.restart", e=1.0, wall_keywords=keywords),
+               tmp_path / "first")
+    difference = np.abs(final_positions(reduced) - physical).max() / DIAMETER
+    deviation = np.abs(final_positions(tmp_path / "first") - final_positions(reduced)).max() / DIAMETER
+    print(f"reduced vs physical: {difference:.3e} d; restarted reduced vs uninterrupted: {deviation:.3e} d")
+    assert difference > 1e-6
+    assert deviation < 1e-10
+
+
 @pytest.mark.parametrize("ranks", [1, 2])
 def test_restart_with_damping_continues_the_trajectory(lammps, tmp_path, ranks):
     """With damping (e = 0.5) the forces depend on the velocity. A run that starts recomputes them with

@@ -6,13 +6,16 @@ keep their physical values. Each is measured scaled against unscaled, within 1 %
 - the head-on impact: restitution just above the critical sticking velocity (where e_n(V) is steepest, so a
   shifted V_cr would show at once) and sticking just below it, at e = 0.7;
 - the energy of separating a contact from equilibrium (pull-off deck, 1.5426 F_C δ_C (9.2));
-- the sliding, rolling and twisting limits of a pair at its equilibrium overlap.
+- the sliding, rolling and twisting limits of a pair at its equilibrium overlap, and the rolling and
+  twisting springs (kept physical: they are slow modes and cost no time step);
+- the deck's time scales equal the pair style's own report for the model material.
 """
 
 from __future__ import annotations
 
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -27,8 +30,7 @@ LAMBDAS = (0.01, 0.001)
 def scaled(lam: float) -> dict[str, float]:
     """The model material of docs/reduced_stiffness.md."""
     s = lam ** 0.4
-    return {"E": YOUNG * lam, "w": WORK_OF_ADHESION * s, "mu": MU / s, "theta": THETA / s,
-            "twist_limit": 3 * math.pi / 16 * lam ** 0.2}
+    return {"E": YOUNG * lam, "w": WORK_OF_ADHESION * s, "mu": MU / s, "twist_limit": 3 * math.pi / 16 * lam ** 0.2}
 
 
 def run_deck(lammps, capsys, scene: str, out, *params: str) -> dict:
@@ -44,7 +46,7 @@ def test_deck_keeps_the_physical_material_and_scales_the_model(lammps, tmp_path,
     reduced = run_deck(lammps, capsys, "collision", tmp_path / "l001", "--V", "0.6", "--stiffness_scale", "0.01")
     want = scaled(0.01)
     assert (reduced["E"], reduced["w"], reduced["mu"], reduced["theta"]) == (1e9, 0.03, 0.3, 0.01)
-    for key in ("E", "w", "mu", "theta", "twist_limit"):
+    for key in ("E", "w", "mu", "twist_limit"):
         assert reduced[f"{key}_model"] == pytest.approx(want[key], rel=1e-9), key
     assert physical["E_model"] == physical["E"] and physical["w_model"] == physical["w"]
     # v* kept, t* and the time step stretched by lambda^(-2/5) (t_c decides at both)
@@ -52,6 +54,16 @@ def test_deck_keeps_the_physical_material_and_scales_the_model(lammps, tmp_path,
     assert reduced["t_star"] / physical["t_star"] == pytest.approx(0.01 ** -0.4, rel=1e-9)
     assert reduced["dt"] / physical["dt"] == pytest.approx(0.01 ** -0.4, rel=1e-9)
     assert reduced["F_C"] / physical["F_C"] == pytest.approx(0.01 ** 0.4, rel=1e-9)
+    # the deck's copy of the scaling rule agrees with the pair style's (core) one: the pair style reports
+    # the characteristic times of the material it runs, and it does not warn about the deck's dt
+    log = (tmp_path / "l001" / "log.lammps").read_text()
+    reported = {key: float(re.search(pattern + r"\s*([0-9.eE+-]+) s", log).group(1)) for key, pattern in
+                (("t_hertz", r"Hertz contact time at impact speed [0-9.]+ m/s \(types 1 1\):"),
+                 ("T_jkr", r"JKR oscillation period 6\.313 t\* \(types 1 1\):"),
+                 ("T_rayleigh", r"Rayleigh time \(type 1\):"))}
+    for key, value in reported.items():
+        assert value == pytest.approx(reduced[key], rel=1e-5), key
+    assert "WARNING" not in log
 
 
 @pytest.mark.parametrize("lam", LAMBDAS)
@@ -88,15 +100,18 @@ def test_separation_energy_is_kept(lammps, tmp_path, capsys, lam):
     assert works["reduced"] == pytest.approx(works["physical"], rel=1e-2)
 
 
-def test_sliding_rolling_and_twisting_limits_are_kept(lammps, tmp_path):
-    """Three pairs at their own equilibrium overlap, dragged, rolled and twisted past their limits (as in
-    test_limits.py); the clamped |F_S|, |M_R|, |M_t| of λ = 0.01 equal the physical ones."""
-    limits = {}
+def test_sliding_rolling_and_twisting_limits_and_springs_are_kept(lammps, tmp_path):
+    """Three pairs at their own equilibrium overlap (as in test_limits.py: prescribed kinematics, no
+    integrator), dragged, rolled and twisted past their limits, with the physical material in pair_coeff
+    and `stiffness_scale` in pair_style: the clamped |F_S|, |M_R|, |M_t| of lambda = 0.01 equal the
+    physical ones, and so do the elastic rolling and twisting torques before the limit (the springs the
+    reduced model keeps physical; e = 1, no damping, same dt, so equal times mean equal angles)."""
+    series = {}
     for name, lam in (("physical", 1.0), ("reduced", 0.01)):
         m = scaled(lam)
-        s = equal_spheres(w=m["w"], E=m["E"])
+        s = equal_spheres(w=m["w"], E=m["E"])  # the model material's delta_C sets the equilibrium gap
         gap = 2 * RADIUS - EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
-        dt, steps, every = 1e-10 * lam ** -0.4, 20000, 500
+        dt, steps, every = 1e-10, 4000, 100
         script = header((-4 * RADIUS, 28 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 6 * RADIUS)) + f"""
 create_atoms 1 single 0 0 0
 create_atoms 1 single 0 0 {gap!r}
@@ -106,11 +121,11 @@ create_atoms 1 single {20 * RADIUS!r} 0 0
 create_atoms 1 single {20 * RADIUS!r} 0 {gap!r}
 set type 1 diameter {2 * RADIUS!r}
 set type 1 density 2500
-set atom 2 vx 0.01
+set atom 2 vx 1.0
 set atom 4 omega 0 1e5 0
 set atom 6 omega 0 0 1e5
-pair_style jkr/marshall twist_limit {m["twist_limit"]!r}
-pair_coeff * * {material_words(E=m["E"], w=m["w"], mu=m["mu"], theta=m["theta"], e=0.5)}
+pair_style jkr/marshall stiffness_scale {lam!r}
+pair_coeff * * {material_words(e=1.0)}
 neighbor {0.2 * RADIUS!r} bin
 timestep {dt!r}
 compute pl all pair/local p1 p2 p3 p4 p5 p6 p7
@@ -120,16 +135,25 @@ dump_modify contacts format float %.17g
 run {steps}
 """
         lammps.run(script, tmp_path / name)
-        _, rows = read_dump_local_frames(tmp_path / name / "contacts.dump")[-1]
+        frames = read_dump_local_frames(tmp_path / name / "contacts.dump")
 
-        def last(atom: int, column: int) -> float:
-            match = rows[(rows[:, 0] == atom) | (rows[:, 1] == atom)]
-            assert len(match) == 1
-            return float(match[0, column])
+        def values(atom: int, column: int) -> np.ndarray:
+            out = []
+            for _, rows in frames:
+                match = rows[(rows[:, 0] == atom) | (rows[:, 1] == atom)]
+                assert len(match) == 1
+                out.append(float(match[0, column]))
+            return np.array(out)
 
-        limits[name] = {"sliding": last(1, 3), "rolling": last(3, 4), "twisting": last(5, 5)}
-        # each sits at its equilibrium limit: 2 mu F_C, 4 F_C theta R, c_t a0 2 mu F_C (9.9)
-        assert limits[name]["sliding"] == pytest.approx(2 * m["mu"] * s.F_C, rel=1e-3)
-        assert limits[name]["rolling"] == pytest.approx(4 * s.F_C * m["theta"] * s.R, rel=1e-3)
+        series[name] = {"sliding": values(1, 3), "rolling": values(3, 4), "twisting": values(5, 5)}
+        # each ends at its equilibrium limit: 2 mu F_C, 4 F_C theta R (9.9), in the model's F_C and mu
+        assert series[name]["sliding"][-1] == pytest.approx(2 * m["mu"] * s.F_C, rel=1e-3)
+        assert series[name]["rolling"][-1] == pytest.approx(4 * s.F_C / lam ** 0.4 * THETA * s.R, rel=1e-3)
+    phys, red = series["physical"], series["reduced"]
     for effect in ("sliding", "rolling", "twisting"):
-        assert limits["reduced"][effect] == pytest.approx(limits["physical"][effect], rel=1e-2), effect
+        assert red[effect][-1] == pytest.approx(phys[effect][-1], rel=1e-2), f"{effect} limit"
+    # elastic range: the first sample (1e-8 s) is below half the limit for rolling and twisting, and the
+    # reduced model's torque equals the physical one there
+    for effect in ("rolling", "twisting"):
+        assert phys[effect][1] < 0.5 * phys[effect][-1], effect
+        assert red[effect][1] == pytest.approx(phys[effect][1], rel=1e-2), f"{effect} spring"

@@ -28,6 +28,7 @@ from adpack.progress import ProgressDisplay, RunProgress
 ACCEPTS_EXTRA = True
 
 _SUMMARY_PREFIXES = ("adpack deposition: settled", "adpack deposition: all", "adpack collision: result",
+                     "adpack model: stiffness_scale auto",
                      "adpack pulloff: result", "WARNING: adpack")
 
 
@@ -44,6 +45,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="adpackplugin.so (default $ADPACK_PLUGIN or build/adpackplugin.so)")
     parser.add_argument("--Ad", type=float, default=None, metavar="AD",
                         help="deposition: derive U0 from the adhesion number Ad = w/(2 rho U0^2 R), R = rp/2")
+    parser.add_argument("--fidelity", choices=("fast", "physical"), default="fast",
+                        help="fast (default): the decks' validated fast setting (deposition: stiffness_scale auto, "
+                             "docs/accuracy_cost.md); physical: the unscaled material (stiffness_scale 1)")
     parser.add_argument("--dry-run", action="store_true", help="check the arguments, print the command, run nothing")
     parser.add_argument("--list-params", action="store_true", help="list the scene's parameters and defaults")
     parser.epilog = "Scene parameters: --NAME VALUE for any deck variable (see --list-params)."
@@ -177,6 +181,10 @@ def run(args: argparse.Namespace) -> int:
             print(f"--{name:<17} {default:<20} {notes[name]}".rstrip())
         return 0
     assignments = resolve_parameters(args.scene, values, args.Ad)
+    if getattr(args, "fidelity", "fast") == "physical":
+        if "stiffness_scale" in values and float(values["stiffness_scale"]) != 1.0:
+            raise RunError(f"--fidelity physical runs stiffness_scale 1, not --stiffness_scale {values['stiffness_scale']}")
+        assignments["stiffness_scale"] = "1"
     if args.np < 1:
         raise RunError(f"--np {args.np}: must be >= 1")
     lmp = _executable(args.lmp, "ADPACK_LMP", scenes.REPO_ROOT / "build" / "lmp", "LAMMPS (lmp)")
@@ -198,6 +206,9 @@ def run(args: argparse.Namespace) -> int:
     # (or if LAMMPS fails first) it records what was asked for.
     (folder / "params.json").write_text(json.dumps({"scene": args.scene, **assignments}, indent=2) + "\n")
 
+    scale = assignments.get("stiffness_scale", scenes.deck_variables(args.scene).get("stiffness_scale", "1"))
+    print(f"adpack run {args.scene}: fidelity {getattr(args, 'fidelity', 'fast')}: stiffness_scale {scale} "
+          "(the value used is in params.json and the log)")
     started = time.monotonic()
     returncode, progress, summaries = _stream(command, folder, args.scene)
     wall = time.monotonic() - started

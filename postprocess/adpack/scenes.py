@@ -109,7 +109,7 @@ RULES: dict[str, Rule] = {
     "damping": Rule("choice", choices=("on", "off", "marshall")),
     "break": Rule("choice", choices=("neck", "pulloff")),
     "dt_factor": _positive(), "skin_factor": _positive(),
-    "stiffness_scale": Rule("float", low=0.0, high=1.0, low_open=True),
+    "stiffness_scale": Rule("float", low=0.0, high=1.0, low_open=True, words=("auto",)),
     # deposition
     "N": Rule("int", low=1), "rp": _positive(), "rho": _positive(), "U0": _positive(),
     "g": Rule("float", low=0.0, words=("auto",)),

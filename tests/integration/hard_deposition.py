@@ -16,7 +16,6 @@ mid-way and continued with `run ... upto` from its last restart ends at the same
 """
 from __future__ import annotations
 
-import json
 import math
 import os
 import shutil
@@ -87,7 +86,7 @@ def _fix_lines(d: Deposition) -> list[str]:
         "fix top all wall/reflect zhi EDGE",
         "fix gravity all gravity ${g} vector 0 0 -1",
         "fix integrate all nve/sphere",
-        "molecule particle particle.json",
+        "molecule particle particle.mol",
         "region inlet block 0 ${L} 0 ${L} ${H} ${H} units box",
         f"fix inject all deposit ${{N}} 0 ${{M_insert}} {d.seed} region inlet mol particle "
         "near $(2.05*v_rp) attempt 100 vz -${U0} -${U0} id next units box",
@@ -108,16 +107,11 @@ def _final_lines() -> list[str]:
     ]
 
 
-def particle_json(d: Deposition) -> str:
+def particle_molecule(d: Deposition) -> str:
+    """The one-atom template in LAMMPS's classic molecule text format (read by every supported LAMMPS)."""
     mass = 4.0 / 3.0 * math.pi * d.rp**3 * d.rho
-    return json.dumps({
-        "application": "LAMMPS", "format": "molecule", "revision": 1, "units": "si",
-        "title": "adpack hard-case deposition particle",
-        "coords": {"format": ["atom-id", "x", "y", "z"], "data": [[1, 0.0, 0.0, 0.0]]},
-        "types": {"format": ["atom-id", "type"], "data": [[1, 1]]},
-        "diameters": {"format": ["atom-id", "diameter"], "data": [[1, 2 * d.rp]]},
-        "masses": {"format": ["atom-id", "mass"], "data": [[1, mass]]},
-    })
+    return (f"# adpack hard-case deposition particle\n\n1 atoms\n\nCoords\n\n1 0.0 0.0 0.0\n\nTypes\n\n1 1\n\n"
+            f"Diameters\n\n1 {2 * d.rp!r}\n\nMasses\n\n1 {mass!r}\n")
 
 
 def start_script(d: Deposition) -> str:
@@ -163,7 +157,7 @@ def _command(lammps, np_: int) -> tuple[list[str], dict]:
 def launch(lammps, script: str, workdir: Path, d: Deposition, np_: int = 1) -> subprocess.Popen:
     """Starts lmp on `script` in workdir (returns at once)."""
     workdir.mkdir(parents=True, exist_ok=True)
-    (workdir / "particle.json").write_text(particle_json(d))
+    (workdir / "particle.mol").write_text(particle_molecule(d))
     (workdir / "in.lmp").write_text(script)
     cmd, env = _command(lammps, np_)
     out = open(workdir / "screen.txt", "w")

@@ -46,8 +46,9 @@ CASES = {
                                        "stiffness_scale -1"), ["fix wall/jkr/marshall", "stiffness_scale = -1"]),
     "bad break rule": (dict(pair_style="pair_style jkr/marshall break never"), ["break", "'never'"]),
     "bad impact speed": (dict(pair_style="pair_style jkr/marshall impact_speed -1"), ["impact_speed = -1"]),
+    # LAMMPS's own message; 4 Jul 2026 adds the pair ("2 2: is not set"), 4 Feb 2025 does not
     "missing type pair": (dict(ntypes=2, pair_coeff=f"pair_coeff 1 1 {material_words()}"),
-                          ["All pair coeffs are not set", "2      2: is not set"]),
+                          ["All pair coeffs are not set"]),
     "atom style atomic": (dict(atom_style="atomic"), ["atom_style sphere", "atom_style atomic", "radius"]),
     "ghost velocities off": (dict(comm="comm_modify vel no"), ["comm_modify vel yes", "vel no"]),
     "periodic box too short": (dict(box_x=2.0 * RADIUS, boundary="p f f"),

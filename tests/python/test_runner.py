@@ -100,6 +100,7 @@ def test_Ad_flag_derives_U0_from_the_runs_own_rp_w_rho(capsys, tmp_path):
         (["deposition", "--g", "-1"], "--g -1: must be >= 0"),
         (["deposition", "--stiffness_scale", "0"], "--stiffness_scale 0: must be in (0, 1]"),
         (["collision", "--stiffness_scale", "2"], "--stiffness_scale 2: must be in (0, 1]"),
+        (["deposition", "--stiffness_scale", "0.1", "--fidelity", "physical"], "--fidelity physical runs stiffness_scale 1"),
     ],
 )
 def test_bad_arguments_stop_before_anything_runs(argv, message, capsys, tmp_path):
@@ -185,3 +186,14 @@ def test_progress_collects_lammps_errors():
     progress.feed("ERROR on proc 1: Lost atoms: original 10 current 9\n")
     assert progress.errors == ["ERROR: Unrecognized pair style 'jkr/marshall' (src/force.cpp:279)",
                                "ERROR on proc 1: Lost atoms: original 10 current 9"]
+
+
+def test_fidelity_physical_runs_the_unscaled_material(capsys, tmp_path):
+    out = tmp_path / "run"
+    assert run_cli("deposition", "--fidelity", "physical", "--dry-run", "--out", str(out), "--lmp", "/bin/true",
+                   "--plugin", "/bin/true") == 0
+    command = shlex.split(capsys.readouterr().out.splitlines()[0])
+    assert command[command.index("stiffness_scale") + 1] == "1"
+    assert run_cli("deposition", "--dry-run", "--out", str(out), "--lmp", "/bin/true", "--plugin", "/bin/true") == 0
+    assert "stiffness_scale" not in capsys.readouterr().out  # fast: the deck's own default (auto)
+    assert scenes.deck_variables("deposition")["stiffness_scale"] == "auto"

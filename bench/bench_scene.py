@@ -141,8 +141,7 @@ def launch(folder: Path, case: Case, setting: Setting, seed: int, N: int) -> Non
 def analyse(folder: Path, case: Case, setting: Setting, seed: int) -> RunRecord:
     """Read run.json and analyse the final dumps (cached in analysis_bench.json)."""
     run = json.loads((folder / "run.json").read_text())
-    record = RunRecord(case.name, setting.name, seed, str(folder.relative_to(REPO) if folder.is_relative_to(REPO)
-                                                           else folder),
+    record = RunRecord(case.name, setting.name, seed, str(folder.relative_to(folder.parents[2])),
                        float(run["wall_time_s"]), int(run.get("final_step") or 0), int(run["returncode"]))
     if record.returncode != 0:
         return record
@@ -231,6 +230,7 @@ def figure(records: list[RunRecord], cases: list[Case], settings: list[Setting],
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
 
     fig, axes = plt.subplots(1, len(cases), figsize=(5.5 * len(cases), 4.2), squeeze=False)
     for ax, case in zip(axes[0], cases):
@@ -252,6 +252,8 @@ def figure(records: list[RunRecord], cases: list[Case], settings: list[Setting],
             ax.annotate(s.name, (speed, dev), fontsize=7, xytext=(3, 3), textcoords="offset points")
         ax.axhline(1.0, color="k", lw=0.8, ls="--")
         ax.set_xscale("log")
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+        ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
         ax.set_xlabel("speed-up against the physical model")
         ax.set_ylabel("max(|Δφ|, |ΔZ|) / physical seed-to-seed sd")
         ax.set_title(f"Ad = {case.Ad:g} (N = {phys[0].extra.get('N', '')})".replace(" (N = )", ""))
@@ -309,7 +311,8 @@ def main() -> None:
     text = table(records, cases, settings, args.N, len(seeds))
     meta = {"git": git_revision(), "host": platform.node(), "cpus": os.cpu_count(), "lammps": lammps_version(),
             "load_before": load_before, "load_after": os.getloadavg(), "jobs": args.jobs, "N": args.N,
-            "command": " ".join([Path(sys.argv[0]).name, *sys.argv[1:]]),
+            # the command as typed, with the run folder written as OUT (no machine paths in reports)
+            "command": " ".join([Path(sys.argv[0]).name, *sys.argv[1:]]).replace(str(args.out), "OUT"),
             "date": time.strftime("%Y-%m-%d %H:%M"), "settings": {s.name: s.params for s in settings},
             "cases": {c.name: {**asdict(c), "U0": c.U0} for c in cases}}
     (out / "bench_scene.json").write_text(json.dumps({"meta": meta, "runs": [asdict(r) for r in records]}, indent=1))

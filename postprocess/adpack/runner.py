@@ -86,6 +86,7 @@ def resolve_parameters(scene: str, values: dict[str, str], Ad: float | None) -> 
         scenes.validate(scene, values)
     except scenes.ParameterError as exc:
         raise RunError(str(exc)) from None
+    values = {name: scenes.deck_value(text) for name, text in values.items()}
     if Ad is None:
         return dict(values)
     if scene != "deposition":
@@ -182,7 +183,7 @@ def run(args: argparse.Namespace) -> int:
         return 0
     assignments = resolve_parameters(args.scene, values, args.Ad)
     if getattr(args, "fidelity", "fast") == "physical":
-        if "stiffness_scale" in values and float(values["stiffness_scale"]) != 1.0:
+        if "stiffness_scale" in values and values["stiffness_scale"] not in ("1", "1.0"):
             raise RunError(f"--fidelity physical runs stiffness_scale 1, not --stiffness_scale {values['stiffness_scale']}")
         assignments["stiffness_scale"] = "1"
     if args.np < 1:

@@ -68,8 +68,9 @@ class Rule:
             value = int(text) if self.kind == "int" else float(text)
         except ValueError:
             what = "an integer" if self.kind == "int" else "a number"
-            if self.words:
-                what += " or " + " or ".join(self.words)
+            words = [word for word in self.words if not _is_number(word)]
+            if words:
+                what += " or " + " or ".join(words)
             raise ParameterError(f"--{name} {text}: must be {what}") from None
         if not math.isfinite(value):
             raise ParameterError(f"--{name} {text}: must be finite")
@@ -98,6 +99,15 @@ def _nonnegative(kind: str = "float") -> Rule:
 
 _ON_OFF = Rule("choice", choices=("on", "off"))
 
+#: how a deck spells "auto" for a numeric variable (LAMMPS's if cannot compare a word with a number);
+#: ``adpack run --g auto`` passes it as this value
+AUTO_VALUE = "-1"
+
+
+def deck_value(text: str) -> str:
+    """The text a deck gets for a user value: ``auto`` becomes :data:`AUTO_VALUE`."""
+    return AUTO_VALUE if text == "auto" else text
+
 #: admissible values of the deck variables (physics.md §1, design.md "Bad input"); a variable missing here
 #: is checked only as a number if its default is one.
 RULES: dict[str, Rule] = {
@@ -109,10 +119,10 @@ RULES: dict[str, Rule] = {
     "damping": Rule("choice", choices=("on", "off", "marshall")),
     "break": Rule("choice", choices=("neck", "pulloff")),
     "dt_factor": _positive(), "skin_factor": _positive(),
-    "stiffness_scale": Rule("float", low=0.0, high=1.0, low_open=True, words=("auto",)),
+    "stiffness_scale": Rule("float", low=0.0, high=1.0, low_open=True, words=("auto", AUTO_VALUE)),
     # deposition
     "N": Rule("int", low=1), "rp": _positive(), "rho": _positive(), "U0": _positive(),
-    "g": Rule("float", low=0.0, words=("auto",)),
+    "g": Rule("float", low=0.0, words=("auto", AUTO_VALUE)),
     "L_rp": Rule("float", low=2.0, low_open=True), "H_L": _positive(), "seed": Rule("int", low=1),
     "insert_clearance": _positive(), "settle_speed": _positive(), "settle_periods": _positive(),
     "settle_disp": _positive(), "max_steps": _nonnegative("int"), "thermo_every": _nonnegative("int"),

@@ -97,7 +97,7 @@ def test_Ad_flag_derives_U0_from_the_runs_own_rp_w_rho(capsys, tmp_path):
         (["deposition", "--np", "0"], "--np 0: must be >= 1"),
         (["deposition", "stray"], "unexpected argument 'stray'"),
         (["deposition", "--g", "strong"], "--g strong: must be a number or auto"),
-        (["deposition", "--g", "-1"], "--g -1: must be >= 0"),
+        (["deposition", "--g", "-2"], "--g -2: must be >= 0"),
         (["deposition", "--stiffness_scale", "0"], "--stiffness_scale 0: must be in (0, 1]"),
         (["collision", "--stiffness_scale", "2"], "--stiffness_scale 2: must be in (0, 1]"),
         (["deposition", "--stiffness_scale", "0.1", "--fidelity", "physical"], "--fidelity physical runs stiffness_scale 1"),
@@ -196,4 +196,9 @@ def test_fidelity_physical_runs_the_unscaled_material(capsys, tmp_path):
     assert command[command.index("stiffness_scale") + 1] == "1"
     assert run_cli("deposition", "--dry-run", "--out", str(out), "--lmp", "/bin/true", "--plugin", "/bin/true") == 0
     assert "stiffness_scale" not in capsys.readouterr().out  # fast: the deck's own default (auto)
-    assert scenes.deck_variables("deposition")["stiffness_scale"] == "auto"
+    assert scenes.deck_variables("deposition")["stiffness_scale"] == scenes.AUTO_VALUE
+    # --g auto and --stiffness_scale auto reach the deck as its spelling of auto
+    assert run_cli("deposition", "--g", "auto", "--stiffness_scale", "auto", "--dry-run", "--out", str(out),
+                   "--lmp", "/bin/true", "--plugin", "/bin/true") == 0
+    command = shlex.split(capsys.readouterr().out.splitlines()[0])
+    assert command[command.index("g") + 1] == command[command.index("stiffness_scale") + 1] == "-1"

@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
-# adpack setup: Debian packages, the pinned LAMMPS source, a cached LAMMPS build,
+# adpack setup: Debian packages, a LAMMPS source (the pinned one by default), a cached LAMMPS build,
 # the plugin and core tests (build/), and the Python venv (.venv/).
 #
+# Usage: scripts/setup.sh [--build-dir DIR]
+#   --build-dir DIR    where the plugin is built and lmp is linked (default build; relative to the checkout)
+#
 # Environment:
-#   ADPACK_CACHE       cache folder for the LAMMPS source and builds (default $HOME/.cache/adpack)
-#   LAMMPS_SOURCE_DIR  an existing LAMMPS src/ to build against instead of the pinned download
+#   ADPACK_LAMMPS      LAMMPS version to fetch and build, a key of lammps_release below (default 20260704,
+#                      the pinned one); e.g. ADPACK_LAMMPS=20250204 scripts/setup.sh --build-dir build-lammps20250204
+#   ADPACK_CACHE       cache folder for the LAMMPS sources and builds (default $HOME/.cache/adpack)
+#   LAMMPS_SOURCE_DIR  an existing LAMMPS src/ to build against instead of the download
 #   ADPACK_JOBS        parallel build jobs (default: nproc)
 #   ADPACK_SKIP_APT=1  do not call apt-get (packages already installed)
 set -euo pipefail
@@ -13,17 +18,42 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cache=${ADPACK_CACHE:-$HOME/.cache/adpack}
 jobs=${ADPACK_JOBS:-$(nproc)}
 
-lammps_version=20260704
-lammps_tarball=lammps_${lammps_version}+dfsg.orig.tar.gz
-lammps_sha256=cddbc45a047416bd48a4a0b87f24a5b61b3446982b74d18cafe619c22b17eb62
+build_dir=build
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --build-dir) [ $# -ge 2 ] || { echo "setup.sh: --build-dir needs a folder" >&2; exit 2; }
+                 build_dir=$2; shift 2 ;;
+    *) echo "setup.sh: unknown argument '$1' (usage: setup.sh [--build-dir DIR])" >&2; exit 2 ;;
+  esac
+done
+case "$build_dir" in /*) build=$build_dir ;; *) build=$here/$build_dir ;; esac
+
+# The LAMMPS versions adpack is tested with, each as Debian's lammps source package:
+#   version -> Debian upstream version, the suite whose source index carries it, orig tarball, its sha256,
+#   and the date its src/version.h states.
+pinned_lammps=20260704
+lammps_release() {
+  case "$1" in
+    20260704) echo "20260704+dfsg unstable lammps_20260704+dfsg.orig.tar.gz" \
+                   "cddbc45a047416bd48a4a0b87f24a5b61b3446982b74d18cafe619c22b17eb62 4 Jul 2026" ;;
+    20250204) echo "20250204+dfsg.1 trixie lammps_20250204+dfsg.1.orig.tar.xz" \
+                   "3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7 4 Feb 2025" ;;
+    *) return 1 ;;
+  esac
+}
+lammps_version=${ADPACK_LAMMPS:-$pinned_lammps}
+release=$(lammps_release "$lammps_version") \
+  || { echo "setup.sh: ADPACK_LAMMPS=$lammps_version is not a known LAMMPS version (20260704, 20250204)" >&2; exit 2; }
+read -r deb_upstream deb_suite lammps_tarball lammps_sha256 lammps_date <<< "$release"
+lammps_log=$cache/lammps-build.log
 
 step=""
 fail() {
   echo "adpack setup: step '$step' failed." >&2
   case "$step" in
     apt*) echo "  Retry: run 'apt-get update' and re-run $0 (or set ADPACK_SKIP_APT=1 if the packages are installed)." >&2 ;;
-    download*) echo "  Retry: re-run $0; a partial download is discarded. Or set LAMMPS_SOURCE_DIR to a LAMMPS src/ of version $lammps_version." >&2 ;;
-    lammps*) echo "  Retry: re-run $0; the failed build folder is removed. Log: $cache/lammps-build.log" >&2 ;;
+    download*) echo "  Retry: re-run $0; a partial download is discarded. Or set LAMMPS_SOURCE_DIR to a LAMMPS src/ of version $lammps_date." >&2 ;;
+    lammps*) echo "  Retry: re-run $0; the failed build folder is removed. Log: $lammps_log" >&2 ;;
     *) echo "  Retry: re-run $0 after fixing the error above." >&2 ;;
   esac
   exit 1
@@ -56,21 +86,21 @@ else
     tarball=$cache/$lammps_tarball
     if [ ! -f "$tarball" ] || ! echo "$lammps_sha256  $tarball" | sha256sum -c --status; then
       rm -f "$tarball"
-      # Debian's unstable source index, reached through the mirror this machine already uses.
+      # Debian's source index of $deb_suite, reached through the mirror this machine already uses.
       uri=$(awk '/^URIs:/{print $2; exit}' /etc/apt/sources.list.d/debian.sources 2>/dev/null || true)
       [ -n "$uri" ] || uri=$(awk '$1=="deb"{print $2; exit}' /etc/apt/sources.list 2>/dev/null || true)
       [ -n "$uri" ] || { echo "no Debian mirror found in the apt sources" >&2; false; }
-      src_list=/etc/apt/sources.list.d/adpack-unstable-src.list
+      src_list=/etc/apt/sources.list.d/adpack-$deb_suite-src.list
       if [ ! -f "$src_list" ]; then
-        echo "deb-src $uri unstable main" > "$src_list"
+        echo "deb-src $uri $deb_suite main" > "$src_list"
         apt-get update -qq
       fi
       dl=$(mktemp -d "$cache/download.XXXX")
       # Only the orig tarball is needed; the .debian.tar.xz may be missing, so tolerate the failure.
-      # The Debian revision is whatever unstable carries for this upstream version.
-      deb_version=$(apt-cache showsrc lammps 2>/dev/null | awk -v v="${lammps_version}+dfsg" \
+      # The Debian revision is whatever the suite carries for this upstream version.
+      deb_version=$(apt-cache showsrc lammps 2>/dev/null | awk -v v="${deb_upstream}-" \
                     '$1=="Version:" && index($2, v)==1 {print $2; exit}')
-      [ -n "$deb_version" ] || { echo "Debian's source index has no lammps ${lammps_version}+dfsg" >&2; rm -rf "$dl"; false; }
+      [ -n "$deb_version" ] || { echo "Debian's source index has no lammps ${deb_upstream}" >&2; rm -rf "$dl"; false; }
       (cd "$dl" && apt-get source --download-only "lammps=$deb_version" >/dev/null 2>&1 || true)
       [ -f "$dl/$lammps_tarball" ] || { echo "apt-get source did not deliver $lammps_tarball" >&2; rm -rf "$dl"; false; }
       echo "$lammps_sha256  $dl/$lammps_tarball" | sha256sum -c --status \
@@ -80,7 +110,7 @@ else
     fi
     rm -rf "$lammps_root" "$lammps_root.tmp"
     mkdir -p "$lammps_root.tmp"
-    tar -xzf "$tarball" -C "$lammps_root.tmp"
+    tar -xf "$tarball" -C "$lammps_root.tmp"
     # Accept a tarball with or without a single top-level folder.
     top=$lammps_root.tmp
     if [ ! -d "$top/src" ] && [ "$(ls -A "$top" | wc -l)" = 1 ]; then top=$top/$(ls -A "$top"); fi
@@ -90,7 +120,7 @@ else
     touch "$lammps_root/.complete"
   fi
 fi
-grep -q "4 Jul 2026" "$lammps_src/version.h" || echo "adpack setup: warning: $lammps_src is not LAMMPS 4 Jul 2026" >&2
+grep -q "$lammps_date" "$lammps_src/version.h" || echo "adpack setup: warning: $lammps_src is not LAMMPS $lammps_date" >&2
 
 # 3. LAMMPS build (cached, keyed by version and options) ------------------------
 step="lammps build"
@@ -98,12 +128,13 @@ lammps_options=(-DPKG_GRANULAR=on -DPKG_PLUGIN=on -DBUILD_MPI=on -DBUILD_SHARED_
                 -DBUILD_OMP=off -DCMAKE_BUILD_TYPE=Release -DLAMMPS_EXCEPTIONS=on)
 key=$( (grep LAMMPS_VERSION "$lammps_src/version.h"; echo "$lammps_src"; printf '%s\n' "${lammps_options[@]}") | sha256sum | cut -c1-12)
 lammps_build=$cache/lammps-build-$key
+lammps_log=$lammps_build.log
 if [ ! -f "$lammps_build/.complete" ]; then
-  echo "adpack setup: building LAMMPS in $lammps_build (about 4 minutes on 2 cores)"
+  echo "adpack setup: building LAMMPS $lammps_date in $lammps_build (about 4 minutes on 2 cores)"
   rm -rf "$lammps_build"
   if ! { cmake -S "$lammps_src/../cmake" -B "$lammps_build" -G Ninja "${lammps_options[@]}" \
-         && cmake --build "$lammps_build" -j "$jobs"; } > "$cache/lammps-build.log" 2>&1; then
-    tail -30 "$cache/lammps-build.log" >&2
+         && cmake --build "$lammps_build" -j "$jobs"; } > "$lammps_log" 2>&1; then
+    tail -30 "$lammps_log" >&2
     rm -rf "$lammps_build"
     false
   fi
@@ -126,11 +157,14 @@ fi
 
 # 5. adpack plugin and core tests ------------------------------------------------
 step="adpack build"
-mkdir -p "$here/build"
-cmake -S "$here" -B "$here/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DLAMMPS_SOURCE_DIR="$lammps_src" -DLAMMPS_BINARY_DIR="$lammps_build" > "$here/build/adpack-build.log" 2>&1 \
-  || { cat "$here/build/adpack-build.log" >&2; false; }
-cmake --build "$here/build" -j "$jobs" >> "$here/build/adpack-build.log" 2>&1 || { tail -40 "$here/build/adpack-build.log" >&2; false; }
-[ -x "$here/build/lmp" ] || { echo "build/lmp was not created" >&2; false; }
+# The core unit tests do not depend on LAMMPS: built once, with the pinned version.
+core_tests=ON
+[ "$lammps_version" = "$pinned_lammps" ] || core_tests=OFF
+mkdir -p "$build"
+cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DADPACK_BUILD_TESTS=$core_tests \
+  -DLAMMPS_SOURCE_DIR="$lammps_src" -DLAMMPS_BINARY_DIR="$lammps_build" > "$build/adpack-build.log" 2>&1 \
+  || { cat "$build/adpack-build.log" >&2; false; }
+cmake --build "$build" -j "$jobs" >> "$build/adpack-build.log" 2>&1 || { tail -40 "$build/adpack-build.log" >&2; false; }
+[ -x "$build/lmp" ] || { echo "$build_dir/lmp was not created" >&2; false; }
 
-echo "adpack setup: done (lmp: build/lmp, plugin: build/adpackplugin.so, venv: .venv)"
+echo "adpack setup: done (LAMMPS $lammps_date; lmp: $build_dir/lmp, plugin: $build_dir/adpackplugin.so, venv: .venv)"

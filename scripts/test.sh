@@ -1,13 +1,41 @@
 #!/usr/bin/env bash
-# The README's test command: set everything up (cached), then run the core unit
-# tests (ctest) and the Python and LAMMPS integration tests (pytest).
-# Extra arguments go to pytest (e.g. -k pulloff).
+# The README's test command: set everything up (cached), then run the core unit tests (ctest), the
+# Python and LAMMPS integration tests (pytest) with the pinned LAMMPS, and the LAMMPS integration tests
+# again with each other supported LAMMPS version (built into build-lammps<version>/).
+# Extra arguments go to every pytest run (e.g. -k pulloff).
+#
+# Environment:
+#   ADPACK_TEST_LAMMPS  the other LAMMPS versions to test against (default "20250204"; "" for none)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+others=${ADPACK_TEST_LAMMPS-20250204}
+
 bash scripts/setup.sh
+for v in $others; do
+  ADPACK_LAMMPS=$v bash scripts/setup.sh --build-dir "build-lammps$v"
+done
+
 echo "== core unit tests (ctest)"
 ctest --test-dir build --output-on-failure -j "$(nproc)"
-echo "== integration and analysis tests (pytest)"
-.venv/bin/python -m pytest tests "$@"
+
+# Every pytest run goes ahead even if an earlier one failed; the script fails if any did.
+summary=()
+status=0
+run_pytest() {  # label, then pytest arguments
+  local label=$1 rc=0
+  shift
+  echo "== $label"
+  .venv/bin/python -m pytest "$@" || rc=$?
+  summary+=("$label: pytest exit $rc")
+  [ "$rc" = 0 ] || status=1
+}
+run_pytest "integration and analysis tests (pytest, pinned LAMMPS)" tests "$@"
+for v in $others; do
+  ADPACK_BUILD_DIR=build-lammps$v run_pytest "integration tests against LAMMPS $v (pytest)" tests/integration "$@"
+done
+
+echo "== summary"
+printf '  %s\n' "${summary[@]}"
+exit "$status"

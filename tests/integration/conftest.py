@@ -14,7 +14,8 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
-BUILD = Path(os.environ.get("ADPACK_BUILD_DIR", REPO / "build"))
+# ADPACK_BUILD_DIR: another build folder (scripts/test.sh: build-lammps<version>), relative to the checkout.
+BUILD = REPO / os.environ.get("ADPACK_BUILD_DIR", "build")
 
 
 @dataclass

@@ -34,6 +34,19 @@ if(ADPACK_BUILD_LAMMPS_PLUGIN)
     message(FATAL_ERROR "adpack: LAMMPS_SOURCE_DIR='${LAMMPS_SOURCE_DIR}' is not a LAMMPS src/ folder "
                         "(run scripts/setup.sh, or pass -DADPACK_BUILD_LAMMPS_PLUGIN=OFF)")
   endif()
+  # The oldest LAMMPS the plugin is built and tested with (README, "Supported LAMMPS versions"). LAMMPS
+  # has no compile-time version number, so read the date of its version.h; older ones lack the APIs the
+  # plugin uses (Neighbor::add_request, Modify::get_fix_by_id, 4-argument Pair::transfer_history).
+  file(STRINGS "${LAMMPS_SOURCE_DIR}/version.h" lammps_version_line REGEX "define LAMMPS_VERSION ")
+  if(lammps_version_line MATCHES "\"([0-9]+) ([A-Z][a-z][a-z]) ([0-9]+)\"")
+    set(_months Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
+    list(FIND _months "${CMAKE_MATCH_2}" lammps_month)
+    math(EXPR lammps_date "${CMAKE_MATCH_3} * 10000 + (${lammps_month} + 1) * 100 + ${CMAKE_MATCH_1}")
+    if(lammps_date LESS 20250204)
+      message(WARNING "adpack: LAMMPS ${CMAKE_MATCH_1} ${CMAKE_MATCH_2} ${CMAKE_MATCH_3} is older than the oldest "
+                      "supported version, 4 Feb 2025; the plugin will most likely not compile.")
+    endif()
+  endif()
   add_subdirectory(plugin/lammps)
   # design.md: after a build, build/lmp is the LAMMPS executable the plugin was built for.
   if(EXISTS "${LAMMPS_BINARY_DIR}/lmp")

@@ -58,6 +58,17 @@ class Lammps:
         return result
 
 
+def pytest_report_header(config):
+    """Name the LAMMPS these tests run (scripts/test.sh runs them against more than one version)."""
+    lmp = BUILD / "lmp"
+    version = "missing"
+    if lmp.exists():
+        proc = subprocess.run([str(lmp), "-h"], capture_output=True, text=True, timeout=60)
+        version = next((line.split(" - ", 1)[1].strip() for line in proc.stdout.splitlines()
+                        if line.startswith("Large-scale Atomic/Molecular") and " - " in line), "unknown")
+    return f"LAMMPS: {version} ({lmp})"
+
+
 @pytest.fixture(scope="session")
 def lammps() -> Lammps:
     lmp = BUILD / "lmp"

@@ -14,7 +14,8 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
-BUILD = Path(os.environ.get("ADPACK_BUILD_DIR", REPO / "build"))
+# ADPACK_BUILD_DIR: another build folder (scripts/test.sh: build-lammps<version>), relative to the checkout.
+BUILD = REPO / os.environ.get("ADPACK_BUILD_DIR", "build")
 
 
 @dataclass
@@ -55,6 +56,17 @@ class Lammps:
             tail = "\n".join(result.output.splitlines()[-40:])
             pytest.fail(f"lmp failed (exit {proc.returncode}) in {workdir}:\n{tail}")
         return result
+
+
+def pytest_report_header(config):
+    """Name the LAMMPS these tests run (scripts/test.sh runs them against more than one version)."""
+    lmp = BUILD / "lmp"
+    version = "missing"
+    if lmp.exists():
+        proc = subprocess.run([str(lmp), "-h"], capture_output=True, text=True, timeout=60)
+        version = next((line.split(" - ", 1)[1].strip() for line in proc.stdout.splitlines()
+                        if line.startswith("Large-scale Atomic/Molecular") and " - " in line), "unknown")
+    return f"LAMMPS: {version} ({lmp})"
 
 
 @pytest.fixture(scope="session")

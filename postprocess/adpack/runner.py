@@ -114,15 +114,20 @@ def _executable(given: Path | None, env_name: str, default: Path, what: str) -> 
     return path.absolute()
 
 
-def default_run_folder(scene: str) -> Path:
-    """``runs/<scene>-<YYYYmmdd-HHMMSS>`` under the current directory, suffixed if taken."""
+def timestamped_folder(parent: str, name: str) -> Path:
+    """``<parent>/<name>-<YYYYmmdd-HHMMSS>`` under the current directory, suffixed if taken."""
     stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
-    folder = Path("runs") / f"{scene}-{stamp}"
+    folder = Path(parent) / f"{name}-{stamp}"
     suffix = 2
     while folder.exists():
-        folder = Path("runs") / f"{scene}-{stamp}-{suffix}"
+        folder = Path(parent) / f"{name}-{stamp}-{suffix}"
         suffix += 1
     return folder
+
+
+def default_run_folder(scene: str) -> Path:
+    """``runs/<scene>-<YYYYmmdd-HHMMSS>`` under the current directory, suffixed if taken."""
+    return timestamped_folder("runs", scene)
 
 
 def build_command(scene: str, assignments: dict[str, str], lmp: Path, plugin: Path, np: int) -> list[str]:

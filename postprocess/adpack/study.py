@@ -33,7 +33,6 @@ import threading
 import time
 from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
 from dataclasses import asdict, dataclass, field
-from datetime import datetime
 from importlib import resources
 from pathlib import Path
 from typing import Callable, Iterable, Sequence, TextIO
@@ -980,10 +979,6 @@ def collect(folders: Sequence[Path], out: Path, options: AnalysisOptions | None 
 
 def default_study_folder(name: str) -> Path:
     """``studies/<name>-<YYYYmmdd-HHMMSS>`` under the current directory, suffixed if taken."""
-    stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
-    folder = Path("studies") / f"{name}-{stamp}"
-    suffix = 2
-    while folder.exists():
-        folder = Path("studies") / f"{name}-{stamp}-{suffix}"
-        suffix += 1
-    return folder
+    from .runner import timestamped_folder  # runner imports nothing from here; imported late like RunError
+
+    return timestamped_folder("studies", name)

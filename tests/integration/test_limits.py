@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-from scene import (EQUILIBRIUM_OVERLAP_RATIO, MU, RADIUS, THETA, JkrScales, effective_modulus,
+from scene import (EQUILIBRIUM_OVERLAP_RATIO, MU, RADIUS, THETA, JkrScales, effective_modulus, held_pairs_script,
                    equal_spheres, header, material_words, read_dump_local_frames, read_table, sphere_mass,
                    WORK_OF_ADHESION)
 
@@ -25,28 +25,8 @@ def test_sliding_rolling_twisting_limits(lammps, tmp_path, twist_coeff):
     s = equal_spheres()
     gap = 2 * RADIUS - EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
     dt, steps, every = 1e-10, 5000, 50
-    script = header((-4 * RADIUS, 28 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 6 * RADIUS)) + f"""
-create_atoms 1 single 0 0 0
-create_atoms 1 single 0 0 {gap!r}
-create_atoms 1 single {10 * RADIUS!r} 0 0
-create_atoms 1 single {10 * RADIUS!r} 0 {gap!r}
-create_atoms 1 single {20 * RADIUS!r} 0 0
-create_atoms 1 single {20 * RADIUS!r} 0 {gap!r}
-set type 1 diameter {2 * RADIUS!r}
-set type 1 density 2500
-set atom 2 vx 0.01
-set atom 4 omega 0 1e5 0
-set atom 6 omega 0 0 1e5
-pair_style jkr/marshall {"" if twist_coeff == TWIST_COEFF else f"twist_limit {twist_coeff!r}"}
-pair_coeff * * {material_words(e=0.5)}
-neighbor {0.2 * RADIUS!r} bin
-timestep {dt!r}
-compute pl all pair/local p1 p2 p3 p4 p5 p6 p7
-compute ids all property/local patom1 patom2
-dump contacts all local {every} contacts.dump c_ids[1] c_ids[2] c_pl[*]
-dump_modify contacts format float %.17g
-run {steps}
-"""
+    pair_style = "pair_style jkr/marshall" + ("" if twist_coeff == TWIST_COEFF else f" twist_limit {twist_coeff!r}")
+    script = held_pairs_script(gap, f"{pair_style}\npair_coeff * * {material_words(e=0.5)}", dt, steps, every)
     lammps.run(script, tmp_path)
     frames = read_dump_local_frames(tmp_path / "contacts.dump")
     assert len(frames) == steps // every + 1

@@ -22,7 +22,7 @@ import pytest
 
 from adpack import cli
 from scene import (EQUILIBRIUM_OVERLAP_RATIO, MU, RADIUS, THETA, WORK_OF_ADHESION, YOUNG, equal_spheres,
-                   header, material_words, read_dump_local_frames)
+                   held_pairs_script, material_words, read_dump_local_frames)
 
 LAMBDAS = (0.01, 0.001)
 
@@ -112,28 +112,8 @@ def test_sliding_rolling_and_twisting_limits_and_springs_are_kept(lammps, tmp_pa
         s = equal_spheres(w=m["w"], E=m["E"])  # the model material's delta_C sets the equilibrium gap
         gap = 2 * RADIUS - EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
         dt, steps, every = 1e-10, 4000, 100
-        script = header((-4 * RADIUS, 28 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 6 * RADIUS)) + f"""
-create_atoms 1 single 0 0 0
-create_atoms 1 single 0 0 {gap!r}
-create_atoms 1 single {10 * RADIUS!r} 0 0
-create_atoms 1 single {10 * RADIUS!r} 0 {gap!r}
-create_atoms 1 single {20 * RADIUS!r} 0 0
-create_atoms 1 single {20 * RADIUS!r} 0 {gap!r}
-set type 1 diameter {2 * RADIUS!r}
-set type 1 density 2500
-set atom 2 vx 1.0
-set atom 4 omega 0 1e5 0
-set atom 6 omega 0 0 1e5
-pair_style jkr/marshall stiffness_scale {lam!r}
-pair_coeff * * {material_words(e=1.0)}
-neighbor {0.2 * RADIUS!r} bin
-timestep {dt!r}
-compute pl all pair/local p1 p2 p3 p4 p5 p6 p7
-compute ids all property/local patom1 patom2
-dump contacts all local {every} contacts.dump c_ids[1] c_ids[2] c_pl[*]
-dump_modify contacts format float %.17g
-run {steps}
-"""
+        pair_lines = f"pair_style jkr/marshall stiffness_scale {lam!r}\npair_coeff * * {material_words(e=1.0)}"
+        script = held_pairs_script(gap, pair_lines, dt, steps, every, drag_speed=1.0)
         lammps.run(script, tmp_path / name)
         frames = read_dump_local_frames(tmp_path / name / "contacts.dump")
 

@@ -7,6 +7,7 @@
 #include "error.h"
 #include "update.h"
 
+#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -102,6 +103,9 @@ template <class Fx> void FixWallJkrMarshall::apply_walls()
     in.normal = core::Vec3{0.0, 0.0, lower ? -1.0 : 1.0};
     in.overlap = radius[i] - (lower ? gap_lo : gap_hi);    // (1.2) with r_j = 0 at the wall plane
     if (h[0] == 0.0 && in.overlap < 0.0) continue;    // not touching (3.1): nothing to do
+    // the centre is past the wall plane, or the position is not finite (NaN fails the comparison): the
+    // integration has diverged (physics.md 12.5); a branch that is never taken in a sound run
+    if (!(in.overlap < radius[i])) stop_beyond_wall(i, in.overlap, lower);
     in.radius_i = radius[i];
     in.radius_j = radius[i];    // unused: the wall does not rotate (Ω_j = 0)
     in.effective_radius = radius[i];
@@ -116,6 +120,9 @@ template <class Fx> void FixWallJkrMarshall::apply_walls()
       for (int k = 0; k < size_history; k++) h[k] = 0.0;
       continue;
     }
+    if (!std::isfinite(out.force_i.x + out.force_i.y + out.force_i.z + out.torque_i.x + out.torque_i.y +
+                       out.torque_i.z))
+      stop_non_finite_result(i, lower);
     f[i][0] += out.force_i.x;
     f[i][1] += out.force_i.y;
     f[i][2] += out.force_i.z;
@@ -123,4 +130,33 @@ template <class Fx> void FixWallJkrMarshall::apply_walls()
     torque[i][1] += out.torque_i.y;
     torque[i][2] += out.torque_i.z;
   }
+}
+
+/* ----------------------------------------------------------------------
+   Divergence guards (physics.md 12.5), as in the pair style: the sphere's centre beyond the wall plane
+   (an overlap larger than its radius, or a non-finite position), or a contact that gives a non-finite
+   force or torque, stops the run naming the atom, the quantity and the time step.
+------------------------------------------------------------------------- */
+
+void FixWallJkrMarshall::stop_beyond_wall(int i, double overlap, bool lower) const
+{
+  const double *x = atom->x[i];
+  const double *v = atom->v[i];
+  const char *wall = lower ? "lower" : "upper";
+  if (!std::isfinite(x[0] + x[1] + x[2]) || !std::isfinite(v[0] + v[1] + v[2]))
+    error->one(FLERR, "fix wall/jkr/marshall: atom {} has a non-finite position or velocity (x = ({}, {}, {}), "
+               "v = ({}, {}, {})) at step {}: the integration diverged before this step (timestep {:.6g} s)",
+               atom->tag[i], x[0], x[1], x[2], v[0], v[1], v[2], update->ntimestep, update->dt);
+  error->one(FLERR, "fix wall/jkr/marshall: atom {} overlaps the {} wall by {:.6g} m, more than its radius "
+             "{:.6g} m (z = {:.6g} m, v_z = {:.6g} m/s), at step {}: the integration has diverged, or the atom "
+             "was placed beyond the wall (timestep {:.6g} s)", atom->tag[i], wall, overlap, atom->radius[i], x[2],
+             v[2], update->ntimestep, update->dt);
+}
+
+void FixWallJkrMarshall::stop_non_finite_result(int i, bool lower) const
+{
+  error->one(FLERR, "fix wall/jkr/marshall: the contact of atom {} with the {} wall gives a non-finite force or "
+             "torque at step {} (overlap {:.6g} m, radius {:.6g} m; timestep {:.6g} s)", atom->tag[i],
+             lower ? "lower" : "upper", update->ntimestep, atom->radius[i] - (lower ? atom->x[i][2] - lo : hi - atom->x[i][2]),
+             atom->radius[i], update->dt);
 }

@@ -35,6 +35,9 @@ class FixWallJkrMarshall : public FixPerAtomRecord {
   int size_history;    // the per-atom record holds the history of the atom's wall contact
 
   template <class Fx> void apply_walls();
+  // divergence guards (physics.md 12.5), cold paths: each stops with error->one naming the atom
+  [[noreturn]] void stop_beyond_wall(int i, double overlap, bool lower) const;
+  [[noreturn]] void stop_non_finite_result(int i, bool lower) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -30,14 +30,14 @@ struct StiffnessScaling {
   double twist_coeff;         // c_t,m / c_t = lambda^(1/5)           (keeps c_t a F_crit, a ∝ lambda^(-1/5))
   double rolling_stiffness;   // k_R,m / (4 F_C,m x^(3/2)) = lambda^(-2/5) (keeps k_R, so theta is kept)
   double twisting_stiffness;  // k_Q,m / (4 G_m a_m^3) = lambda^(-2/5)  (keeps k_Q = 4 G a^3)
-  double time;                // t*_m / t* = lambda^(-2/5): contact times and the time step
 };
+// (Time scales and the usable time step follow as t*_m / t* = lambda^(-2/5); tests check it through t*.)
 
 // lambda in (0, 1]; lambda = 1 gives factors of exactly 1.
 inline StiffnessScaling stiffness_scaling(double lambda) {
   const double adhesion = std::pow(lambda, 0.4);
   const double inverse = 1.0 / adhesion;
-  return {lambda, adhesion, inverse, std::pow(lambda, 0.2), inverse, inverse, inverse};
+  return {lambda, adhesion, inverse, std::pow(lambda, 0.2), inverse, inverse};
 }
 
 // nullptr if lambda is acceptable, else the name of the keyword. Negated comparison rejects NaN.

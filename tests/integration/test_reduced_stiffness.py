@@ -137,3 +137,19 @@ def test_sliding_rolling_and_twisting_limits_and_springs_are_kept(lammps, tmp_pa
     for effect in ("rolling", "twisting"):
         assert phys[effect][1] < 0.5 * phys[effect][-1], effect
         assert red[effect][1] == pytest.approx(phys[effect][1], rel=1e-2), f"{effect} spring"
+
+
+@pytest.mark.parametrize("Ad, expected", [(48.0, 0.01), (1.0, 1.0)])
+def test_deposition_auto_scale_follows_the_sticking_speed(lammps, tmp_path, capsys, Ad, expected):
+    """stiffness_scale auto (the deposition default): 0.01 where the impact speed U is at most the physical
+    critical sticking speed, V_cr = 3.3628 v* at e = 0.7 (physics.md 9.3; v* is the same in the model), else
+    1. Ad = 48: U = 0.505 m/s < V_cr = 0.530 m/s; Ad = 1: U = 3.50 m/s. Only the set-up is run."""
+    out = tmp_path / "run"
+    code = cli.main(["run", "deposition", "--out", str(out), "--lmp", str(lammps.lmp), "--plugin",
+                     str(lammps.plugin), "--N", "3", "--Ad", repr(Ad), "--max_steps", "10"])
+    capsys.readouterr()
+    assert code == 3  # the step limit, by design: params.json is what is tested
+    p = json.loads((out / "params.json").read_text())
+    assert p["stiffness_rule"] == "auto" and p["stiffness_scale"] == expected
+    assert (p["U"] <= 3.3628 * p["v_star"]) == (expected < 1)
+    assert p["E_model"] == pytest.approx(expected * p["E"], rel=1e-12)

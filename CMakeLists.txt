@@ -48,7 +48,7 @@ if(ADPACK_BUILD_LAMMPS_PLUGIN)
     endif()
   endif()
   add_subdirectory(plugin/lammps)
-  # design.md: after a build, build/lmp is the LAMMPS executable the plugin was built for.
+  # README ("Layout and design choices"): after a build, build/lmp is the LAMMPS executable the plugin was built for.
   if(EXISTS "${LAMMPS_BINARY_DIR}/lmp")
     file(CREATE_LINK "${LAMMPS_BINARY_DIR}/lmp" "${CMAKE_BINARY_DIR}/lmp" SYMBOLIC)
   endif()

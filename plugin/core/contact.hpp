@@ -35,11 +35,13 @@ struct ContactInput {
   double effective_mass;       // m* (1.6); wall: m_i
   Vec3 relative_velocity;      // v_i - v_j
   Vec3 omega_i, omega_j;       // wall: omega_j = 0
+  bool was_touching = false;   // the host's flag: the contact was alive after the last step (§3)
   double dt;
 };
 
 struct ContactOutput {
-  bool touching;                // contact alive after this call (false: history was zeroed)
+  bool touching;                // contact alive after this call: the host stores it as its flag
+                                // (false after a break: the history was zeroed)
   Vec3 force_i;                 // total force on i; force on j is -force_i
   Vec3 torque_i, torque_j;      // torques on i and on j (j's includes the D6 lever arm)
   double normal_force;          // F_N = F_ne + F_nd, positive = repulsive (D10)
@@ -57,7 +59,8 @@ inline Vec3 load_vec3(const double* h) { return {h[0], h[1], h[2]}; }
 inline void store_vec3(double* h, const Vec3& v) { h[0] = v.x; h[1] = v.y; h[2] = v.z; }
 }  // namespace detail
 
-// One contact, one step (§8). `history` holds Fx::history_size doubles, all zero for a new pair.
+// One contact, one step (§8). `history` holds Fx::history_size doubles, all zero for a new pair;
+// in.was_touching is the host's flag of the pair, which it sets to out.touching when it advances.
 // - not touching and δ < 0: all-zero output, history untouched (the cheap early out, (3.1));
 // - touching and δ <= break_overlap: history zeroed, zero force, touching = false ((3.2), D1);
 // - Fx::adhesion false or w == 0: Hertz branch D7, contact only for δ > 0;
@@ -70,7 +73,7 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
   ContactOutput out{};
   const double delta = in.overlap;
   const double dt = update_history ? in.dt : 0.0;  // spring increments v dt only when advancing
-  const bool was_touching = history[Fx::touch_slot] != 0.0;
+  const bool was_touching = in.was_touching;
   if (!was_touching && delta < 0.0) return out;  // (3.1): no force before first touch
 
   const double R = in.effective_radius;
@@ -117,7 +120,6 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
       for (int k = 0; k < Fx::history_size; ++k) history[k] = 0.0;
     return out;
   }
-  if (update_history) history[Fx::touch_slot] = 1.0;
 
   const Vec3& n = in.normal;
   // §4: η_N = α sqrt(m* k_N), k_N = (4/3) E a (D2); η = 0 everywhere when damping is off.

@@ -16,9 +16,10 @@ struct Effects {
   static constexpr bool sliding = Sliding;    // §5
   static constexpr bool rolling = Rolling;    // §6
   static constexpr bool twisting = Twisting;  // §7
-  static constexpr int touch_slot = 0;        // 1.0 while the contact is alive, else 0.0 (§3)
-  static constexpr int sliding_slot = 1;      // ξ_S, 3 doubles if Sliding
-  static constexpr int rolling_slot = 1 + 3 * Sliding;              // ξ_R, 3 doubles if Rolling
+  // The springs only: whether the contact is alive (§3) is the host's flag (ContactInput::was_touching,
+  // ContactOutput::touching), kept once, where the host keeps its neighbour data.
+  static constexpr int sliding_slot = 0;      // ξ_S, 3 doubles if Sliding
+  static constexpr int rolling_slot = 3 * Sliding;                  // ξ_R, 3 doubles if Rolling
   static constexpr int twisting_slot = rolling_slot + 3 * Rolling;  // ξ_Q, 1 double if Twisting
   static constexpr int history_size = twisting_slot + Twisting;
 };
@@ -29,7 +30,7 @@ struct EffectFlags {
 };
 
 constexpr int history_size(EffectFlags f) {
-  return 1 + 3 * (f.sliding ? 1 : 0) + 3 * (f.rolling ? 1 : 0) + (f.twisting ? 1 : 0);
+  return 3 * (f.sliding ? 1 : 0) + 3 * (f.rolling ? 1 : 0) + (f.twisting ? 1 : 0);
 }
 
 namespace detail {

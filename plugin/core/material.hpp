@@ -73,17 +73,5 @@ inline PairParameters mix(const Material& i, const Material& j, DampingRule rule
 // A pair of one material (pair_coeff I J given explicitly, or a particle against a wall of its own material).
 inline PairParameters same_material(const Material& m, DampingRule rule) { return mix(m, m, rule); }
 
-// nullptr if m is acceptable, else the keyword whose value is out of range. Written with negated
-// comparisons so that NaN is rejected too.
-inline const char* validate(const Material& m) {
-  if (!(m.E > 0.0) || !std::isfinite(m.E)) return "E";
-  if (!(m.nu > -1.0 && m.nu < 0.5)) return "nu";
-  if (!(m.w >= 0.0) || !std::isfinite(m.w)) return "w";
-  if (!(m.e > 0.0 && m.e <= 1.0)) return "e";
-  if (!(m.mu >= 0.0) || !std::isfinite(m.mu)) return "mu";
-  if (!(m.theta >= 0.0) || !std::isfinite(m.theta)) return "theta";
-  return nullptr;
-}
-
 }  // namespace core
 }  // namespace adpack

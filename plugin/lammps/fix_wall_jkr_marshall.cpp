@@ -7,6 +7,11 @@
 #include "error.h"
 #include "update.h"
 
+#include "core/contact_inputs.hpp"
+#include "core/guards.hpp"
+#include "core/units.hpp"
+#include "jkr_marshall_keywords.h"
+
 #include <cmath>
 #include <cstring>
 
@@ -18,8 +23,7 @@ namespace keywords = adpack::lammps_adapter;
 /* ---------------------------------------------------------------------- */
 
 FixWallJkrMarshall::FixWallJkrMarshall(LAMMPS *lmp, int narg, char **arg) :
-    FixPerAtomRecord(lmp, narg, arg, "wall/jkr/marshall:history"), has_lo(false), has_hi(false), lo(0.0), hi(0.0),
-    size_history(0)
+    FixPerAtomRecord(lmp, narg, arg, "wall/jkr/marshall:history"), has_lo(false), has_hi(false), lo(0.0), hi(0.0)
 {
   const std::string command = "fix wall/jkr/marshall";
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
@@ -34,20 +38,19 @@ FixWallJkrMarshall::FixWallJkrMarshall(LAMMPS *lmp, int narg, char **arg) :
   if (has_lo && has_hi && !(lo < hi)) error->all(FLERR, "{}: zplane lo = {} must be below hi = {}", command, lo, hi);
   if (domain->zperiodic) error->all(FLERR, "{}: the box is periodic in z, a zplane wall needs z non-periodic", command);
 
-  keywords::MaterialInput input;
-  int iarg = 6;
-  while (iarg < narg) {
-    int used = keywords::parse_model_keyword(lmp, command, narg, arg, iarg, model);
-    if (!used) used = keywords::parse_material_keyword(lmp, command, narg, arg, iarg, input);
-    if (!used) error->all(FLERR, "{}: unknown keyword '{}'", command, arg[iarg]);
+  core::MaterialInput input;
+  for (int iarg = 6; iarg < narg;) {
+    const char *value = keywords::value_of(narg, arg, iarg);
+    int used = keywords::accept(lmp, command, core::parse_model_keyword(arg[iarg], value, model));
+    if (!used) used = keywords::accept(lmp, command, core::parse_material_keyword(arg[iarg], value, input));
+    if (!used) keywords::stop_unknown_keyword(lmp, command, arg[iarg]);
     iarg += used;
   }
   keywords::require_valid_material(lmp, command, input);
   wall_parameters = core::same_material(model.model_material(input.material()), model.damping_rule);
   contact_rules = model.contact_rules();
-  size_history = core::history_size(model.effects);
 
-  allocate_records(size_history);
+  allocate_records(history_slot + core::history_size(model.effects));
 }
 
 FixWallJkrMarshall::~FixWallJkrMarshall() = default;
@@ -97,32 +100,23 @@ template <class Fx> void FixWallJkrMarshall::apply_walls()
     const double gap_lo = has_lo ? x[i][2] - lo : HUGE_VAL;
     const double gap_hi = has_hi ? hi - x[i][2] : HUGE_VAL;
     const bool lower = gap_lo <= gap_hi;
-    double *h = record[i];
+    double *touch = &record[i][touch_slot];
+    const bool was_touching = *touch != 0.0;
 
-    core::ContactInput in;
-    in.normal = core::Vec3{0.0, 0.0, lower ? -1.0 : 1.0};
-    in.overlap = radius[i] - (lower ? gap_lo : gap_hi);    // (1.2) with r_j = 0 at the wall plane
-    if (h[0] == 0.0 && in.overlap < 0.0) continue;    // not touching (3.1): nothing to do
-    // the centre is past the wall plane, or the position is not finite (NaN fails the comparison): the
-    // integration has diverged (physics.md 12.5); a branch that is never taken in a sound run
-    if (!(in.overlap < radius[i])) stop_beyond_wall(i, in.overlap, lower);
-    in.radius_i = radius[i];
-    in.radius_j = radius[i];    // unused: the wall does not rotate (Ω_j = 0)
-    in.effective_radius = radius[i];
-    in.effective_mass = rmass[i];
-    in.relative_velocity = core::Vec3{v[i][0], v[i][1], v[i][2]};
-    in.omega_i = core::Vec3{omega[i][0], omega[i][1], omega[i][2]};
-    in.omega_j = core::Vec3{0.0, 0.0, 0.0};
-    in.dt = dt;
+    const double overlap = radius[i] - (lower ? gap_lo : gap_hi);    // (1.2) with r_j = 0 at the wall plane
+    if (!was_touching && overlap < 0.0) continue;    // not touching (3.1): nothing to do
+    // a branch that is never taken in a sound run (core/guards.hpp)
+    if (core::wall_overlap_diverged(overlap, radius[i])) stop_beyond_wall(i, overlap, lower);
 
-    const core::ContactOutput out = core::compute_contact<Fx>(in, wall_parameters, contact_rules, h, update_history);
-    if (!out.touching) {
-      for (int k = 0; k < size_history; k++) h[k] = 0.0;
-      continue;
-    }
-    if (!std::isfinite(out.force_i.x + out.force_i.y + out.force_i.z + out.torque_i.x + out.torque_i.y +
-                       out.torque_i.z))
-      stop_non_finite_result(i, lower);
+    const core::SphereState sphere{core::Vec3{x[i][0], x[i][1], x[i][2]}, core::Vec3{v[i][0], v[i][1], v[i][2]},
+                                   core::Vec3{omega[i][0], omega[i][1], omega[i][2]}, radius[i], rmass[i]};
+    const core::ContactInput in = core::wall_input(sphere, core::Vec3{0.0, 0.0, lower ? -1.0 : 1.0}, overlap,
+                                                   core::Vec3{0.0, 0.0, 0.0}, was_touching, dt);
+    const core::ContactOutput out =
+        core::compute_contact<Fx>(in, wall_parameters, contact_rules, &record[i][history_slot], update_history);
+    if (update_history) *touch = out.touching ? 1.0 : 0.0;
+    if (!out.touching) continue;
+    if (!core::finite(out.force_i) || !core::finite(out.torque_i)) stop_non_finite_result(i, lower);
     f[i][0] += out.force_i.x;
     f[i][1] += out.force_i.y;
     f[i][2] += out.force_i.z;
@@ -140,23 +134,22 @@ template <class Fx> void FixWallJkrMarshall::apply_walls()
 
 void FixWallJkrMarshall::stop_beyond_wall(int i, double overlap, bool lower) const
 {
-  const double *x = atom->x[i];
-  const double *v = atom->v[i];
-  const char *wall = lower ? "lower" : "upper";
-  if (!std::isfinite(x[0] + x[1] + x[2]) || !std::isfinite(v[0] + v[1] + v[2]))
-    error->one(FLERR, "fix wall/jkr/marshall: atom {} has a non-finite position or velocity (x = ({}, {}, {}), "
-               "v = ({}, {}, {})) at step {}: the integration diverged before this step (timestep {:.6g} s)",
-               atom->tag[i], x[0], x[1], x[2], v[0], v[1], v[2], update->ntimestep, update->dt);
-  error->one(FLERR, "fix wall/jkr/marshall: atom {} overlaps the {} wall by {:.6g} m, more than its radius "
-             "{:.6g} m (z = {:.6g} m, v_z = {:.6g} m/s), at step {}: the integration has diverged, or the atom "
-             "was placed beyond the wall (timestep {:.6g} s)", atom->tag[i], wall, overlap, atom->radius[i], x[2],
-             v[2], update->ntimestep, update->dt);
+  const core::Vec3 x{atom->x[i][0], atom->x[i][1], atom->x[i][2]};
+  const core::Vec3 v{atom->v[i][0], atom->v[i][1], atom->v[i][2]};
+  const char *style = "fix wall/jkr/marshall";
+  const core::UnitNames units = core::unit_names(update->unit_style);
+  if (!core::finite(x) || !core::finite(v))
+    error->one(FLERR, core::wall_non_finite_state_message(style, atom->tag[i], x, v, update->ntimestep, update->dt,
+                                                          units));
+  const std::string where = fmt::format("z = {:.6g} {}, v_z = {:.6g} {}", x.z, units.length, v.z, units.speed);
+  error->one(FLERR, core::wall_overlap_message(style, atom->tag[i], lower ? "lower" : "upper", overlap,
+                                               atom->radius[i], where.c_str(), update->ntimestep, update->dt, units));
 }
 
 void FixWallJkrMarshall::stop_non_finite_result(int i, bool lower) const
 {
-  error->one(FLERR, "fix wall/jkr/marshall: the contact of atom {} with the {} wall gives a non-finite force or "
-             "torque at step {} (overlap {:.6g} m, radius {:.6g} m; timestep {:.6g} s)", atom->tag[i],
-             lower ? "lower" : "upper", update->ntimestep, atom->radius[i] - (lower ? atom->x[i][2] - lo : hi - atom->x[i][2]),
-             atom->radius[i], update->dt);
+  const double overlap = atom->radius[i] - (lower ? atom->x[i][2] - lo : hi - atom->x[i][2]);
+  error->one(FLERR, core::wall_non_finite_result_message("fix wall/jkr/marshall", atom->tag[i], lower ? "lower" : "upper",
+                                                         overlap, atom->radius[i], update->ntimestep, update->dt,
+                                                         core::unit_names(update->unit_style)));
 }

@@ -6,14 +6,14 @@
        [adhesion on|off] [damping on|off|marshall] [sliding on|off] [rolling on|off] [twisting on|off]
        [break neck|pulloff] [twist_limit c_t]
 
-   Each atom carries the history of its one wall contact; it migrates with the atom and is written to
+   Each atom carries its touch flag and the history of its one wall contact; it migrates with the atom and is written to
    restart files (restart_peratom). */
 #pragma once
 
 #include "fix_per_atom_record.h"
 
 #include "core/contact.hpp"
-#include "jkr_marshall_keywords.h"
+#include "core/settings.hpp"
 
 namespace LAMMPS_NS {
 
@@ -27,12 +27,15 @@ class FixWallJkrMarshall : public FixPerAtomRecord {
   void post_force(int) override;
 
  private:
-  adpack::lammps_adapter::ModelSettings model;
+  adpack::core::ModelSettings model;
   adpack::core::ContactRules contact_rules;    // the model's rules (model.contact_rules())
   adpack::core::PairParameters wall_parameters;
   bool has_lo, has_hi;
   double lo, hi;    // wall positions along z
-  int size_history;    // the per-atom record holds the history of the atom's wall contact
+  // The per-atom record: the touch flag of the atom's wall contact (this host's one copy of it), then the
+  // core's history of that contact.
+  static constexpr int touch_slot = 0;
+  static constexpr int history_slot = 1;
 
   template <class Fx> void apply_walls();
   // divergence guards (physics.md 12.5), cold paths: each stops with error->one naming the atom

@@ -1,9 +1,12 @@
 /* adpack LAMMPS adapter: pair_style jkr/marshall, the Marshall–Li adhesive contact law of plugin/core
    between finite-size spheres. Translates LAMMPS atoms and the per-contact history of fix NEIGH_HISTORY
-   into core::ContactInput, calls core::compute_contact and accumulates forces and torques.
+   into core::ContactInput, calls core::compute_contact and accumulates forces and torques. Settings,
+   per-type-pair constants, the timestep advice, the cutoff and the divergence rules are the core's; this
+   class holds the LAMMPS glue: arguments and errors, MPI reductions, neighbour lists, restart I/O, printing.
 
    pair_style jkr/marshall [adhesion on|off] [damping on|off|marshall] [sliding on|off] [rolling on|off]
-                           [twisting on|off] [break neck|pulloff] [twist_limit c_t] [impact_speed V]
+                           [twisting on|off] [break neck|pulloff] [twist_limit c_t] [stiffness_scale lambda]
+                           [impact_speed V]
    pair_coeff I J E <Pa> nu <-> w <J/m^2> e <-> mu <-> theta <rad>
 
    single() feeds compute pair/local with p1 = signed normal force F_N (positive = repulsive,
@@ -14,7 +17,9 @@
 #include "pair.h"
 
 #include "core/contact.hpp"
-#include "jkr_marshall_keywords.h"
+#include "core/settings.hpp"
+#include "core/timestep_advice.hpp"
+#include "core/type_pairs.hpp"
 
 #include <vector>
 
@@ -38,19 +43,15 @@ class PairJkrMarshall : public Pair {
   double memory_usage() override;
 
  private:
-  adpack::lammps_adapter::ModelSettings model;
-  adpack::core::ContactRules contact_rules;    // the model's rules (model.contact_rules()), set at init
-  double impact_speed;    // speed of the Hertz contact time in the timestep advice [m/s]
-  double advised_timestep;    // min(t_c/50, T0/50, T_R/5), physics.md 12.5 (report_time_scales) [s]
-  int type_stride;    // ntypes + 1, set by allocate()
-
-  // per type pair (ntypes+1)^2, row-major: the material given by pair_coeff I J, and the constants used
-  std::vector<adpack::core::Material> given_material;
-  std::vector<adpack::core::PairParameters> pair_parameters;
+  adpack::core::PairStyleSettings style;         // keywords of pair_style (physical values)
+  adpack::core::ContactRules contact_rules;      // the model's rules (style.model.contact_rules()), set at init
+  adpack::core::TypePairTable pairs;             // pair_coeff materials and the constants of every type pair
+  adpack::core::TimestepAdvice advice;           // physics.md 12.5, from the particles present at init
   // per type: largest radius (present or announced by fix pour/deposit), smallest radius and mass present
-  std::vector<double> max_radius, min_radius, min_mass;
+  std::vector<double> max_radius;
+  adpack::core::TypeSizes sizes;
 
-  int size_history;
+  int size_history;    // doubles per contact in fix NEIGH_HISTORY (the core's history_size, at least 1)
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
   char *id_dummy, *id_history;
@@ -58,16 +59,20 @@ class PairJkrMarshall : public Pair {
 
   template <class Fx> void compute_contacts(int evflag_here);
   template <class Fx>
-  adpack::core::ContactOutput contact_of(int i, int j, double *history, bool update_history) const;
-  int index(int i, int j) const { return i * type_stride + j; }
+  adpack::core::ContactOutput contact_of(int i, int j, double *history, bool was_touching, bool update_history) const;
   void allocate();
   void gather_particle_sizes();
   void report_time_scales();
-  // divergence guards (physics.md 12.5): stop with the atoms and the quantity instead of writing NaN
+  // divergence guards (core/guards.hpp): stop with the atoms and the quantity instead of writing NaN
   void require_finite_inputs() const;
   template <class Fx> void require_finite_results();
   [[noreturn]] void stop_diverged_overlap() const;
-  double *find_history(int i, int j, bool &swapped);
+  // the neighbour-list slot of pair i-j: the owner atom and the index in its list (owner < 0: not found)
+  struct ListSlot {
+    int owner, index;
+    bool swapped;    // stored as j-i
+  };
+  ListSlot find_pair(int i, int j);
 };
 
 }    // namespace LAMMPS_NS

@@ -1,4 +1,4 @@
-"""Bad input stops LAMMPS with an error that names the keyword and the value (design.md, LAMMPS interface)."""
+"""Bad input stops LAMMPS with an error that names the keyword and the value (core/settings.hpp, plugin/lammps/README.md)."""
 import pytest
 
 from scene import RADIUS, header, material_words

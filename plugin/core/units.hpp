@@ -1,0 +1,33 @@
+// adpack core: the names of a run's units, for messages. The law itself is unit-free (every formula is
+// dimensionally consistent); only the words a host prints depend on the unit system it runs in.
+#pragma once
+
+#include <cstring>
+
+namespace adpack {
+namespace core {
+
+struct UnitNames {
+  const char* time;
+  const char* length;
+  const char* speed;
+  const char* force;
+  const char* torque;
+};
+
+// The unit words of a LAMMPS/LIGGGHTS `units` style; an unknown style gets reduced-unit words.
+inline UnitNames unit_names(const char* style) {
+  const auto is = [style](const char* name) { return style != nullptr && std::strcmp(style, name) == 0; };
+  if (is("si")) return {"s", "m", "m/s", "N", "N m"};
+  if (is("cgs")) return {"s", "cm", "cm/s", "dyne", "dyne cm"};
+  if (is("micro")) return {"us", "um", "um/us", "pN", "pN um"};
+  if (is("nano")) return {"ns", "nm", "nm/ns", "nN", "nN nm"};
+  if (is("metal")) return {"ps", "Angstrom", "Angstrom/ps", "eV/Angstrom", "eV"};
+  if (is("real")) return {"fs", "Angstrom", "Angstrom/fs", "kcal/mol-Angstrom", "kcal/mol"};
+  return {"tau", "sigma", "sigma/tau", "epsilon/sigma", "epsilon"};  // lj (reduced units)
+}
+
+inline UnitNames si_units() { return unit_names("si"); }
+
+}  // namespace core
+}  // namespace adpack

@@ -65,7 +65,7 @@ mkdir -p "$cache"
 # 1. Debian packages -------------------------------------------------------
 step="apt packages"
 packages=(build-essential cmake ninja-build libopenmpi-dev openmpi-bin googletest libgtest-dev
-          python3-venv python3-dev dpkg-dev xz-utils)
+          python3-venv python3-dev dpkg-dev xz-utils clang-format)
 missing=()
 for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ] && [ "${ADPACK_SKIP_APT:-0}" != 1 ]; then

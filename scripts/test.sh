@@ -17,6 +17,9 @@ for v in $others; do
   ADPACK_LAMMPS=$v bash scripts/setup.sh --build-dir "build-lammps$v"
 done
 
+echo "== C++ format (clang-format --dry-run, .clang-format files)"
+clang-format --dry-run --Werror plugin/core/*.hpp plugin/lammps/*.cpp plugin/lammps/*.h tests/core/*.cpp tests/core/*.hpp
+
 echo "== core unit tests (ctest)"
 ctest --test-dir build --output-on-failure -j "$(nproc)"
 

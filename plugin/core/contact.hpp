@@ -28,14 +28,14 @@ struct ContactRules {
 };
 
 struct ContactInput {
-  Vec3 normal;                 // unit, from i to j (1.1)
-  double overlap;              // δ (1.2), > 0 compressed
-  double radius_i, radius_j;   // lever arms are radius - δ/2 (D6); wall: radius_j any finite value (Ω_j = 0)
-  double effective_radius;     // R (1.3); wall: r_i
-  double effective_mass;       // m* (1.6); wall: m_i
-  Vec3 relative_velocity;      // v_i - v_j
-  Vec3 omega_i, omega_j;       // wall: omega_j = 0
-  bool was_touching = false;   // the host's flag: the contact was alive after the last step (§3)
+  Vec3 normal;                // unit, from i to j (1.1)
+  double overlap;             // δ (1.2), > 0 compressed
+  double radius_i, radius_j;  // lever arms are radius - δ/2 (D6); wall: radius_j any finite value (Ω_j = 0)
+  double effective_radius;    // R (1.3); wall: r_i
+  double effective_mass;      // m* (1.6); wall: m_i
+  Vec3 relative_velocity;     // v_i - v_j
+  Vec3 omega_i, omega_j;      // wall: omega_j = 0
+  bool was_touching = false;  // the host's flag: the contact was alive after the last step (§3)
   double dt;
 };
 
@@ -56,7 +56,11 @@ struct ContactOutput {
 
 namespace detail {
 inline Vec3 load_vec3(const double* h) { return {h[0], h[1], h[2]}; }
-inline void store_vec3(double* h, const Vec3& v) { h[0] = v.x; h[1] = v.y; h[2] = v.z; }
+inline void store_vec3(double* h, const Vec3& v) {
+  h[0] = v.x;
+  h[1] = v.y;
+  h[2] = v.z;
+}
 }  // namespace detail
 
 // One contact, one step (§8). `history` holds Fx::history_size doubles, all zero for a new pair;
@@ -102,10 +106,10 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
     }
     if (alive) {  // here δ > -δ_C: the clamp ov >= -1 of (2.7) holds
       a = jkr_contact_radius(delta, delta_C_cubed, R);
-      F_adhesive = jkr_adhesive_force(p.E_eff, p.w, a);               // 4 F_C x^{3/2}
-      F_ne = (4.0 / 3.0) * p.E_eff * a * a * a / R - F_adhesive;      // (2.1) as (2.4)
-      F_C = 1.5 * pi * p.w * R;                                       // (2.3)
-      F_crit = critical_sliding_force(p.mu, F_ne, F_C);              // (5.5)
+      F_adhesive = jkr_adhesive_force(p.E_eff, p.w, a);           // 4 F_C x^{3/2}
+      F_ne = (4.0 / 3.0) * p.E_eff * a * a * a / R - F_adhesive;  // (2.1) as (2.4)
+      F_C = 1.5 * pi * p.w * R;                                   // (2.3)
+      F_crit = critical_sliding_force(p.mu, F_ne, F_C);           // (5.5)
     }
   } else {
     alive = delta > 0.0;  // D7

@@ -20,12 +20,12 @@ inline ContactInput sphere_pair_input(const SphereState& i, const SphereState& j
   ContactInput in;
   const Vec3 centre_line = j.position - i.position;
   const double distance = norm(centre_line);
-  in.normal = centre_line / distance;                                   // (1.1)
-  in.overlap = i.radius + j.radius - distance;                          // (1.2)
+  in.normal = centre_line / distance;           // (1.1)
+  in.overlap = i.radius + j.radius - distance;  // (1.2)
   in.radius_i = i.radius;
   in.radius_j = j.radius;
-  in.effective_radius = i.radius * j.radius / (i.radius + j.radius);    // (1.3)
-  in.effective_mass = i.mass * j.mass / (i.mass + j.mass);              // (1.6)
+  in.effective_radius = i.radius * j.radius / (i.radius + j.radius);  // (1.3)
+  in.effective_mass = i.mass * j.mass / (i.mass + j.mass);            // (1.6)
   in.relative_velocity = i.velocity - j.velocity;
   in.omega_i = i.omega;
   in.omega_j = j.omega;

@@ -8,9 +8,7 @@ namespace adpack {
 namespace core {
 
 // (4.2), D2: k_N = (4/3) E a, the Hertz secant stiffness, with a from the JKR inversion (also δ < 0).
-inline double normal_stiffness(double E_eff, double contact_radius) {
-  return (4.0 / 3.0) * E_eff * contact_radius;
-}
+inline double normal_stiffness(double E_eff, double contact_radius) { return (4.0 / 3.0) * E_eff * contact_radius; }
 
 // (4.2): η_N = α sqrt(m* k_N) with α from the DampingRule (alpha_exact by default).
 inline double normal_damping_coefficient(double alpha, double effective_mass, double normal_stiffness) {

@@ -18,7 +18,7 @@ struct Effects {
   static constexpr bool twisting = Twisting;  // §7
   // The springs only: whether the contact is alive (§3) is the host's flag (ContactInput::was_touching,
   // ContactOutput::touching), kept once, where the host keeps its neighbour data.
-  static constexpr int sliding_slot = 0;      // ξ_S, 3 doubles if Sliding
+  static constexpr int sliding_slot = 0;                            // ξ_S, 3 doubles if Sliding
   static constexpr int rolling_slot = 3 * Sliding;                  // ξ_R, 3 doubles if Rolling
   static constexpr int twisting_slot = rolling_slot + 3 * Rolling;  // ξ_Q, 1 double if Twisting
   static constexpr int history_size = twisting_slot + Twisting;

@@ -71,11 +71,11 @@ inline double jkr_contact_radius(double delta, double delta_C_cubed, double R) {
     d3 = -delta_C_cubed;
   }
   const double s2 = delta_C_cubed * (delta_C_cubed + d3);
-  const double s = std::sqrt(s2 > 0.0 ? s2 : 0.0);                  // δ_C³ s
-  const double K = std::cbrt(2.0 * delta_C_cubed + d3 + 2.0 * s);   // δ_C K
-  const double K2 = d2 / K;                                           // δ_C K2
-  const double cR = 2.0 * cbrt_6 * R;                                 // a0² / δ_C
-  const double A = std::sqrt(cR * (delta + K2 + K));                  // a0 K3
+  const double s = std::sqrt(s2 > 0.0 ? s2 : 0.0);                                    // δ_C³ s
+  const double K = std::cbrt(2.0 * delta_C_cubed + d3 + 2.0 * s);                     // δ_C K
+  const double K2 = d2 / K;                                                           // δ_C K2
+  const double cR = 2.0 * cbrt_6 * R;                                                 // a0² / δ_C
+  const double A = std::sqrt(cR * (delta + K2 + K));                                  // a0 K3
   const double K_minus_delta = 2.0 * (delta_C_cubed + s) / (K * K + K * delta + d2);  // δ_C (K - ov)
   const double inner = cR * (4.0 * std::sqrt(delta_C_cubed * cR) / A - K_minus_delta * K_minus_delta / K);
   return six_pow_minus_two_thirds * (A + std::sqrt(inner > 0.0 ? inner : 0.0));  // a0 x

@@ -59,9 +59,8 @@ inline double shear_modulus(double E, double nu) { return E / (2.0 * (1.0 + nu))
 // D9 mixing: E by (1.4), G by (1.5), every other constant by its geometric mean.
 inline PairParameters mix(const Material& i, const Material& j, DampingRule rule) {
   PairParameters p;
-  p.E_eff = 1.0 / ((1.0 - i.nu * i.nu) / i.E + (1.0 - j.nu * j.nu) / j.E);  // (1.4)
-  p.G_eff = 1.0 / ((2.0 - i.nu) / shear_modulus(i.E, i.nu)
-                   + (2.0 - j.nu) / shear_modulus(j.E, j.nu));            // (1.5)
+  p.E_eff = 1.0 / ((1.0 - i.nu * i.nu) / i.E + (1.0 - j.nu * j.nu) / j.E);                              // (1.4)
+  p.G_eff = 1.0 / ((2.0 - i.nu) / shear_modulus(i.E, i.nu) + (2.0 - j.nu) / shear_modulus(j.E, j.nu));  // (1.5)
   p.w = std::sqrt(i.w * j.w);
   p.e = std::sqrt(i.e * j.e);
   p.mu = std::sqrt(i.mu * j.mu);

@@ -78,8 +78,8 @@ inline bool parse_on_off(const char* value, bool& flag) {
 
 // --- effects and rules ---------------------------------------------------------------------------------
 
-inline constexpr std::array<const char*, 8> model_keywords = {
-    "adhesion", "damping", "sliding", "rolling", "twisting", "break", "twist_limit", "stiffness_scale"};
+inline constexpr std::array<const char*, 8> model_keywords = {"adhesion", "damping", "sliding",     "rolling",
+                                                              "twisting", "break",   "twist_limit", "stiffness_scale"};
 
 inline bool is_model_keyword(const char* keyword) {
   for (const char* name : model_keywords)
@@ -111,10 +111,12 @@ inline KeywordResult parse_model_keyword(const char* keyword, const char* value,
       settings.damping_rule = DampingRule::marshall;
       return detail::used_keyword();
     }
+    bool damping = false;
+    if (!parse_on_off(value, damping))
+      return bad_keyword("keyword damping expects on, off or marshall, not '" + typed + "'");
+    settings.effects.damping = damping;
     settings.damping_rule = DampingRule::exact;
-    return parse_on_off(value, settings.effects.damping)
-               ? detail::used_keyword()
-               : bad_keyword("keyword damping expects on, off or marshall, not '" + typed + "'");
+    return detail::used_keyword();
   }
   if (same(keyword, "break")) {
     if (same(value, "neck")) return settings.rules.break_rule = BreakRule::neck, detail::used_keyword();
@@ -215,8 +217,7 @@ inline KeywordResult parse_material_keyword(const char* keyword, const char* val
 inline std::string check_material(const MaterialInput& input) {
   for (int k = 0; k < material_keyword_count; ++k)
     if (!input.given[k])
-      return std::string("missing material keyword ") + material_ranges[k].keyword +
-             " (needs E, nu, w, e, mu, theta)";
+      return std::string("missing material keyword ") + material_ranges[k].keyword + " (needs E, nu, w, e, mu, theta)";
   for (int k = 0; k < material_keyword_count; ++k) {
     const MaterialRange& range = material_ranges[k];
     if (!range.accepts(input.values.*range.member))

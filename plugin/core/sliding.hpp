@@ -11,8 +11,8 @@ namespace core {
 
 // (5.1): slip velocity of i relative to j at the contact point, with the D6 lever arms
 // l_i = r_i - δ/2, l_j = r_j - δ/2 (the same arms as the torques, so force power = work of torques).
-inline Vec3 sliding_velocity(const Vec3& relative_velocity, const Vec3& normal, double lever_i,
-                             double lever_j, const Vec3& omega_i, const Vec3& omega_j) {
+inline Vec3 sliding_velocity(const Vec3& relative_velocity, const Vec3& normal, double lever_i, double lever_j,
+                             const Vec3& omega_i, const Vec3& omega_j) {
   const Vec3 tangential = relative_velocity - normal * dot(relative_velocity, normal);
   return tangential + cross(omega_i * lever_i + omega_j * lever_j, normal);
 }
@@ -25,9 +25,7 @@ inline double critical_sliding_force(double mu, double elastic_normal_force, dou
   return mu * std::fabs(elastic_normal_force + 2.0 * F_C);
 }
 // D7: F_crit = μ F_ne in the Hertz branch.
-inline double critical_sliding_force_hertz(double mu, double elastic_normal_force) {
-  return mu * elastic_normal_force;
-}
+inline double critical_sliding_force_hertz(double mu, double elastic_normal_force) { return mu * elastic_normal_force; }
 
 struct SlidingForce {
   Vec3 force;        // F_S on i (on j: -F_S)
@@ -37,10 +35,10 @@ struct SlidingForce {
 // One step of the sliding spring (5.2)-(5.6): rotate ξ_S into the current tangent plane (D5), add
 // v_S dt, form the trial force (5.3) and cap it at F_crit with the spring reset of (5.6) so that the
 // stored spring reproduces the capped force. `spring` is updated in place.
-inline SlidingForce sliding_force(Vec3& spring, const Vec3& slip_velocity, const Vec3& normal, double k_T,
-                                  double eta_T, double F_crit, double dt) {
+inline SlidingForce sliding_force(Vec3& spring, const Vec3& slip_velocity, const Vec3& normal, double k_T, double eta_T,
+                                  double F_crit, double dt) {
   spring = project_onto_tangent_plane(spring, normal) + slip_velocity * dt;  // (5.2), 12.2
-  const Vec3 trial = -(spring * k_T) - slip_velocity * eta_T;               // (5.3)
+  const Vec3 trial = -(spring * k_T) - slip_velocity * eta_T;                // (5.3)
   const double trial_length = norm_scaled(trial);
   if (trial_length <= F_crit) return {trial, trial_length};
   // (5.6): F_S = F_crit t̂ with t̂ along the trial force (vector form, 12.1: no division by |v_S|);

@@ -19,8 +19,8 @@
 namespace adpack {
 namespace core {
 
-constexpr double contact_time_fraction = 1.0 / 50.0;   // of the Hertz contact time and of T0
-constexpr double rayleigh_time_fraction = 1.0 / 5.0;   // of the Rayleigh time
+constexpr double contact_time_fraction = 1.0 / 50.0;  // of the Hertz contact time and of T0
+constexpr double rayleigh_time_fraction = 1.0 / 5.0;  // of the Rayleigh time
 // a timestep within 0.1 % of the advice is not warned about: the decks' own arithmetic rounds
 constexpr double advice_rounding_allowance = 1e-3;
 
@@ -39,8 +39,8 @@ struct TimestepAdvice {
   bool exceeded_by(double dt) const { return available && dt > advised * (1.0 + advice_rounding_allowance); }
 };
 
-inline TimestepAdvice advise_timestep(const TypePairTable& pairs, const ModelSettings& settings,
-                                      double impact_speed, const TypeSizes& sizes) {
+inline TimestepAdvice advise_timestep(const TypePairTable& pairs, const ModelSettings& settings, double impact_speed,
+                                      const TypeSizes& sizes) {
   TimestepAdvice a;
   const int n = pairs.ntypes();
   for (int i = 1; i <= n; ++i) {
@@ -55,8 +55,8 @@ inline TimestepAdvice advise_timestep(const TypePairTable& pairs, const ModelSet
       const PairParameters& p = pairs.parameters(i, j);
       const double ri = sizes.min_radius[i], rj = sizes.min_radius[j];
       const double mi = sizes.min_mass[i], mj = sizes.min_mass[j];
-      const double R = ri * rj / (ri + rj);       // (1.3)
-      const double m_eff = mi * mj / (mi + mj);   // (1.6)
+      const double R = ri * rj / (ri + rj);      // (1.3)
+      const double m_eff = mi * mj / (mi + mj);  // (1.6)
       const double t_c = hertz_contact_time(p.E_eff, R, m_eff, impact_speed);
       if (t_c < a.hertz_time) a.hertz_time = t_c, a.hertz_types[0] = i, a.hertz_types[1] = j;
       if (settings.effects.adhesion && p.w > 0.0) {
@@ -69,7 +69,8 @@ inline TimestepAdvice advise_timestep(const TypePairTable& pairs, const ModelSet
   a.available = std::isfinite(a.hertz_time);
   if (a.available) {
     a.advised = contact_time_fraction * a.hertz_time;
-    if (contact_time_fraction * a.oscillation_period < a.advised) a.advised = contact_time_fraction * a.oscillation_period;
+    if (contact_time_fraction * a.oscillation_period < a.advised)
+      a.advised = contact_time_fraction * a.oscillation_period;
     if (rayleigh_time_fraction * a.rayleigh_time < a.advised) a.advised = rayleigh_time_fraction * a.rayleigh_time;
   }
   return a;
@@ -97,8 +98,8 @@ inline std::string describe(const TimestepAdvice& a, double impact_speed, double
   if (std::isfinite(a.oscillation_period))
     text += format("  JKR oscillation period 6.313 t* (types %d %d):        %.6g %s\n", a.oscillation_types[0],
                    a.oscillation_types[1], a.oscillation_period, u.time);
-  text += format("  Rayleigh time (type %d):                             %.6g %s\n", a.rayleigh_type,
-                 a.rayleigh_time, u.time);
+  text += format("  Rayleigh time (type %d):                             %.6g %s\n", a.rayleigh_type, a.rayleigh_time,
+                 u.time);
   text += format("  advised timestep min(t_c/50, T0/50, T_R/5) (physics.md 12.5): %.6g %s\n", a.advised, u.time);
   text += format("  timestep %.6g %s = %.4g of the advised\n", dt, u.time, dt / a.advised);
   return text;
@@ -107,9 +108,10 @@ inline std::string describe(const TimestepAdvice& a, double impact_speed, double
 // The warning of a timestep beyond the advice ("" if it is within).
 inline std::string timestep_warning(const TimestepAdvice& a, double dt, const char* style, const UnitNames& u) {
   if (!a.exceeded_by(dt)) return {};
-  return detail::format("%s: timestep %.6g %s exceeds the advised min(t_c/50, T0/50, T_R/5) (physics.md 12.5); "
-                        "use timestep <= %.6g",
-                        style, dt, u.time, a.advised);
+  return detail::format(
+      "%s: timestep %.6g %s exceeds the advised min(t_c/50, T0/50, T_R/5) (physics.md 12.5); "
+      "use timestep <= %.6g",
+      style, dt, u.time, a.advised);
 }
 
 }  // namespace core

@@ -27,8 +27,7 @@ inline double critical_twisting_torque(double twist_coeff, double contact_radius
 // |M_t| > M_t,crit clamp it to the limit with the sign of the spring part -k_Q ξ_Q (12.7, D5; the sign of
 // Ω_T would zero a loaded spring at Ω_T = 0), resetting ξ_Q so that it reproduces the clamped torque
 // (7.5). Falls back to the trial's sign when the spring part is zero. Returns M_t (torque on i = M_t n).
-inline double twisting_torque(double& spring, double twist_rate, double k_Q, double eta_Q,
-                              double M_crit, double dt) {
+inline double twisting_torque(double& spring, double twist_rate, double k_Q, double eta_Q, double M_crit, double dt) {
   spring += twist_rate * dt;
   const double spring_part = -k_Q * spring;
   const double trial = spring_part - eta_Q * twist_rate;

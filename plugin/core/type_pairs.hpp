@@ -14,8 +14,7 @@ namespace core {
 
 // Largest distance beyond r_i + r_j at which a contact of this pair can still be alive (§3, D1): what a
 // host adds to its neighbour cutoff. 0 without adhesion, or while either radius is unknown (<= 0).
-inline double break_distance(const PairParameters& p, double radius_i, double radius_j,
-                             const ModelSettings& settings) {
+inline double break_distance(const PairParameters& p, double radius_i, double radius_j, const ModelSettings& settings) {
   if (!settings.effects.adhesion || radius_i <= 0.0 || radius_j <= 0.0) return 0.0;
   const double R = radius_i * radius_j / (radius_i + radius_j);  // (1.3)
   return max_separation(p.E_eff, p.w, R, settings.rules.break_rule);
@@ -49,11 +48,10 @@ class TypePairTable {
   void build(const ModelSettings& settings) {
     for (int i = 1; i <= n_; ++i)
       for (int j = i; j <= n_; ++j) {
-        const PairParameters p =
-            is_explicit(i, j)
-                ? same_material(settings.model_material(given(i, j)), settings.damping_rule)
-                : mix(settings.model_material(given(i, i)), settings.model_material(given(j, j)),
-                      settings.damping_rule);
+        const PairParameters p = is_explicit(i, j)
+                                     ? same_material(settings.model_material(given(i, j)), settings.damping_rule)
+                                     : mix(settings.model_material(given(i, i)), settings.model_material(given(j, j)),
+                                           settings.damping_rule);
         parameters_[index(i, j)] = parameters_[index(j, i)] = p;
       }
   }
@@ -67,7 +65,8 @@ class TypePairTable {
       return max_radius[i] + max_radius[j] + break_distance(parameters(i, j), max_radius[i], max_radius[j], settings);
     double widest = 0.0;
     for (int k = 1; k <= n_; ++k)
-      widest = std::max(widest, 2.0 * max_radius[k] + break_distance(parameters(k, k), max_radius[k], max_radius[k], settings));
+      widest = std::max(widest,
+                        2.0 * max_radius[k] + break_distance(parameters(k, k), max_radius[k], max_radius[k], settings));
     return widest;
   }
 

@@ -16,8 +16,14 @@ constexpr Vec3 operator-(const Vec3& a) { return {-a.x, -a.y, -a.z}; }
 constexpr Vec3 operator*(const Vec3& a, double s) { return {a.x * s, a.y * s, a.z * s}; }
 constexpr Vec3 operator*(double s, const Vec3& a) { return {a.x * s, a.y * s, a.z * s}; }
 constexpr Vec3 operator/(const Vec3& a, double s) { return {a.x / s, a.y / s, a.z / s}; }
-inline Vec3& operator+=(Vec3& a, const Vec3& b) { a = a + b; return a; }
-inline Vec3& operator-=(Vec3& a, const Vec3& b) { a = a - b; return a; }
+inline Vec3& operator+=(Vec3& a, const Vec3& b) {
+  a = a + b;
+  return a;
+}
+inline Vec3& operator-=(Vec3& a, const Vec3& b) {
+  a = a - b;
+  return a;
+}
 
 constexpr double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 constexpr Vec3 cross(const Vec3& a, const Vec3& b) {

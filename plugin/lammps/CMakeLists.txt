@@ -10,6 +10,6 @@ endif()
 add_library(adpackplugin MODULE ${ADPACK_LAMMPS_SOURCES})
 target_include_directories(adpackplugin PRIVATE ${LAMMPS_SOURCE_DIR})
 target_link_libraries(adpackplugin PRIVATE adpack_core MPI::MPI_CXX)
-target_compile_options(adpackplugin PRIVATE -Wall -Wextra)
+target_compile_options(adpackplugin PRIVATE -Wall -Wextra -Werror)
 set_target_properties(adpackplugin PROPERTIES PREFIX "" SUFFIX ".so"
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

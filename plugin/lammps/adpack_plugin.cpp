@@ -26,7 +26,7 @@ static Fix *create_fix_restart_forces(LAMMPS *lmp, int argc, char **argv)
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
-  auto register_plugin = (lammpsplugin_regfunc) regfunc;
+  auto register_plugin = (lammpsplugin_regfunc)regfunc;
   lammpsplugin_t plugin;
 
   plugin.version = LAMMPS_VERSION;
@@ -34,19 +34,19 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "jkr/marshall";
   plugin.info = "adpack Marshall-Li adhesive DEM contact (JKR with necking, sliding, rolling, twisting)";
   plugin.author = "adpack";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &create_pair_jkr_marshall;
+  plugin.creator.v1 = (lammpsplugin_factory1 *)&create_pair_jkr_marshall;
   plugin.handle = handle;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";
   plugin.name = "wall/jkr/marshall";
   plugin.info = "adpack flat z walls with the Marshall-Li adhesive DEM contact";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &create_fix_wall_jkr_marshall;
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&create_fix_wall_jkr_marshall;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";
   plugin.name = FixRestartForces::style_name;
   plugin.info = "adpack internal: last-step forces in restart files, for restart-exact damped runs";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &create_fix_restart_forces;
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&create_fix_restart_forces;
   (*register_plugin)(&plugin, lmp);
 }

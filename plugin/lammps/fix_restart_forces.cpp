@@ -78,8 +78,7 @@ bool FixRestartForces::state_matches(int i) const
   const double *prd = domain->prd;
   for (int k = 0; k < 3; k++) {
     if (atom->v[i][k] != r[velocity_slot + k] || atom->omega[i][k] != r[spin_slot + k]) return false;
-    if (std::fabs(unwrapped[k] - r[position_slot + k]) > position_tolerance_per_box_length * prd[k])
-      return false;
+    if (std::fabs(unwrapped[k] - r[position_slot + k]) > position_tolerance_per_box_length * prd[k]) return false;
   }
   return true;
 }
@@ -103,8 +102,7 @@ void FixRestartForces::setup(int /*vflag*/)
       }
   }
   if (comm->me == 0)
-    utils::logmesg(lmp, all_match
-                       ? "adpack: forces and torques of the last step restored from the restart file\n"
-                       : "adpack: atoms changed since the restart file was written: forces recomputed\n");
+    utils::logmesg(lmp, all_match ? "adpack: forces and torques of the last step restored from the restart file\n"
+                                  : "adpack: atoms changed since the restart file was written: forces recomputed\n");
   for (int i = 0; i < atom->nlocal; i++) record[i][saved_flag] = 0.0;
 }

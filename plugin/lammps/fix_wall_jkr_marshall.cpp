@@ -27,8 +27,10 @@ FixWallJkrMarshall::FixWallJkrMarshall(LAMMPS *lmp, int narg, char **arg) :
 {
   const std::string command = "fix wall/jkr/marshall";
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR, "{} requires atom_style sphere (per-atom radius, rmass, omega, torque); "
-               "atom_style {} lacks them", command, atom->atom_style);
+    error->all(FLERR,
+               "{} requires atom_style sphere (per-atom radius, rmass, omega, torque); "
+               "atom_style {} lacks them",
+               command, atom->atom_style);
   if (narg < 6 || strcmp(arg[3], "zplane") != 0)
     error->all(FLERR, "{}: expected 'zplane <lo|NULL> <hi|NULL>' after the style, found '{}'", command,
                narg > 3 ? arg[3] : "");
@@ -104,7 +106,7 @@ template <class Fx> void FixWallJkrMarshall::apply_walls()
     const bool was_touching = *touch != 0.0;
 
     const double overlap = radius[i] - (lower ? gap_lo : gap_hi);    // (1.2) with r_j = 0 at the wall plane
-    if (!was_touching && overlap < 0.0) continue;    // not touching (3.1): nothing to do
+    if (!was_touching && overlap < 0.0) continue;                    // not touching (3.1): nothing to do
     // a branch that is never taken in a sound run (core/guards.hpp)
     if (core::wall_overlap_diverged(overlap, radius[i])) stop_beyond_wall(i, overlap, lower);
 
@@ -139,17 +141,17 @@ void FixWallJkrMarshall::stop_beyond_wall(int i, double overlap, bool lower) con
   const char *style = "fix wall/jkr/marshall";
   const core::UnitNames units = core::unit_names(update->unit_style);
   if (!core::finite(x) || !core::finite(v))
-    error->one(FLERR, core::wall_non_finite_state_message(style, atom->tag[i], x, v, update->ntimestep, update->dt,
-                                                          units));
+    error->one(FLERR,
+               core::wall_non_finite_state_message(style, atom->tag[i], x, v, update->ntimestep, update->dt, units));
   const std::string where = fmt::format("z = {:.6g} {}, v_z = {:.6g} {}", x.z, units.length, v.z, units.speed);
-  error->one(FLERR, core::wall_overlap_message(style, atom->tag[i], lower ? "lower" : "upper", overlap,
-                                               atom->radius[i], where.c_str(), update->ntimestep, update->dt, units));
+  error->one(FLERR, core::wall_overlap_message(style, atom->tag[i], lower ? "lower" : "upper", overlap, atom->radius[i],
+                                               where.c_str(), update->ntimestep, update->dt, units));
 }
 
 void FixWallJkrMarshall::stop_non_finite_result(int i, bool lower) const
 {
   const double overlap = atom->radius[i] - (lower ? atom->x[i][2] - lo : hi - atom->x[i][2]);
-  error->one(FLERR, core::wall_non_finite_result_message("fix wall/jkr/marshall", atom->tag[i], lower ? "lower" : "upper",
-                                                         overlap, atom->radius[i], update->ntimestep, update->dt,
-                                                         core::unit_names(update->unit_style)));
+  error->one(FLERR, core::wall_non_finite_result_message(
+                        "fix wall/jkr/marshall", atom->tag[i], lower ? "lower" : "upper", overlap, atom->radius[i],
+                        update->ntimestep, update->dt, core::unit_names(update->unit_style)));
 }

@@ -24,5 +24,5 @@ void stop_unknown_keyword(LAMMPS_NS::LAMMPS *lmp, const std::string &command, co
   lmp->error->all(FLERR, command + ": unknown keyword '" + std::string(word) + "'");
 }
 
-}  // namespace lammps_adapter
-}  // namespace adpack
+}    // namespace lammps_adapter
+}    // namespace adpack

@@ -20,12 +20,15 @@ namespace lammps_adapter {
 int accept(LAMMPS_NS::LAMMPS *lmp, const std::string &command, const core::KeywordResult &result);
 
 // The word after arg[iarg], or nullptr at the end of the list.
-inline const char *value_of(int narg, char **arg, int iarg) { return iarg + 1 < narg ? arg[iarg + 1] : nullptr; }
+inline const char *value_of(int narg, char **arg, int iarg)
+{
+  return iarg + 1 < narg ? arg[iarg + 1] : nullptr;
+}
 
 // Stops with error->all if a material keyword is missing or a value is out of range (core::check_material).
 void require_valid_material(LAMMPS_NS::LAMMPS *lmp, const std::string &command, const core::MaterialInput &input);
 
 [[noreturn]] void stop_unknown_keyword(LAMMPS_NS::LAMMPS *lmp, const std::string &command, const char *word);
 
-}  // namespace lammps_adapter
-}  // namespace adpack
+}    // namespace lammps_adapter
+}    // namespace adpack

@@ -37,7 +37,10 @@ constexpr int single_quantity_count = 7;    // p1..p7 of compute pair/local, see
 constexpr const char *restart_forces_id = "ADPACK_RESTART_FORCES";
 constexpr const char *style_name = "jkr/marshall";
 
-core::Vec3 vec3(const double *v) { return core::Vec3{v[0], v[1], v[2]}; }
+core::Vec3 vec3(const double *v)
+{
+  return core::Vec3{v[0], v[1], v[2]};
+}
 
 void add_to(double *target, const core::Vec3 &v)
 {
@@ -114,8 +117,10 @@ void PairJkrMarshall::settings(int narg, char **arg)
     iarg += used;
   }
   if (fix_history && std::max(1, core::history_size(parsed.model.effects)) != size_history)
-    error->all(FLERR, "{}: the effects cannot change once contacts have history; "
-               "use a new pair_style command after clear", command);
+    error->all(FLERR,
+               "{}: the effects cannot change once contacts have history; "
+               "use a new pair_style command after clear",
+               command);
   style = parsed;
 }
 
@@ -161,11 +166,13 @@ void PairJkrMarshall::init_style()
   if (!atom->omega_flag) missing += " omega";
   if (!atom->torque_flag) missing += " torque";
   if (!missing.empty())
-    error->all(FLERR, "Pair style jkr/marshall requires atom_style sphere (per-atom radius, rmass, "
-               "omega, torque); atom_style {} lacks{}", atom->atom_style, missing);
+    error->all(FLERR,
+               "Pair style jkr/marshall requires atom_style sphere (per-atom radius, rmass, "
+               "omega, torque); atom_style {} lacks{}",
+               atom->atom_style, missing);
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair style jkr/marshall requires comm_modify vel yes "
-               "(ghost atoms must carry velocities); found comm_modify vel no");
+                      "(ghost atoms must carry velocities); found comm_modify vel no");
 
   contact_rules = style.model.contact_rules();
   pairs.build(style.model);
@@ -176,8 +183,8 @@ void PairJkrMarshall::init_style()
   neighbor->add_request(this, NeighConst::REQ_HISTORY);
 
   if (fix_history == nullptr) {
-    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
-        id_dummy, fmt::format("{} all NEIGH_HISTORY {}", id_history, size_history), 1));
+    fix_history = dynamic_cast<FixNeighHistory *>(
+        modify->replace_fix(id_dummy, fmt::format("{} all NEIGH_HISTORY {}", id_history, size_history), 1));
     fix_history->pair = this;
     fix_dummy = nullptr;
   } else {
@@ -245,8 +252,10 @@ double PairJkrMarshall::init_one(int i, int j)
   const char *axis[3] = {"x", "y", "z"};
   for (int d = 0; d < 3; d++)
     if (periodic[d] && domain->prd[d] < cut)
-      error->all(FLERR, "Pair style jkr/marshall: periodic box length in {} = {} is shorter than the pair "
-                 "cutoff {} of types {} {} (r_i + r_j + break distance)", axis[d], domain->prd[d], cut, i, j);
+      error->all(FLERR,
+                 "Pair style jkr/marshall: periodic box length in {} = {} is shorter than the pair "
+                 "cutoff {} of types {} {} (r_i + r_j + break distance)",
+                 axis[d], domain->prd[d], cut, i, j);
   return cut;
 }
 
@@ -275,9 +284,8 @@ void PairJkrMarshall::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   // one instantiation per effect combination, chosen once per force computation
-  core::dispatch_effects(style.model.effects, [this](auto effects) {
-    this->compute_contacts<decltype(effects)>(evflag);
-  });
+  core::dispatch_effects(style.model.effects,
+                         [this](auto effects) { this->compute_contacts<decltype(effects)>(evflag); });
 }
 
 template <class Fx> void PairJkrMarshall::compute_contacts(int evflag_here)
@@ -337,8 +345,8 @@ template <class Fx> void PairJkrMarshall::compute_contacts(int evflag_here)
         add_to(torque[j], out.torque_j);
       }
       if (evflag_here)
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, out.force_i.x, out.force_i.y, out.force_i.z,
-                     delx, dely, delz);
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, out.force_i.x, out.force_i.y, out.force_i.z, delx, dely,
+                     delz);
     }
   }
   if (deepest > 0.0) stop_diverged_overlap();
@@ -352,20 +360,6 @@ template <class Fx> void PairJkrMarshall::compute_contacts(int evflag_here)
    O(nlocal)). Each stops with error->one and the core's message naming the atoms and the quantity.
 ------------------------------------------------------------------------- */
 
-namespace {
-// Sum of n contiguous doubles (a LAMMPS per-atom array): non-finite if any value is (inf and NaN propagate);
-// four partial sums keep the adds independent. Finite values large enough to overflow the sum (> 1e300)
-// are flagged too, and then the exact per-atom search below finds nothing and the run goes on.
-double checksum(const double *values, int n)
-{
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-  int k = 0;
-  for (; k + 4 <= n; k += 4) s0 += values[k], s1 += values[k + 1], s2 += values[k + 2], s3 += values[k + 3];
-  for (; k < n; k++) s0 += values[k];
-  return (s0 + s1) + (s2 + s3);
-}
-}    // namespace
-
 void PairJkrMarshall::require_finite_inputs() const
 {
   const int nlocal = atom->nlocal;
@@ -375,7 +369,7 @@ void PairJkrMarshall::require_finite_inputs() const
     const char *name;
   } inputs[3] = {{atom->x, "position"}, {atom->v, "velocity"}, {atom->omega, "angular velocity"}};
   for (const auto &input : inputs) {
-    if (std::isfinite(checksum(input.values[0], 3 * nlocal))) continue;
+    if (std::isfinite(core::checksum(input.values[0], 3 * nlocal))) continue;
     for (int i = 0; i < nlocal; i++)
       if (!core::finite(vec3(input.values[i])))
         error->one(FLERR, core::non_finite_atom_message(style_name, atom->tag[i], input.name, vec3(input.values[i]),
@@ -388,7 +382,7 @@ template <class Fx> void PairJkrMarshall::require_finite_results()
 {
   const int nlocal = atom->nlocal;
   if (nlocal == 0) return;
-  if (std::isfinite(checksum(atom->f[0], 3 * nlocal) + checksum(atom->torque[0], 3 * nlocal))) return;
+  if (std::isfinite(core::checksum(atom->f[0], 3 * nlocal) + core::checksum(atom->torque[0], 3 * nlocal))) return;
   int bad = -1;
   for (int i = 0; i < nlocal && bad < 0; i++)
     if (!core::finite(vec3(atom->f[i])) || !core::finite(vec3(atom->torque[i]))) bad = i;
@@ -410,8 +404,10 @@ template <class Fx> void PairJkrMarshall::require_finite_results()
       const double *stored = &fix_history->firstvalue[i][size_history * jj];
       for (int k = 0; k < Fx::history_size; k++) history[k] = stored[k];
       const core::ContactOutput out = contact_of<Fx>(i, j, history, was_touching, false);
-      const char *quantity = !core::finite(out.force_i) ? "force" : !core::finite(out.torque_i) ? "torque on the first atom"
-          : !core::finite(out.torque_j) ? "torque on the second atom" : nullptr;
+      const char *quantity = !core::finite(out.force_i)    ? "force"
+                             : !core::finite(out.torque_i) ? "torque on the first atom"
+                             : !core::finite(out.torque_j) ? "torque on the second atom"
+                                                           : nullptr;
       if (!quantity) continue;
       const double distance = core::norm(vec3(atom->x[j]) - vec3(atom->x[i]));
       const double speed = core::norm(vec3(atom->v[i]) - vec3(atom->v[j]));
@@ -473,8 +469,8 @@ PairJkrMarshall::ListSlot PairJkrMarshall::find_pair(int i, int j)
   return {-1, -1, false};
 }
 
-double PairJkrMarshall::single(int i, int j, int /*itype*/, int /*jtype*/, double rsq,
-                               double /*factor_coul*/, double factor_lj, double &fforce)
+double PairJkrMarshall::single(int i, int j, int /*itype*/, int /*jtype*/, double rsq, double /*factor_coul*/,
+                               double factor_lj, double &fforce)
 {
   fforce = 0.0;
   for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
@@ -498,7 +494,7 @@ double PairJkrMarshall::single(int i, int j, int /*itype*/, int /*jtype*/, doubl
   if (!out.touching) return 0.0;
 
   fforce = out.normal_force / sqrt(rsq);    // force on i along x_i - x_j, per unit distance
-  svector[0] = out.normal_force;    // positive = repulsive, negative = attractive (D10)
+  svector[0] = out.normal_force;            // positive = repulsive, negative = attractive (D10)
   svector[1] = out.tangential_force;
   svector[2] = out.rolling_torque;
   svector[3] = out.twisting_torque;
@@ -514,9 +510,8 @@ double PairJkrMarshall::single(int i, int j, int /*itype*/, int /*jtype*/, doubl
 
 void PairJkrMarshall::transfer_history(double *source, double *target, int, int)
 {
-  core::dispatch_effects(style.model.effects, [&](auto effects) {
-    core::history_seen_from_partner<decltype(effects)>(source, target);
-  });
+  core::dispatch_effects(style.model.effects,
+                         [&](auto effects) { core::history_seen_from_partner<decltype(effects)>(source, target); });
 }
 
 /* ----------------------------------------------------------------------
@@ -535,8 +530,10 @@ void PairJkrMarshall::read_restart_settings(FILE *fp)
   if (comm->me == 0) utils::sfread(FLERR, record.data(), sizeof(double), record.size(), fp, nullptr, error);
   MPI_Bcast(record.data(), record.size(), MPI_DOUBLE, 0, world);
   if (!core::decode(record, style))
-    error->all(FLERR, "pair_style jkr/marshall: the restart file holds settings of another layout (version {}); "
-               "it was written by another adpack version", record[0]);
+    error->all(FLERR,
+               "pair_style jkr/marshall: the restart file holds settings of another layout (version {}); "
+               "it was written by another adpack version",
+               record[0]);
 }
 
 void PairJkrMarshall::write_restart(FILE *fp)

@@ -43,10 +43,10 @@ class PairJkrMarshall : public Pair {
   double memory_usage() override;
 
  private:
-  adpack::core::PairStyleSettings style;         // keywords of pair_style (physical values)
-  adpack::core::ContactRules contact_rules;      // the model's rules (style.model.contact_rules()), set at init
-  adpack::core::TypePairTable pairs;             // pair_coeff materials and the constants of every type pair
-  adpack::core::TimestepAdvice advice;           // physics.md 12.5, from the particles present at init
+  adpack::core::PairStyleSettings style;       // keywords of pair_style (physical values)
+  adpack::core::ContactRules contact_rules;    // the model's rules (style.model.contact_rules()), set at init
+  adpack::core::TypePairTable pairs;           // pair_coeff materials and the constants of every type pair
+  adpack::core::TimestepAdvice advice;         // physics.md 12.5, from the particles present at init
   // per type: largest radius (present or announced by fix pour/deposit), smallest radius and mass present
   std::vector<double> max_radius;
   adpack::core::TypeSizes sizes;

@@ -62,7 +62,7 @@ struct Case {
   std::vector<std::string> settings;  // pair style (and wall) keywords, as words
   std::vector<Coeff> coeffs;          // pair_coeff I J, in input order
   bool wall = false;
-  double wall_z = 0.0;                // a zplane wall below the atoms, at z = wall_z
+  double wall_z = 0.0;  // a zplane wall below the atoms, at z = wall_z
   Material wall_material{0, 0, 0, 0, 0, 0};
   double dt = 0.0;
   int steps = 0;
@@ -124,8 +124,8 @@ inline void run(Case& c) {
         for (std::size_t j = i + 1; j < n; ++j) {
           const std::size_t k = i * n + j;
           const core::ContactInput in = core::sphere_pair_input(state(i), state(j), pair_touch[k] != 0, c.dt);
-          const core::ContactOutput out = core::compute_contact<Fx>(
-              in, table.parameters(a[i].type, a[j].type), rules, pair_history[k].data(), update);
+          const core::ContactOutput out = core::compute_contact<Fx>(in, table.parameters(a[i].type, a[j].type), rules,
+                                                                    pair_history[k].data(), update);
           if (update) pair_touch[k] = out.touching;
           if (!out.touching) continue;
           f[i] += out.force_i;
@@ -140,8 +140,7 @@ inline void run(Case& c) {
         wall_geometry(i, normal, overlap);
         const core::ContactInput in =
             core::wall_input(state(i), normal, overlap, Vec3{0, 0, 0}, wall_touch[i] != 0, c.dt);
-        const core::ContactOutput out =
-            core::compute_contact<Fx>(in, wall_pair, rules, wall_history[i].data(), update);
+        const core::ContactOutput out = core::compute_contact<Fx>(in, wall_pair, rules, wall_history[i].data(), update);
         if (update) wall_touch[i] = out.touching;
         if (!out.touching) continue;
         f[i] += out.force_i;
@@ -172,7 +171,8 @@ inline void run(Case& c) {
   }
 
   c.final_atoms.clear();
-  for (std::size_t i = 0; i < n; ++i) c.final_atoms.push_back(FinalAtom{a[i].id, a[i].x, a[i].v, a[i].omega, f[i], t[i]});
+  for (std::size_t i = 0; i < n; ++i)
+    c.final_atoms.push_back(FinalAtom{a[i].id, a[i].x, a[i].v, a[i].omega, f[i], t[i]});
 
   // the contacts at the end, evaluated without advancing their history
   c.contacts.clear();
@@ -235,15 +235,15 @@ inline void write(std::ostream& out, const Case& c) {
   if (c.wall) out << "wall zplane " << number(c.wall_z) << " " << material_words(c.wall_material) << "\n";
   out << "run dt " << number(c.dt) << " steps " << c.steps << "\n";
   for (const Atom& a : c.atoms)
-    out << "atom " << a.id << " " << a.type << " " << number(a.radius) << " " << number(a.mass) << " "
-        << vec_words(a.x) << " " << vec_words(a.v) << " " << vec_words(a.omega) << "\n";
+    out << "atom " << a.id << " " << a.type << " " << number(a.radius) << " " << number(a.mass) << " " << vec_words(a.x)
+        << " " << vec_words(a.v) << " " << vec_words(a.omega) << "\n";
   for (const FinalAtom& a : c.final_atoms)
     out << "final " << a.id << " " << vec_words(a.x) << " " << vec_words(a.v) << " " << vec_words(a.omega) << " "
         << vec_words(a.force) << " " << vec_words(a.torque) << "\n";
   for (const ContactRecord& r : c.contacts) {
     out << "contact " << r.id_i << " " << r.id_j << " " << number(r.normal_force) << " " << number(r.tangential_force)
-        << " " << number(r.rolling_torque) << " " << number(r.twisting_torque) << " " << number(r.contact_radius)
-        << " " << number(r.overlap) << " " << r.state << " history";
+        << " " << number(r.rolling_torque) << " " << number(r.twisting_torque) << " " << number(r.contact_radius) << " "
+        << number(r.overlap) << " " << r.state << " history";
     for (double h : r.history) out << " " << number(h);
     out << "\n";
   }

@@ -42,24 +42,36 @@ std::vector<Configuration> configurations() {
   const double c = 10e-6;  // the scenes sit around (c, c, c), far from any box edge
   std::vector<Configuration> list;
   // two equal spheres touching (overlap 1 nm), approaching obliquely and spinning
-  list.push_back({"oblique", 1, {{1, 1, silica}}, false,
+  list.push_back({"oblique",
+                  1,
+                  {{1, 1, silica}},
+                  false,
                   {atom(1, 1, r1, {c, c, c}, {0.15, 0.05, -0.02}, {1e5, -2e5, 3e5}),
                    atom(2, 1, r1, {c + 2 * r1 - 1e-9, c + 1e-8, c - 2e-8}, {-0.15, -0.05, 0.03}, {-2e5, 1e5, -1e5})},
                   50});  // ends in compression, for every rule
   // unequal spheres of two (mixed) materials pulled apart from an overlap of 4 nm: the neck
-  list.push_back({"separating", 2, {{1, 1, silica}, {2, 2, harder}}, false,
+  list.push_back({"separating",
+                  2,
+                  {{1, 1, silica}, {2, 2, harder}},
+                  false,
                   {atom(1, 1, r1, {c, c, c}, {-0.2, 0.01, 0.0}, {0.0, 3e4, 2e5}),
                    atom(2, 2, r2, {c + r1 + r2 - 4e-9, c, c + 3e-8}, {0.2, -0.01, 0.02}, {1e4, 0.0, -1e5})},
                   50});  // ends necked (delta < 0), or broken for break pulloff
   // a bent chain of three, with an explicit unlike pair_coeff 1 2
-  list.push_back({"triplet", 2, {{1, 1, silica}, {2, 2, harder}, {1, 2, unlike}}, false,
-                  {atom(1, 1, r1, {c, c, c}, {0.05, 0.1, 0.0}, {2e5, 0.0, 0.0}),
-                   atom(2, 2, r2, {c + r1 + r2 - 3e-9, c, c}, {-0.05, 0.0, 0.05}, {0.0, -1e5, 5e4}),
-                   atom(3, 1, r1, {c + r1 + r2 - 3e-9, c + r1 + r2 - 2e-9, c + 1e-7}, {0.0, -0.1, -0.05},
-                        {-1e5, 1e5, 0.0})},
-                  300});
+  list.push_back(
+      {"triplet",
+       2,
+       {{1, 1, silica}, {2, 2, harder}, {1, 2, unlike}},
+       false,
+       {atom(1, 1, r1, {c, c, c}, {0.05, 0.1, 0.0}, {2e5, 0.0, 0.0}),
+        atom(2, 2, r2, {c + r1 + r2 - 3e-9, c, c}, {-0.05, 0.0, 0.05}, {0.0, -1e5, 5e4}),
+        atom(3, 1, r1, {c + r1 + r2 - 3e-9, c + r1 + r2 - 2e-9, c + 1e-7}, {0.0, -0.1, -0.05}, {-1e5, 1e5, 0.0})},
+       300});
   // a sphere landing obliquely on a zplane wall at z = 0, with a second sphere resting on it
-  list.push_back({"wall", 1, {{1, 1, silica}}, true,
+  list.push_back({"wall",
+                  1,
+                  {{1, 1, silica}},
+                  true,
                   {atom(1, 1, r1, {c, c, r1 - 1e-9}, {0.1, -0.05, -0.1}, {0.0, 1e5, -5e4}),
                    atom(2, 1, r1, {c + 3e-8, c, 3 * r1 - 2e-9}, {0.0, 0.05, -0.15}, {-1e5, 0.0, 2e5})},
                   300});
@@ -72,8 +84,8 @@ struct EffectSet {
 };
 
 std::vector<EffectSet> effect_sets() {
-  const std::vector<std::string> all{"adhesion", "on", "damping", "on", "sliding", "on", "rolling", "on",
-                                     "twisting", "on"};
+  const std::vector<std::string> all{"adhesion", "on",      "damping", "on",       "sliding",
+                                     "on",       "rolling", "on",      "twisting", "on"};
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> w = all;
     w.insert(w.end(), extra.begin(), extra.end());

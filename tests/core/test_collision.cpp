@@ -16,24 +16,25 @@ using namespace adpack::core::testing;
 namespace {
 
 struct ImpactResult {
-  bool stuck;              // turned back towards compression while still in contact
-  double exit_speed;       // separation speed after the contact broke (if not stuck)
+  bool stuck;         // turned back towards compression while still in contact
+  double exit_speed;  // separation speed after the contact broke (if not stuck)
   double contact_duration;
 };
 
 // Relative motion of a head-on pair: m* d(δ̇)/dt = -F_N (1.9). Velocity Verlet as LAMMPS does it: the
 // force at the new position sees the half-step velocity. Starts at first touch δ = 0 with δ̇ = V.
 template <class Fx>
-ImpactResult integrate_impact(const PairParameters& p, const ContactRules& rules, double R, double m_eff,
-                              double V, double dt, double max_time) {
+ImpactResult integrate_impact(const PairParameters& p, const ContactRules& rules, double R, double m_eff, double V,
+                              double dt, double max_time) {
   const Vec3 n{0.0, 0.0, 1.0};
   ContactInput in = resting_pair(n, 0.0, 2.0 * R, 2.0 * m_eff, dt);
   in.effective_radius = R;
   in.effective_mass = m_eff;
-  double history[Fx::history_size] = {};
+  HistoryBuffer<Fx> history{};
+  bool touching = false;  // the host's flag
   double delta = 0.0, rate = V;
   in.relative_velocity = n * rate;
-  ContactOutput out = compute_contact<Fx>(in, p, rules, history);
+  ContactOutput out = host_step<Fx>(in, p, rules, history.data(), touching);
   double accel = -out.normal_force / m_eff;
   bool was_in_contact = out.touching, receding = false;
   double t = 0.0, t_touch = out.touching ? 0.0 : -1.0;
@@ -43,7 +44,7 @@ ImpactResult integrate_impact(const PairParameters& p, const ContactRules& rules
     t += dt;
     in.overlap = delta;
     in.relative_velocity = n * half_rate;
-    out = compute_contact<Fx>(in, p, rules, history);
+    out = host_step<Fx>(in, p, rules, history.data(), touching);
     accel = -out.normal_force / m_eff;
     rate = half_rate + 0.5 * dt * accel;
     if (out.touching) {
@@ -72,8 +73,10 @@ double critical_velocity_ratio(const PairParameters& p, const ContactRules& rule
   EXPECT_FALSE((integrate_impact<Fx>(p, rules, R, m_eff, hi * v_star, dt, max_time).stuck)) << hi;
   while (hi - lo > 1e-5 * hi) {
     const double mid = 0.5 * (lo + hi);
-    if (integrate_impact<Fx>(p, rules, R, m_eff, mid * v_star, dt, max_time).stuck) lo = mid;
-    else hi = mid;
+    if (integrate_impact<Fx>(p, rules, R, m_eff, mid * v_star, dt, max_time).stuck)
+      lo = mid;
+    else
+      hi = mid;
   }
   return 0.5 * (lo + hi);
 }
@@ -93,7 +96,8 @@ TEST(Restitution, DampedHertzReturnsTheRequestedE) {
       const ImpactResult r = integrate_impact<NormalHertz>(p, ContactRules{}, R, m_eff, V, 2e-5 * t_c, 10 * t_c);
       ASSERT_FALSE(r.stuck);
       const double e_measured = r.exit_speed / V;
-      std::cout << std::setprecision(8) << "[ measured ] e = " << e << ", V = " << V << " m/s: restitution " << e_measured << "\n";
+      std::cout << std::setprecision(8) << "[ measured ] e = " << e << ", V = " << V << " m/s: restitution "
+                << e_measured << "\n";
       EXPECT_NEAR(e_measured / e, 1.0, 2e-3) << "e = " << e << ", V = " << V;
     }
   }
@@ -168,6 +172,8 @@ TEST(StickingVelocity, WorkedExampleInSIUnits) {
   EXPECT_NEAR(v_star, 0.15751, 1e-5);
   const double t_star = characteristic_time(p.E_eff, p.w, R, m_eff);
   // Just below and above 0.21545 m/s (±0.3 %).
-  EXPECT_TRUE((integrate_impact<NormalJkr>(p, ContactRules{}, R, m_eff, 0.21545 * 0.997, 2e-4 * t_star, 2000 * t_star).stuck));
-  EXPECT_FALSE((integrate_impact<NormalJkr>(p, ContactRules{}, R, m_eff, 0.21545 * 1.003, 2e-4 * t_star, 2000 * t_star).stuck));
+  EXPECT_TRUE(
+      (integrate_impact<NormalJkr>(p, ContactRules{}, R, m_eff, 0.21545 * 0.997, 2e-4 * t_star, 2000 * t_star).stuck));
+  EXPECT_FALSE(
+      (integrate_impact<NormalJkr>(p, ContactRules{}, R, m_eff, 0.21545 * 1.003, 2e-4 * t_star, 2000 * t_star).stuck));
 }

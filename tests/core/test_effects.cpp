@@ -15,10 +15,9 @@ constexpr int samples = 3000;
 
 template <class Fx>
 ContactOutput run(const RandomContact& c, FullHistory* after = nullptr) {
-  double h[Fx::history_size];
-  to_layout<Fx>(c.history, h);
-  const ContactOutput o = compute_contact<Fx>(c.input, c.pair, c.rules, h);
-  if (after) *after = from_layout<Fx>(h);
+  FullHistory h = c.history;
+  const ContactOutput o = host_step<Fx>(c.input, c.pair, c.rules, h);
+  if (after) *after = h;
   return o;
 }
 
@@ -70,7 +69,9 @@ TEST(EffectsOff, DampingOnActuallyDamps) {
     ++alive;
     const double rate = dot(c.input.relative_velocity, c.input.normal);
     const double eta = c.pair.alpha * std::sqrt(c.input.effective_mass * 4.0 / 3.0 * c.pair.E_eff * on.contact_radius);
-    EXPECT_NEAR(on.normal_force - off.normal_force, eta * rate, 1e-12 * (std::fabs(eta * rate) + std::fabs(off.normal_force))) << k;
+    EXPECT_NEAR(on.normal_force - off.normal_force, eta * rate,
+                1e-12 * (std::fabs(eta * rate) + std::fabs(off.normal_force)))
+        << k;
     if (on.normal_force != off.normal_force) ++differing;
   }
   EXPECT_EQ(differing, alive);
@@ -143,12 +144,15 @@ TEST(EffectsOff, SlidingOffEqualsZeroFriction) {
 }
 
 TEST(EffectsOff, OffEffectsHaveNoHistorySlot) {
-  EXPECT_EQ((Effects<true, true, false, false, false>::history_size), 1);
-  EXPECT_EQ((Effects<true, true, true, false, false>::history_size), 4);
-  EXPECT_EQ((Effects<true, true, false, true, false>::rolling_slot), 1);
-  EXPECT_EQ((Effects<true, true, false, false, true>::twisting_slot), 1);
-  EXPECT_EQ((Effects<true, true, true, true, true>::twisting_slot), 7);
-  EXPECT_EQ((Effects<true, true, true, true, true>::history_size), 8);
+  // The history holds the springs only (the touch flag is the host's): nothing for the normal law.
+  EXPECT_EQ((Effects<true, true, false, false, false>::history_size), 0);
+  EXPECT_EQ((Effects<true, true, true, false, false>::history_size), 3);
+  EXPECT_EQ((Effects<true, true, true, false, false>::sliding_slot), 0);
+  EXPECT_EQ((Effects<true, true, false, true, false>::rolling_slot), 0);
+  EXPECT_EQ((Effects<true, true, false, false, true>::twisting_slot), 0);
+  EXPECT_EQ((Effects<true, true, true, true, true>::rolling_slot), 3);
+  EXPECT_EQ((Effects<true, true, true, true, true>::twisting_slot), 6);
+  EXPECT_EQ((Effects<true, true, true, true, true>::history_size), 7);
 }
 
 TEST(Dispatch, PicksTheMatchingInstantiationForAll32Flags) {

@@ -79,14 +79,11 @@ TEST(Golden, CoreReproducesTheRecordedRuns) {
       EXPECT_EQ(got.id_i, want.id_i);
       EXPECT_EQ(got.id_j, want.id_j);
       EXPECT_EQ(got.state, want.state) << contact;
-      const double quantities[6][2] = {{got.normal_force, want.normal_force},
-                                       {got.tangential_force, want.tangential_force},
-                                       {got.rolling_torque, want.rolling_torque},
-                                       {got.twisting_torque, want.twisting_torque},
-                                       {got.contact_radius, want.contact_radius},
-                                       {got.overlap, want.overlap}};
-      for (const auto& q : quantities)
-        EXPECT_NEAR(q[0], q[1], tolerance * std::max(std::fabs(q[1]), 1e-30)) << contact;
+      const double quantities[6][2] = {
+          {got.normal_force, want.normal_force},     {got.tangential_force, want.tangential_force},
+          {got.rolling_torque, want.rolling_torque}, {got.twisting_torque, want.twisting_torque},
+          {got.contact_radius, want.contact_radius}, {got.overlap, want.overlap}};
+      for (const auto& q : quantities) EXPECT_NEAR(q[0], q[1], tolerance * std::max(std::fabs(q[1]), 1e-30)) << contact;
       ASSERT_EQ(got.history.size(), want.history.size()) << contact;
       double h_scale = 0.0;
       for (double h : want.history) h_scale = std::max(h_scale, std::fabs(h));

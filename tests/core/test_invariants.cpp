@@ -23,10 +23,8 @@ struct Evaluated {
 };
 
 Evaluated evaluate(const RandomContact& c) {
-  double h[All::history_size];
-  to_layout<All>(c.history, h);
-  Evaluated ev{c, {}, compute_contact<All>(c.input, c.pair, c.rules, h)};
-  ev.after = from_layout<All>(h);
+  Evaluated ev{c, c.history, {}};
+  ev.out = host_step<All>(c.input, c.pair, c.rules, ev.after);
   return ev;
 }
 
@@ -57,14 +55,12 @@ TEST(SpringRotation, RotatedTangentPlaneCarriesTheSpringsAlong) {
   const Rotation turn = axis_angle_rotation(Vec3{1.0, 1.0, 0.0} / std::sqrt(2.0), 0.4);
   const Vec3 n1 = turn(n0);
   FullHistory full;
-  full.touch = 1.0;
+  full.touch = true;
   full.sliding = Vec3{3e-11, -1e-11, 0.0};
   full.rolling = Vec3{-2e-9, 5e-9, 0.0};
-  double h[All::history_size];
-  to_layout<All>(full, h);
   const ContactInput in = resting_pair(n1, s.delta_C, worked_example_radius, 1e-14, 1e-9);
-  const ContactOutput o = compute_contact<All>(in, p, ContactRules{}, h);
-  const FullHistory after = from_layout<All>(h);
+  FullHistory after = full;
+  const ContactOutput o = host_step<All>(in, p, ContactRules{}, after);
   EXPECT_NEAR(norm(after.sliding) / norm(full.sliding), 1.0, 1e-14);
   EXPECT_NEAR(norm(after.rolling) / norm(full.rolling), 1.0, 1e-14);
   EXPECT_LT(std::fabs(dot(after.sliding, n1)), 1e-14 * norm(full.sliding));
@@ -137,9 +133,8 @@ TEST(Balance, ForcePowerEqualsSpringWorkOfTheD6Arms) {
   std::mt19937_64 rng(41);
   for (int k = 0; k < 5000; ++k) {
     const RandomContact c = random_contact(rng);
-    double h[SlidingOnly::history_size];
-    to_layout<SlidingOnly>(c.history, h);
-    const ContactOutput o = compute_contact<SlidingOnly>(c.input, c.pair, c.rules, h);
+    FullHistory h = c.history;
+    const ContactOutput o = host_step<SlidingOnly>(c.input, c.pair, c.rules, h);
     if (!o.touching) continue;
     const ContactInput& in = c.input;
     const Vec3 n = in.normal;
@@ -149,8 +144,8 @@ TEST(Balance, ForcePowerEqualsSpringWorkOfTheD6Arms) {
     const double power = dot(F_S, in.relative_velocity - n * dot(in.relative_velocity, n)) +
                          dot(o.torque_i, in.omega_i) + dot(o.torque_j, in.omega_j);
     // F_S is recovered from the total force, so its rounding is that of the normal force.
-    const double scale = force_scale(o) * (norm(in.relative_velocity) + in.radius_i * norm(in.omega_i) +
-                                      in.radius_j * norm(in.omega_j));
+    const double scale =
+        force_scale(o) * (norm(in.relative_velocity) + in.radius_i * norm(in.omega_i) + in.radius_j * norm(in.omega_j));
     EXPECT_LE(std::fabs(power - dot(F_S, v_S)), 1e-12 * scale) << k;
   }
 }
@@ -186,7 +181,8 @@ TEST(FrameInvariance, RigidRotationRotatesEveryOutput) {
     EXPECT_LE(norm(Q(a.after.sliding) - b.after.sliding), 1e-12 * s_scale) << k;
     EXPECT_LE(norm(Q(a.after.rolling) - b.after.rolling), 1e-12 * r_scale) << k;
     EXPECT_NEAR(b.after.twisting, a.after.twisting,
-                1e-12 * (std::fabs(c.history.twisting) + std::fabs(a.after.twisting))) << k;
+                1e-12 * (std::fabs(c.history.twisting) + std::fabs(a.after.twisting)))
+        << k;
   }
   EXPECT_GT(alive, samples / 2);
 }

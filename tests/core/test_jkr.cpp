@@ -24,7 +24,10 @@ double relative_residual(double ov) {
 }  // namespace
 
 TEST(JkrCharacteristicPoints, TableOfSection2) {
-  struct Point { const char* name; double ov, x, force_ratio; };
+  struct Point {
+    const char* name;
+    double ov, x, force_ratio;
+  };
   const Point points[] = {
       {"separation", -1.0, std::pow(6.0, -2.0 / 3.0), -5.0 / 9.0},
       {"max tension", -std::pow(3.0, -2.0 / 3.0), std::pow(2.0, -2.0 / 3.0), -1.0},
@@ -43,17 +46,20 @@ TEST(JkrCharacteristicPoints, TableOfSection2) {
 
 TEST(JkrInversion, ResidualBelow1e12OverTheWholeRange) {
   std::vector<double> ovs;
-  for (int k = 0; k <= 4000; ++k) ovs.push_back(std::pow(10.0, -6.0 + 12.0 * k / 4000.0));   // 1e-6 .. 1e6
-  for (int k = 0; k <= 4000; ++k) ovs.push_back(-std::pow(10.0, -6.0 * k / 4000.0));        // -1 .. -1e-6
+  for (int k = 0; k <= 4000; ++k) ovs.push_back(std::pow(10.0, -6.0 + 12.0 * k / 4000.0));          // 1e-6 .. 1e6
+  for (int k = 0; k <= 4000; ++k) ovs.push_back(-std::pow(10.0, -6.0 * k / 4000.0));                // -1 .. -1e-6
   for (int k = 0; k <= 4000; ++k) ovs.push_back(-1.0 + std::pow(10.0, -15.0 + 15.0 * k / 4000.0));  // dense near -1
-  for (int k = 0; k <= 4000; ++k) ovs.push_back(-1.0 + 2.0 * k / 4000.0);                    // uniform -1 .. 1
+  for (int k = 0; k <= 4000; ++k) ovs.push_back(-1.0 + 2.0 * k / 4000.0);                           // uniform -1 .. 1
   ovs.push_back(0.0);
   ovs.push_back(1e6);
   double worst = 0.0, worst_ov = 0.0;
   for (double ov : ovs) {
     const double r = relative_residual(ov);
     ASSERT_TRUE(std::isfinite(r)) << "ov = " << ov;
-    if (r > worst) { worst = r; worst_ov = ov; }
+    if (r > worst) {
+      worst = r;
+      worst_ov = ov;
+    }
   }
   std::cout << "[ measured ] worst relative residual of (2.2): " << worst << " at ov = " << worst_ov << "\n";
   EXPECT_LT(worst, 1e-12);
@@ -134,7 +140,7 @@ TEST(JkrForms, DimensionalFormsEqualScaledForms) {
   // (2.4) against (2.1)-(2.3) for physical parameters and x across the physical branch.
   const double E = 5.4945e8, w = 0.03, R = 5e-7;
   const JkrScales s = jkr_scales(E, w, R);
-  EXPECT_NEAR(s.a0 * s.a0 * s.a0 / (3.0 * s.F_C * R / E), 1.0, 1e-14);  // (2.5)
+  EXPECT_NEAR(s.a0 * s.a0 * s.a0 / (3.0 * s.F_C * R / E), 1.0, 1e-14);                          // (2.5)
   EXPECT_NEAR(s.delta_C / std::cbrt(27.0 * pi * pi / 64.0 * w * w * R / (E * E)), 1.0, 1e-14);  // (2.5)
   for (int k = 0; k <= 200; ++k) {
     const double x = std::pow(6.0, -2.0 / 3.0) * std::pow(1e3, k / 200.0);
@@ -168,18 +174,21 @@ TEST(HertzLimit, VanishingAdhesionApproachesTheHertzBranch) {
   PairParameters p = same_material(worked_example_material(), DampingRule::exact);
   const double E = p.E_eff;
   p.w = 0.0;
-  double h0[NormalOnly::history_size] = {};
-  const ContactOutput hertz = compute_contact<NormalOnly>(in, p, ContactRules{}, h0);
+  HistoryBuffer<NormalOnly> h0{};
+  bool touching0 = false;
+  const ContactOutput hertz = host_step<NormalOnly>(in, p, ContactRules{}, h0.data(), touching0);
   ASSERT_TRUE(hertz.touching);
-  EXPECT_NEAR(hertz.elastic_normal_force, 4.0 / 3.0 * E * std::sqrt(R) * std::pow(delta, 1.5), 1e-14 * hertz.elastic_normal_force);
+  EXPECT_NEAR(hertz.elastic_normal_force, 4.0 / 3.0 * E * std::sqrt(R) * std::pow(delta, 1.5),
+              1e-14 * hertz.elastic_normal_force);
   EXPECT_NEAR(hertz.contact_radius, std::sqrt(R * delta), 1e-15 * hertz.contact_radius);
   // Expanding (2.4) in ε = sqrt(2π w/E) at fixed δ: the O(ε) terms of F cancel, leaving
   // F_JKR - F_Hertz = -π w R + O(ε³), and a - sqrt(Rδ) = R ε / (2 (Rδ)^{1/4}) + O(ε³).
   const double a_H = hertz.contact_radius;
   for (double w : {1e-6, 1e-8, 1e-10, 1e-12}) {
     p.w = w;
-    double h[NormalOnly::history_size] = {};
-    const ContactOutput jkr = compute_contact<NormalOnly>(in, p, ContactRules{}, h);
+    HistoryBuffer<NormalOnly> h{};
+    bool touching = false;
+    const ContactOutput jkr = host_step<NormalOnly>(in, p, ContactRules{}, h.data(), touching);
     const double eps = std::sqrt(2.0 * pi * w / E);
     EXPECT_NEAR((hertz.elastic_normal_force - jkr.elastic_normal_force) / (pi * w * R), 1.0, 1e-2) << "w = " << w;
     EXPECT_NEAR((jkr.contact_radius - a_H) / (R * eps / (2.0 * std::sqrt(a_H))), 1.0, 1e-2) << "w = " << w;
@@ -189,12 +198,13 @@ TEST(HertzLimit, VanishingAdhesionApproachesTheHertzBranch) {
 TEST(HertzLimit, ZeroAdhesionTouchesOnlyUnderCompression) {
   PairParameters p = same_material(worked_example_material(), DampingRule::exact);
   p.w = 0.0;
-  double h[NormalOnly::history_size] = {1.0};  // even a touching pair
+  HistoryBuffer<NormalOnly> h{};
+  bool touching = true;  // even a touching pair
   ContactInput in = resting_pair({1, 0, 0}, 0.0, 1e-6, 1e-14, 1e-10);
-  EXPECT_FALSE((compute_contact<NormalOnly>(in, p, ContactRules{}, h).touching));
-  EXPECT_EQ(h[0], 0.0);
+  EXPECT_FALSE((host_step<NormalOnly>(in, p, ContactRules{}, h.data(), touching).touching));
+  EXPECT_FALSE(touching);
   in.overlap = -1e-12;
-  EXPECT_FALSE((compute_contact<NormalOnly>(in, p, ContactRules{}, h).touching));
+  EXPECT_FALSE((host_step<NormalOnly>(in, p, ContactRules{}, h.data(), touching).touching));
   EXPECT_EQ(break_overlap(p.E_eff, 0.0, 5e-7, BreakRule::neck), 0.0);
 }
 
@@ -202,37 +212,38 @@ TEST(Hysteresis, FormationNeckingAndBreakNeckRule) {
   const PairParameters p = same_material(worked_example_material(), DampingRule::exact);
   const double R = 0.5 * worked_example_radius;
   const JkrScales s = jkr_scales(p.E_eff, p.w, R);
-  double h[NormalOnly::history_size] = {};
+  HistoryBuffer<NormalOnly> h{};
+  bool touching = false;  // the host's flag
   ContactInput in = resting_pair({0, 1, 0}, -0.5 * s.delta_C, worked_example_radius, 1e-14, 1e-10);
   // (3.1) approach: no force at δ < 0.
-  ContactOutput o = compute_contact<NormalOnly>(in, p, ContactRules{}, h);
+  ContactOutput o = host_step<NormalOnly>(in, p, ContactRules{}, h.data(), touching);
   EXPECT_FALSE(o.touching);
   EXPECT_EQ(o.normal_force, 0.0);
-  EXPECT_EQ(h[0], 0.0);
+  EXPECT_FALSE(touching);
   // Snap-in at δ = 0: -8/9 F_C.
   in.overlap = 0.0;
-  o = compute_contact<NormalOnly>(in, p, ContactRules{}, h);
+  o = host_step<NormalOnly>(in, p, ContactRules{}, h.data(), touching);
   EXPECT_TRUE(o.touching);
   EXPECT_EQ(o.state, 1);
   EXPECT_NEAR(o.normal_force / s.F_C, -8.0 / 9.0, 1e-12);
   EXPECT_NEAR(o.force_i.y / s.F_C, 8.0 / 9.0, 1e-12);  // attraction pulls i towards j (+n)
-  EXPECT_EQ(h[0], 1.0);
+  EXPECT_TRUE(touching);
   // (3.2) necking: alive down to just above -δ_C, F -> -5/9 F_C.
   in.overlap = -0.5 * s.delta_C;
-  o = compute_contact<NormalOnly>(in, p, ContactRules{}, h);
+  o = host_step<NormalOnly>(in, p, ContactRules{}, h.data(), touching);
   EXPECT_TRUE(o.touching);
   EXPECT_EQ(o.state, 2);
   in.overlap = -s.delta_C * (1.0 - 1e-12);
-  o = compute_contact<NormalOnly>(in, p, ContactRules{}, h);
+  o = host_step<NormalOnly>(in, p, ContactRules{}, h.data(), touching);
   EXPECT_TRUE(o.touching);
   EXPECT_NEAR(o.normal_force / s.F_C, -5.0 / 9.0, 1e-5);
   // Break at δ = -δ_C (here 1e-14 beyond it: whether δ = -δ_C to the last bit breaks depends on how
   // δ_C was rounded by the caller, see EdgeValues in test_property): zero force, history zeroed.
   in.overlap = -s.delta_C * (1.0 + 1e-14);
-  o = compute_contact<NormalOnly>(in, p, ContactRules{}, h);
+  o = host_step<NormalOnly>(in, p, ContactRules{}, h.data(), touching);
   EXPECT_FALSE(o.touching);
   EXPECT_EQ(o.normal_force, 0.0);
-  EXPECT_EQ(h[0], 0.0);
+  EXPECT_FALSE(touching);
   EXPECT_NEAR(break_overlap(p.E_eff, p.w, R, BreakRule::neck), -s.delta_C, 1e-15 * s.delta_C);
 }
 
@@ -244,15 +255,16 @@ TEST(Hysteresis, PulloffRuleBreaksAtMaximumTension) {
   rules.break_rule = BreakRule::pulloff;
   const double d_break = break_overlap(p.E_eff, p.w, R, BreakRule::pulloff);
   EXPECT_NEAR(d_break / s.delta_C, -0.480750, 1e-6);
-  double h[NormalOnly::history_size] = {1.0};
+  HistoryBuffer<NormalOnly> h{};
+  bool touching = true;  // a touching pair
   ContactInput in = resting_pair({0, 0, 1}, d_break * (1.0 - 1e-9), worked_example_radius, 1e-14, 1e-10);
-  ContactOutput o = compute_contact<NormalOnly>(in, p, rules, h);
+  ContactOutput o = host_step<NormalOnly>(in, p, rules, h.data(), touching);
   EXPECT_TRUE(o.touching);
   EXPECT_NEAR(o.normal_force / s.F_C, -1.0, 1e-9);  // (9.8): F = -F_C at the pull-off point
   in.overlap = d_break * (1.0 + 1e-14);
-  o = compute_contact<NormalOnly>(in, p, rules, h);
+  o = host_step<NormalOnly>(in, p, rules, h.data(), touching);
   EXPECT_FALSE(o.touching);
-  EXPECT_EQ(h[0], 0.0);
+  EXPECT_FALSE(touching);
 }
 
 TEST(Hysteresis, MaxSeparationIsTheBreakDistance) {
@@ -273,7 +285,8 @@ TEST(Hysteresis, SingleDoesNotModifyHistory) {
   ContactInput in = resting_pair({0, 0, 1}, 0.3 * s.delta_C, 1e-6, 1e-14, 1e-9);
   in.relative_velocity = {0.01, 0.02, 0.03};
   in.omega_i = {1e3, -2e3, 5e2};
-  double h[All::history_size] = {1.0, 1e-10, -2e-10, 0.0, 3e-9, 1e-9, 0.0, 1e-2};
+  in.was_touching = true;  // the host's flag: a touching pair
+  double h[All::history_size] = {1e-10, -2e-10, 0.0, 3e-9, 1e-9, 0.0, 1e-2};
   double before[All::history_size];
   std::copy(h, h + All::history_size, before);
   const ContactOutput single = compute_contact<All>(in, p, ContactRules{}, h, false);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/material.hpp"
+#include "core/settings.hpp"
 
 using namespace adpack::core;
 
@@ -22,24 +23,50 @@ std::string bad_keyword(Material m) {
 TEST(Validate, AcceptsTheSeedDefaultsAndTheBoundaries) {
   EXPECT_EQ(validate(good()), nullptr);
   Material m = good();
-  m.w = 0.0; m.mu = 0.0; m.theta = 0.0; m.e = 1.0; m.nu = -0.99;
+  m.w = 0.0;
+  m.mu = 0.0;
+  m.theta = 0.0;
+  m.e = 1.0;
+  m.nu = -0.99;
   EXPECT_EQ(validate(m), nullptr);
 }
 
 TEST(Validate, NamesTheOffendingKeyword) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Material m;
-  m = good(); m.E = 0.0;     EXPECT_EQ(bad_keyword(m), "E");
-  m = good(); m.E = -1e9;    EXPECT_EQ(bad_keyword(m), "E");
-  m = good(); m.E = nan;     EXPECT_EQ(bad_keyword(m), "E");
-  m = good(); m.nu = 0.5;    EXPECT_EQ(bad_keyword(m), "nu");
-  m = good(); m.nu = -1.0;   EXPECT_EQ(bad_keyword(m), "nu");
-  m = good(); m.nu = nan;    EXPECT_EQ(bad_keyword(m), "nu");
-  m = good(); m.w = -1e-6;   EXPECT_EQ(bad_keyword(m), "w");
-  m = good(); m.e = 0.0;     EXPECT_EQ(bad_keyword(m), "e");
-  m = good(); m.e = 1.0001;  EXPECT_EQ(bad_keyword(m), "e");
-  m = good(); m.mu = -0.1;   EXPECT_EQ(bad_keyword(m), "mu");
-  m = good(); m.theta = -0.01; EXPECT_EQ(bad_keyword(m), "theta");
+  m = good();
+  m.E = 0.0;
+  EXPECT_EQ(bad_keyword(m), "E");
+  m = good();
+  m.E = -1e9;
+  EXPECT_EQ(bad_keyword(m), "E");
+  m = good();
+  m.E = nan;
+  EXPECT_EQ(bad_keyword(m), "E");
+  m = good();
+  m.nu = 0.5;
+  EXPECT_EQ(bad_keyword(m), "nu");
+  m = good();
+  m.nu = -1.0;
+  EXPECT_EQ(bad_keyword(m), "nu");
+  m = good();
+  m.nu = nan;
+  EXPECT_EQ(bad_keyword(m), "nu");
+  m = good();
+  m.w = -1e-6;
+  EXPECT_EQ(bad_keyword(m), "w");
+  m = good();
+  m.e = 0.0;
+  EXPECT_EQ(bad_keyword(m), "e");
+  m = good();
+  m.e = 1.0001;
+  EXPECT_EQ(bad_keyword(m), "e");
+  m = good();
+  m.mu = -0.1;
+  EXPECT_EQ(bad_keyword(m), "mu");
+  m = good();
+  m.theta = -0.01;
+  EXPECT_EQ(bad_keyword(m), "theta");
 }
 
 TEST(Mix, IdenticalMaterialsGiveTheHalvedPlaneStrainModulus) {

@@ -26,9 +26,7 @@ bool finite(const ContactOutput& o) {
          std::isfinite(o.rolling_torque) && std::isfinite(o.twisting_torque) && std::isfinite(o.contact_radius) &&
          std::isfinite(o.overlap);
 }
-bool finite(const FullHistory& h) {
-  return std::isfinite(h.touch) && finite(h.sliding) && finite(h.rolling) && std::isfinite(h.twisting);
-}
+bool finite(const FullHistory& h) { return finite(h.sliding) && finite(h.rolling) && std::isfinite(h.twisting); }
 
 // The limits of §5-7 recomputed from the reported a and F_ne.
 struct Limits {
@@ -42,14 +40,14 @@ Limits limits_of(const RandomContact& c, const ContactOutput& o) {
   if (p.w > 0.0) {
     const JkrScales s = jkr_scales(p.E_eff, p.w, R);
     l.F_crit = p.mu * std::fabs(o.elastic_normal_force + 2.0 * s.F_C);  // (5.5)
-    k_R = 4.0 * s.F_C * std::pow(a / s.a0, 1.5);                          // (6.4)
+    k_R = 4.0 * s.F_C * std::pow(a / s.a0, 1.5);                        // (6.4)
   } else {
     l.F_crit = p.mu * o.elastic_normal_force;  // D7
   }
-  l.xi_crit = p.theta * R;                                  // (6.5), D4
+  l.xi_crit = p.theta * R;  // (6.5), D4
   l.M_roll = k_R * l.xi_crit;
-  l.M_twist = c.rules.twist_coeff * a * l.F_crit;           // (7.4), D3
-  l.k_T = 8.0 * p.G_eff * a;                                // (5.4)
+  l.M_twist = c.rules.twist_coeff * a * l.F_crit;                                   // (7.4), D3
+  l.k_T = 8.0 * p.G_eff * a;                                                        // (5.4)
   l.eta_T = p.alpha * std::sqrt(c.input.effective_mass * 4.0 / 3.0 * p.E_eff * a);  // D2, (5.4)
   return l;
 }
@@ -71,12 +69,12 @@ struct Evaluation {
   ContactOutput out;
   FullHistory after;
 };
+// One call as a host makes it: was_touching from c.history.touch, and after an advancing call the host's
+// flag is out.touching (r.after.touch).
 Evaluation run(const RandomContact& c, bool update = true) {
-  double h[All::history_size];
-  to_layout<All>(c.history, h);
   Evaluation r;
-  r.out = compute_contact<All>(c.input, c.pair, c.rules, h, update);
-  r.after = from_layout<All>(h);
+  r.after = c.history;
+  r.out = host_step<All>(c.input, c.pair, c.rules, r.after, update);
   return r;
 }
 
@@ -97,12 +95,12 @@ Evaluation run(const RandomContact& c, bool update = true) {
   if (!o.touching) {
     if (o.normal_force != 0.0 || norm2(o.force_i) != 0.0 || norm2(o.torque_i) != 0.0 || norm2(o.torque_j) != 0.0)
       return ::testing::AssertionFailure() << "force without contact";
-    const bool zeroed = r.after.touch == 0.0 && norm2(r.after.sliding) == 0.0 && norm2(r.after.rolling) == 0.0 &&
-                        r.after.twisting == 0.0;
-    if (c.history.touch != 0.0 && !zeroed) return ::testing::AssertionFailure() << "broken contact kept history";
+    const bool zeroed =
+        !r.after.touch && norm2(r.after.sliding) == 0.0 && norm2(r.after.rolling) == 0.0 && r.after.twisting == 0.0;
+    if (c.history.touch && !zeroed) return ::testing::AssertionFailure() << "broken contact kept history";
     return ::testing::AssertionSuccess();
   }
-  if (r.after.touch != 1.0) return ::testing::AssertionFailure() << "touch flag not set";
+  if (!r.after.touch) return ::testing::AssertionFailure() << "touch flag not set";
   if (o.state != (delta >= 0.0 ? 1 : 2)) return ::testing::AssertionFailure() << "state " << o.state;
   const Limits l = limits_of(c, o);
   if (o.tangential_force > l.F_crit * (1.0 + limit_tolerance))
@@ -131,8 +129,8 @@ Evaluation run(const RandomContact& c, bool update = true) {
   const double M_t = dot(o.torque_i, in.normal);
   const double twist_scale = k_Q * std::fabs(r.after.twisting) + eta_Q * std::fabs(twist_rate) + l.M_twist;
   if (std::fabs(-k_Q * r.after.twisting - eta_Q * twist_rate - M_t) > 1e-9 * twist_scale + 1e-12 * norm(o.torque_i))
-    return ::testing::AssertionFailure() << "stored twisting spring gives " << -k_Q * r.after.twisting - eta_Q * twist_rate
-                                         << ", torque was " << M_t;
+    return ::testing::AssertionFailure() << "stored twisting spring gives "
+                                         << -k_Q * r.after.twisting - eta_Q * twist_rate << ", torque was " << M_t;
   return ::testing::AssertionSuccess();
 }
 
@@ -169,7 +167,7 @@ RandomContact random_state(std::mt19937_64& rng) {
     c.input.omega_j = {0.0, 0.0, 0.0};
   } else if (pick < 0.20 && c.delta_C > 0.0) {
     c.input.overlap = -c.delta_C * (1.0 + u01(rng));  // beyond the break
-    c.history.touch = 1.0;
+    c.history.touch = true;
   }
   return c;
 }
@@ -190,7 +188,10 @@ TEST(Property, MillionRandomStates) {
       continue;
     }
     const ::testing::AssertionResult newton = check_newton(c, r);
-    if (!newton) { ++failures; ADD_FAILURE() << "sample " << k << ": " << newton.message(); }
+    if (!newton) {
+      ++failures;
+      ADD_FAILURE() << "sample " << k << ": " << newton.message();
+    }
     if (!r.out.touching) continue;
     ++alive;
     const Limits l = limits_of(c, r.out);
@@ -233,12 +234,13 @@ TEST(Property, SequencesOfStepsStayFiniteAndWithinLimits) {
     c.history = FullHistory{};
     double h[All::history_size];
     to_layout<All>(c.history, h);
+    bool touching = c.history.touch;  // the host's flag
     for (int step = 0; step < 50; ++step) {
       c.input.relative_velocity = c.input.relative_velocity * (0.5 + u01(rng)) + random_vector(rng, 1e-3);
       c.input.omega_i = c.input.omega_i * (2.0 * u01(rng) - 1.0);
-      c.history = from_layout<All>(h);
-      const ContactOutput o = compute_contact<All>(c.input, c.pair, c.rules, h);
-      Evaluation r{o, from_layout<All>(h)};
+      c.history = from_layout<All>(h, touching);
+      const ContactOutput o = host_step<All>(c.input, c.pair, c.rules, h, touching);
+      Evaluation r{o, from_layout<All>(h, touching)};
       const ::testing::AssertionResult ok = check_state(c, r);
       ASSERT_TRUE(ok) << "trial " << trial << " step " << step;
       if (!o.touching) break;
@@ -266,7 +268,7 @@ RandomContact edge_contact(double w, double e) {
 // Springs well above every limit, in arbitrary (not tangent) directions.
 FullHistory overloaded_history() {
   FullHistory h;
-  h.touch = 1.0;
+  h.touch = true;
   h.sliding = {3e-8, -1e-8, 2e-8};
   h.rolling = {-1e-7, 2e-7, 4e-8};
   h.twisting = 5.0;
@@ -288,7 +290,10 @@ TEST(EdgeValues, ZeroOverlap) {
   const Evaluation h = run(hertz);
   ASSERT_TRUE(check_state(hertz, h));
   EXPECT_FALSE(h.out.touching);
-  EXPECT_EQ(h.after.touch, 0.0);
+  EXPECT_FALSE(h.after.touch);  // the host's flag, and the history zeroed (the pair was touching)
+  EXPECT_EQ(norm2(h.after.sliding), 0.0);
+  EXPECT_EQ(norm2(h.after.rolling), 0.0);
+  EXPECT_EQ(h.after.twisting, 0.0);
 }
 
 TEST(EdgeValues, OverlapAtMinusDeltaC) {
@@ -313,7 +318,10 @@ TEST(EdgeValues, OverlapAtMinusDeltaC) {
         EXPECT_NEAR(r.out.elastic_normal_force / F_C, F_break, 1e-6) << k;
       } else {
         ++broken;
-        EXPECT_EQ(r.after.touch, 0.0);
+        EXPECT_FALSE(r.after.touch);  // the host's flag, and the history zeroed
+        EXPECT_EQ(norm2(r.after.sliding), 0.0);
+        EXPECT_EQ(norm2(r.after.rolling), 0.0);
+        EXPECT_EQ(r.after.twisting, 0.0);
       }
     }
     EXPECT_GT(alive, 0);
@@ -403,12 +411,8 @@ TEST(EdgeValues, ZeroWorkOfAdhesionAndUnitRestitutionExactly) {
         const Evaluation r = run(c);
         ASSERT_TRUE(check_state(c, r)) << "w = " << w << ", e = " << e << ", δ = " << delta;
         EXPECT_TRUE(r.out.touching);
-        if (e == 1.0) {
-          EXPECT_EQ(r.out.normal_force, r.out.elastic_normal_force);
-        }
-        if (w == 0.0) {
-          EXPECT_EQ(r.out.elastic_normal_force, hertz_force(c.pair.E_eff, r.out.contact_radius, delta));
-        }
+        if (e == 1.0) { EXPECT_EQ(r.out.normal_force, r.out.elastic_normal_force); }
+        if (w == 0.0) { EXPECT_EQ(r.out.elastic_normal_force, hertz_force(c.pair.E_eff, r.out.contact_radius, delta)); }
       }
     }
   }
@@ -424,7 +428,7 @@ TEST(EdgeValues, ExtremeStoredSpringsAreClampedNotLost) {
     c.input.omega_i = {0.0, 0.0, 0.0};
     c.input.omega_j = {0.0, 0.0, 0.0};
     const Vec3 t = Vec3{0.0, 0.8, -0.6};  // ⊥ n = (0, 0.6, 0.8)
-    c.history.touch = 1.0;
+    c.history.touch = true;
     c.history.sliding = t * size;
     c.history.rolling = t * size;
     c.history.twisting = size;

@@ -32,10 +32,11 @@ bool sticks(const PairParameters& p, double V) {
   const double t_star = characteristic_time(p.E_eff, p.w, R, m_eff);
   const double dt = 2e-4 * t_star;
   ContactInput in = resting_pair(n_ref, 0.0, worked_example_radius, 2.0 * m_eff, dt);
-  double history[NormalJkr::history_size] = {};
+  HistoryBuffer<NormalJkr> history{};
+  bool touching = false;  // the host's flag
   double delta = 0.0, rate = V;
   in.relative_velocity = n_ref * rate;
-  ContactOutput out = compute_contact<NormalJkr>(in, p, ContactRules{}, history);
+  ContactOutput out = host_step<NormalJkr>(in, p, ContactRules{}, history.data(), touching);
   double accel = -out.normal_force / m_eff;
   bool receding = false;
   for (double t = 0.0; t < 2000.0 * t_star; t += dt) {
@@ -43,7 +44,7 @@ bool sticks(const PairParameters& p, double V) {
     delta += dt * half_rate;
     in.overlap = delta;
     in.relative_velocity = n_ref * half_rate;
-    out = compute_contact<NormalJkr>(in, p, ContactRules{}, history);
+    out = host_step<NormalJkr>(in, p, ContactRules{}, history.data(), touching);
     accel = -out.normal_force / m_eff;
     rate = half_rate + 0.5 * dt * accel;
     if (!out.touching) return false;
@@ -70,16 +71,17 @@ double critical_velocity(const PairParameters& p) {
 // statically through the core: the energy one stick and pull-off cycle takes from the motion (9.1).
 double stick_pulloff_loss(const PairParameters& p) {
   const JkrScales s = jkr_scales(p.E_eff, p.w, R);
-  double history[NormalUndamped::history_size] = {};
+  HistoryBuffer<NormalUndamped> history{};
+  bool touching = false;  // the host's flag
   ContactInput in = resting_pair(n_ref, 1e-3 * s.delta_C, worked_example_radius, 2.0 * m_eff, 1e-12);
-  compute_contact<NormalUndamped>(in, p, ContactRules{}, history);  // forms the contact
+  host_step<NormalUndamped>(in, p, ContactRules{}, history.data(), touching);  // forms the contact
   const int steps = 200000;
   const double d_delta = s.delta_C / steps;
   double work = 0.0, previous = 0.0;
   bool first = true;
   for (int k = 0; k <= steps; ++k) {
     in.overlap = -k * d_delta * (1.0 - 1e-9);
-    const ContactOutput out = compute_contact<NormalUndamped>(in, p, ContactRules{}, history);
+    const ContactOutput out = host_step<NormalUndamped>(in, p, ContactRules{}, history.data(), touching);
     EXPECT_TRUE(out.touching) << k;
     if (!first) work += 0.5 * (out.elastic_normal_force + previous) * d_delta;
     previous = out.elastic_normal_force;
@@ -145,10 +147,11 @@ TEST(ReducedStiffness, SlidingLimitAtPulloffKept) {
   // At the load-controlled pull-off point F_ne = -F_C, so F_crit = mu F_C (5.5).
   auto limit = [](const PairParameters& p) {
     const JkrScales s = jkr_scales(p.E_eff, p.w, R);
-    ContactInput in = resting_pair(n_ref, -three_pow_minus_two_thirds * s.delta_C, worked_example_radius,
-                                   2.0 * m_eff, 1e-9);
+    ContactInput in =
+        resting_pair(n_ref, -three_pow_minus_two_thirds * s.delta_C, worked_example_radius, 2.0 * m_eff, 1e-9);
     in.relative_velocity = t_ref * 100.0;  // slides in one step
-    double h[SlidingOnly::history_size] = {1.0};  // a necked contact
+    in.was_touching = true;                // a necked contact
+    double h[SlidingOnly::history_size] = {};
     return compute_contact<SlidingOnly>(in, p, ContactRules{}, h).tangential_force;
   };
   const PairParameters p = physical();
@@ -166,10 +169,11 @@ TEST(ReducedStiffness, RollingAndTwistingSpringsAndLimitsKept) {
       const JkrScales s = jkr_scales(p.E_eff, p.w, R);
       ContactInput in = resting_pair(n_ref, ov * s.delta_C, worked_example_radius, 2.0 * m_eff, dt);
       in.omega_i = t_ref * omega;
-      double hr[RollingOnly::history_size] = {1.0};
+      in.was_touching = true;  // the host's flag: a touching (for ov < 0 necked) pair
+      double hr[RollingOnly::history_size] = {};
       const double rolling = compute_contact<RollingOnly>(in, p, rules, hr).rolling_torque;
       in.omega_i = n_ref * omega;
-      double ht[TwistingOnly::history_size] = {1.0};
+      double ht[TwistingOnly::history_size] = {};
       const double twisting = compute_contact<TwistingOnly>(in, p, rules, ht).twisting_torque;
       return std::make_pair(rolling, twisting);
     };
@@ -178,7 +182,7 @@ TEST(ReducedStiffness, RollingAndTwistingSpringsAndLimitsKept) {
     const double x = contact_radius_ratio(ov);
     // Undamped spring increments: e = 1 leaves eta_Q = 0, so the elastic twisting torque is k_Q Omega dt.
     const PairParameters p_elastic = physical(1.0);
-    const auto limit_phys = torques(p, ContactRules{}, 1e9, 1e-7);       // past both limits in one step
+    const auto limit_phys = torques(p, ContactRules{}, 1e9, 1e-7);           // past both limits in one step
     const auto spring_phys = torques(p_elastic, ContactRules{}, 1e2, 1e-9);  // 1e-7 rad: elastic
     EXPECT_NEAR(limit_phys.first / (4.0 * s.F_C * std::pow(x, 1.5) * p.theta * R), 1.0, 1e-9);
     EXPECT_NEAR(spring_phys.first / (4.0 * s.F_C * std::pow(x, 1.5) * R * 1e-7), 1.0, 1e-9);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -40,30 +41,69 @@ inline ContactInput resting_pair(const Vec3& n, double overlap, double r, double
   return in;
 }
 
-// All history values of a contact independent of which effects are compiled in.
+// All history values of a contact independent of which effects are compiled in, and the host's flag
+// of whether the contact was alive (ContactInput::was_touching in, ContactOutput::touching out).
 struct FullHistory {
-  double touch = 0.0;
+  bool touch = false;
   Vec3 sliding{0.0, 0.0, 0.0};
   Vec3 rolling{0.0, 0.0, 0.0};
   double twisting = 0.0;
 };
 
+// A zeroed history buffer of Fx (a new pair), with one spare double so that effects without springs
+// (history_size 0) still have an array to point to.
+template <class Fx>
+using HistoryBuffer = std::array<double, Fx::history_size + 1>;
+
+// The springs of `full` in Fx's layout (the flag is not part of the history: see host_step).
 template <class Fx>
 void to_layout(const FullHistory& full, double* h) {
-  h[Fx::touch_slot] = full.touch;
-  if constexpr (Fx::sliding) { h[Fx::sliding_slot] = full.sliding.x; h[Fx::sliding_slot + 1] = full.sliding.y; h[Fx::sliding_slot + 2] = full.sliding.z; }
-  if constexpr (Fx::rolling) { h[Fx::rolling_slot] = full.rolling.x; h[Fx::rolling_slot + 1] = full.rolling.y; h[Fx::rolling_slot + 2] = full.rolling.z; }
+  if constexpr (Fx::sliding) {
+    h[Fx::sliding_slot] = full.sliding.x;
+    h[Fx::sliding_slot + 1] = full.sliding.y;
+    h[Fx::sliding_slot + 2] = full.sliding.z;
+  }
+  if constexpr (Fx::rolling) {
+    h[Fx::rolling_slot] = full.rolling.x;
+    h[Fx::rolling_slot + 1] = full.rolling.y;
+    h[Fx::rolling_slot + 2] = full.rolling.z;
+  }
   if constexpr (Fx::twisting) h[Fx::twisting_slot] = full.twisting;
 }
 
+// The springs of Fx's layout, with the host's flag `touch`.
 template <class Fx>
-FullHistory from_layout(const double* h) {
+FullHistory from_layout(const double* h, bool touch) {
   FullHistory full;
-  full.touch = h[Fx::touch_slot];
+  full.touch = touch;
   if constexpr (Fx::sliding) full.sliding = {h[Fx::sliding_slot], h[Fx::sliding_slot + 1], h[Fx::sliding_slot + 2]};
   if constexpr (Fx::rolling) full.rolling = {h[Fx::rolling_slot], h[Fx::rolling_slot + 1], h[Fx::rolling_slot + 2]};
   if constexpr (Fx::twisting) full.twisting = h[Fx::twisting_slot];
   return full;
+}
+
+// One call of compute_contact as a host makes it: in.was_touching from the host's flag, and the flag
+// set to out.touching when the call advances (update_history = true).
+template <class Fx>
+ContactOutput host_step(ContactInput in, const PairParameters& p, const ContactRules& rules, double* history,
+                        bool& touching, bool update_history = true) {
+  in.was_touching = touching;
+  const ContactOutput out = compute_contact<Fx>(in, p, rules, history, update_history);
+  if (update_history) touching = out.touching;
+  return out;
+}
+
+// The same for a FullHistory: its springs in Fx's layout, one call, and `full` replaced by what the host
+// keeps afterwards (springs and flag).
+template <class Fx>
+ContactOutput host_step(const ContactInput& in, const PairParameters& p, const ContactRules& rules, FullHistory& full,
+                        bool update_history = true) {
+  HistoryBuffer<Fx> h{};
+  to_layout<Fx>(full, h.data());
+  bool touching = full.touch;
+  const ContactOutput out = host_step<Fx>(in, p, rules, h.data(), touching, update_history);
+  full = from_layout<Fx>(h.data(), touching);
+  return out;
 }
 
 // A proper rotation as a 3x3 matrix.
@@ -145,8 +185,9 @@ inline RandomContact random_contact(std::mt19937_64& rng, const RandomContactRan
   c.rules.twist_coeff = u01(rng) < 0.5 ? 3.0 * pi / 16.0 : 2.0 / 3.0;
 
   const double r_i = log_uniform(rng, ranges.r_lo, ranges.r_hi);
-  const double r_j = std::min(ranges.r_hi, std::max(ranges.r_lo, r_i * log_uniform(rng, 1.0 / ranges.radius_ratio_max,
-                                                                                     ranges.radius_ratio_max)));
+  const double r_j =
+      std::min(ranges.r_hi,
+               std::max(ranges.r_lo, r_i * log_uniform(rng, 1.0 / ranges.radius_ratio_max, ranges.radius_ratio_max)));
   const double R = r_i * r_j / (r_i + r_j);
   const double rho = 500.0 + 9500.0 * u01(rng);
   const double m_i = sphere_mass(r_i, rho), m_j = sphere_mass(r_j, rho);
@@ -172,13 +213,14 @@ inline RandomContact random_contact(std::mt19937_64& rng, const RandomContactRan
   in.dt = hertz_contact_time(c.pair.E_eff, R, m_eff, v) * log_uniform(rng, 1e-5, 1.0);
 
   // Springs of the order of their limits (computed at a = a representative contact radius).
-  const double a_scale = c.pair.w > 0.0 ? jkr_scales(c.pair.E_eff, c.pair.w, R).a0
-                                        : std::sqrt(R * std::max(delta, 1e-3 * r_min));
-  const double F_scale = c.pair.w > 0.0 ? 2.0 * c.pair.mu * jkr_scales(c.pair.E_eff, c.pair.w, R).F_C
-                                        : c.pair.mu * (4.0 / 3.0) * c.pair.E_eff * a_scale * std::max(delta, 1e-3 * r_min);
+  const double a_scale =
+      c.pair.w > 0.0 ? jkr_scales(c.pair.E_eff, c.pair.w, R).a0 : std::sqrt(R * std::max(delta, 1e-3 * r_min));
+  const double F_scale = c.pair.w > 0.0
+                             ? 2.0 * c.pair.mu * jkr_scales(c.pair.E_eff, c.pair.w, R).F_C
+                             : c.pair.mu * (4.0 / 3.0) * c.pair.E_eff * a_scale * std::max(delta, 1e-3 * r_min);
   const double k_T = tangential_stiffness(c.pair.G_eff, a_scale);
-  c.history.touch = u01(rng) < 0.8 ? 1.0 : 0.0;
-  if (c.history.touch != 0.0) {
+  c.history.touch = u01(rng) < 0.8;
+  if (c.history.touch) {
     c.history.sliding = random_vector(rng, 2.0 * F_scale / k_T);
     c.history.rolling = random_vector(rng, 2.0 * c.pair.theta * R);
     c.history.twisting = (2.0 * u01(rng) - 1.0) * 2.0 * F_scale * a_scale / twisting_stiffness(c.pair.G_eff, a_scale);

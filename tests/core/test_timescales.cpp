@@ -52,9 +52,10 @@ TEST(Timescales, JkrOscillationPeriodMatchesTheIntegratedMotion) {
   ContactInput in = resting_pair({0, 0, 1}, d_eq + 1e-4 * s.delta_C, 2 * R, 2 * m, dt);
   in.effective_radius = R;
   in.effective_mass = m;
-  double h[NormalJkr::history_size] = {1.0};
+  HistoryBuffer<NormalJkr> h{};
+  bool touching = true;  // the host's flag: a touching pair
   double delta = in.overlap, rate = 0.0;
-  double accel = -compute_contact<NormalJkr>(in, p, ContactRules{}, h).normal_force / m;
+  double accel = -host_step<NormalJkr>(in, p, ContactRules{}, h.data(), touching).normal_force / m;
   double t = 0.0, first_crossing = -1.0, last_crossing = -1.0;
   int crossings = 0;
   double previous = delta - d_eq;
@@ -63,7 +64,7 @@ TEST(Timescales, JkrOscillationPeriodMatchesTheIntegratedMotion) {
     delta += dt * rate;
     t += dt;
     in.overlap = delta;
-    accel = -compute_contact<NormalJkr>(in, p, ContactRules{}, h).normal_force / m;
+    accel = -host_step<NormalJkr>(in, p, ContactRules{}, h.data(), touching).normal_force / m;
     rate += 0.5 * dt * accel;
     const double now = delta - d_eq;
     if ((previous > 0.0) != (now > 0.0)) {

@@ -13,18 +13,19 @@ struct UnitNames {
   const char* speed;
   const char* force;
   const char* torque;
+  const char* pressure;
 };
 
 // The unit words of a LAMMPS/LIGGGHTS `units` style; an unknown style gets reduced-unit words.
 inline UnitNames unit_names(const char* style) {
   const auto is = [style](const char* name) { return style != nullptr && std::strcmp(style, name) == 0; };
-  if (is("si")) return {"s", "m", "m/s", "N", "N m"};
-  if (is("cgs")) return {"s", "cm", "cm/s", "dyne", "dyne cm"};
-  if (is("micro")) return {"us", "um", "um/us", "pN", "pN um"};
-  if (is("nano")) return {"ns", "nm", "nm/ns", "nN", "nN nm"};
-  if (is("metal")) return {"ps", "Angstrom", "Angstrom/ps", "eV/Angstrom", "eV"};
-  if (is("real")) return {"fs", "Angstrom", "Angstrom/fs", "kcal/mol-Angstrom", "kcal/mol"};
-  return {"tau", "sigma", "sigma/tau", "epsilon/sigma", "epsilon"};  // lj (reduced units)
+  if (is("si")) return {"s", "m", "m/s", "N", "N m", "Pa"};
+  if (is("cgs")) return {"s", "cm", "cm/s", "dyne", "dyne cm", "dyne/cm^2"};
+  if (is("micro")) return {"us", "um", "um/us", "pN", "pN um", "picogram/(um us^2)"};
+  if (is("nano")) return {"ns", "nm", "nm/ns", "nN", "nN nm", "attogram/(nm ns^2)"};
+  if (is("metal")) return {"ps", "Angstrom", "Angstrom/ps", "eV/Angstrom", "eV", "bar"};
+  if (is("real")) return {"fs", "Angstrom", "Angstrom/fs", "kcal/mol-Angstrom", "kcal/mol", "atm"};
+  return {"tau", "sigma", "sigma/tau", "epsilon/sigma", "epsilon", "epsilon/sigma^3"};  // lj (reduced units)
 }
 
 inline UnitNames si_units() { return unit_names("si"); }

@@ -54,7 +54,7 @@ void add_to(double *target, const core::Vec3 &v)
 /* ---------------------------------------------------------------------- */
 
 PairJkrMarshall::PairJkrMarshall(LAMMPS *lmp) :
-    Pair(lmp), size_history(0), fix_dummy(nullptr), fix_history(nullptr), neighprev(0)
+    Pair(lmp), sized_natoms(-1), size_history(0), fix_dummy(nullptr), fix_history(nullptr), neighprev(0)
 {
   single_enable = 1;
   no_virial_fdotr_compute = 1;    // torques make f.r incomplete; the virial is tallied per pair
@@ -199,6 +199,27 @@ void PairJkrMarshall::init_style()
   report_time_scales();
 }
 
+/* ----------------------------------------------------------------------
+   Particles that arrive after init (fix pour, fix deposit, create_atoms between runs are seen at init):
+   when the atom count changes, the sizes are gathered again (a collective call, as every rank computes
+   forces at the same step) and the advice is reported again if it became available or stricter.
+------------------------------------------------------------------------- */
+
+void PairJkrMarshall::follow_insertions()
+{
+  if (atom->natoms == sized_natoms) return;
+  const core::TimestepAdvice before = advice;
+  gather_particle_sizes();
+  advice = core::advise_timestep(pairs, style.model, style.impact_speed, sizes);
+  const bool news = advice.available && (!before.available || advice.advised < before.advised);
+  if (!news || comm->me != 0) return;
+  const core::UnitNames units = core::unit_names(update->unit_style);
+  utils::logmesg(lmp, fmt::format("jkr/marshall: at step {}, {} particles:\n", update->ntimestep, atom->natoms) +
+                          core::describe(advice, style.impact_speed, update->dt, style_name, units));
+  const std::string warning = core::timestep_warning(advice, update->dt, style_name, units);
+  if (!warning.empty()) error->warning(FLERR, warning);
+}
+
 /* ---------------------------------------------------------------------- */
 
 void PairJkrMarshall::gather_particle_sizes()
@@ -226,6 +247,7 @@ void PairJkrMarshall::gather_particle_sizes()
   MPI_Allreduce(&local_max[1], &max_radius[1], n, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(&local_min_r[1], &sizes.min_radius[1], n, MPI_DOUBLE, MPI_MIN, world);
   MPI_Allreduce(&local_min_m[1], &sizes.min_mass[1], n, MPI_DOUBLE, MPI_MIN, world);
+  sized_natoms = atom->natoms;
 }
 
 /* ----------------------------------------------------------------------
@@ -290,6 +312,7 @@ void PairJkrMarshall::compute(int eflag, int vflag)
 
 template <class Fx> void PairJkrMarshall::compute_contacts(int evflag_here)
 {
+  follow_insertions();
   require_finite_inputs();
   double deepest = -HUGE_VAL;    // largest overlap minus the smaller radius of the pair
   double **x = atom->x;
@@ -440,9 +463,14 @@ void PairJkrMarshall::stop_diverged_overlap() const
   if (worst_i < 0) error->one(FLERR, "jkr/marshall: an overlap beyond the smaller radius was seen but not found again");
   const double smaller = std::min(radius[worst_i], radius[worst_j]);
   const double speed = core::norm(vec3(atom->v[worst_i]) - vec3(atom->v[worst_j]));
+  const double R = radius[worst_i] * radius[worst_j] / (radius[worst_i] + radius[worst_j]);    // (1.3)
+  const double m_eff = atom->rmass[worst_i] * atom->rmass[worst_j] / (atom->rmass[worst_i] + atom->rmass[worst_j]);
+  const core::UnitNames units = core::unit_names(update->unit_style);
+  const std::string cause = core::deep_overlap_cause(pairs.parameters(atom->type[worst_i], atom->type[worst_j]), R,
+                                                     m_eff, smaller, speed, update->dt, advice.advised, units);
   error->one(FLERR, core::diverged_overlap_message(style_name, atom->tag[worst_i], atom->tag[worst_j], worst + smaller,
-                                                   smaller, speed, update->ntimestep, update->dt, advice.advised,
-                                                   core::unit_names(update->unit_style)));
+                                                   smaller, speed, update->ntimestep, update->dt, advice.advised, cause,
+                                                   units));
 }
 
 /* ----------------------------------------------------------------------

@@ -46,7 +46,8 @@ class PairJkrMarshall : public Pair {
   adpack::core::PairStyleSettings style;       // keywords of pair_style (physical values)
   adpack::core::ContactRules contact_rules;    // the model's rules (style.model.contact_rules()), set at init
   adpack::core::TypePairTable pairs;           // pair_coeff materials and the constants of every type pair
-  adpack::core::TimestepAdvice advice;         // physics.md 12.5, from the particles present at init
+  adpack::core::TimestepAdvice advice;         // physics.md 12.5, from the particles present
+  bigint sized_natoms;                         // atom count when the sizes were last gathered
   // per type: largest radius (present or announced by fix pour/deposit), smallest radius and mass present
   std::vector<double> max_radius;
   adpack::core::TypeSizes sizes;
@@ -63,6 +64,7 @@ class PairJkrMarshall : public Pair {
   void allocate();
   void gather_particle_sizes();
   void report_time_scales();
+  void follow_insertions();
   // divergence guards (core/guards.hpp): stop with the atoms and the quantity instead of writing NaN
   void require_finite_inputs() const;
   template <class Fx> void require_finite_results();

@@ -703,8 +703,10 @@ TEST(Guards, MessagesNameTheAtomsAndUseTheRunsUnits) {
     EXPECT_TRUE(contains(m, fmt(" -2) %s,", u.force))) << m;
     EXPECT_TRUE(contains(m, fmt("torque (0.25, 0.5, 0.75) %s)", u.torque))) << m;
 
-    m = diverged_overlap_message("jkr/marshall", tag_i, tag_j, 1.2e-6, 1e-6, 7.5, step, dt, advised, u);
+    m = diverged_overlap_message("jkr/marshall", tag_i, tag_j, 1.2e-6, 1e-6, 7.5, step, dt, advised,
+                                 "cause: the test's", u);
     EXPECT_TRUE(contains(m, "atoms " + tags + " overlap by")) << m;
+    EXPECT_TRUE(contains(m, "); cause: the test's")) << m;
     for (const std::string& part : {steps, timestep, advice, fmt("overlap by 1.2e-06 %s,", u.length),
                                     fmt("smaller radius 1e-06 %s,", u.length), fmt("speed 7.5 %s;", u.speed)})
       EXPECT_TRUE(contains(m, part)) << m << " / " << part;
@@ -727,4 +729,38 @@ TEST(Guards, MessagesNameTheAtomsAndUseTheRunsUnits) {
          {steps, timestep, fmt("overlap 1e-09 %s,", u.length), fmt("radius 1e-06 %s;", u.length)})
       EXPECT_TRUE(contains(m, part)) << m << " / " << part;
   }
+}
+
+// The cause of an overlap beyond the smaller radius (issue: say whether the material is too soft for the
+// impact or the timestep too large). Equal spheres r = 1 um, rho = 2500, E = 1 GPa, nu = 0.3: the Hertz
+// estimate (15 m* v^2 / (16 E* sqrt(R)))^(2/5) reaches r at a few hundred m/s.
+TEST(Guards, DeepOverlapCauseNamesTheSoftMaterialOrTheTimestep) {
+  const PairParameters p = same_material(Material{1e9, 0.3, 0.03, 0.7, 0.3, 0.01}, DampingRule::exact);
+  const double r = 1e-6, m = 4.0 / 3.0 * pi * r * r * r * 2500.0, R = r / 2, m_eff = m / 2;
+  const UnitNames u = unit_names("si");
+  // the estimate inverts the energy balance: at v it gives delta with (1/2) m* v^2 = (8/15) E sqrt(R) delta^(5/2)
+  const double v = 3.0;
+  const double d = hertz_max_overlap(p.E_eff, R, m_eff, v);
+  EXPECT_NEAR(0.5 * m_eff * v * v, 8.0 / 15.0 * p.E_eff * std::sqrt(R) * std::pow(d, 2.5), 1e-12 * m_eff * v * v);
+
+  const double soft_speed = 5e3;  // the estimate passes r
+  ASSERT_GT(hertz_max_overlap(p.E_eff, R, m_eff, soft_speed), r);
+  std::string cause = deep_overlap_cause(p, R, m_eff, r, soft_speed, 1e-10, 1e-9, u);
+  EXPECT_TRUE(contains(cause, "too soft")) << cause;
+  EXPECT_TRUE(contains(cause, "raise Young's modulus")) << cause;
+  EXPECT_TRUE(contains(cause, " Pa")) << cause;
+
+  // a slow pair but a timestep 30 times the advice
+  cause = deep_overlap_cause(p, R, m_eff, r, 0.5, 3e-8, 1e-9, u);
+  EXPECT_FALSE(contains(cause, "too soft")) << cause;
+  EXPECT_TRUE(contains(cause, "the timestep 3e-08 s is 30 times the advised 1e-09 s")) << cause;
+
+  // neither: placed that way (slow, and the timestep within the advice)
+  cause = deep_overlap_cause(p, R, m_eff, r, 0.01, 1e-10, 1e-9, u);
+  EXPECT_TRUE(contains(cause, "placed overlapping")) << cause;
+  // both
+  cause = deep_overlap_cause(p, R, m_eff, r, soft_speed, 3e-8, 1e-9, u);
+  EXPECT_TRUE(contains(cause, "30 times the advised") && contains(cause, "too soft")) << cause;
+  EXPECT_EQ(advised_words(HUGE_VAL, u), "no timestep advice yet: no particles when it was last made");
+  EXPECT_EQ(advised_words(2e-9, u), "advised timestep <= 2e-09 s");
 }

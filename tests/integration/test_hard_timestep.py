@@ -125,6 +125,8 @@ def test_divergence_stops_with_the_atoms_named(lammps, tmp_path, factor, diverge
     assert int(match.group(5)) <= 10, "the divergence should be caught within a few steps"
     advice = re.search(r"advised timestep <= (\S+) s", result.output)
     assert advice and float(advice.group(1)) == pytest.approx(ADVISED, rel=1e-4)
+    # the error names the cause: here the timestep, tens to thousands of times the advice
+    assert re.search(r"cause: the timestep \S+ s is \S+ times the advised", result.output), result.output[-1500:]
 
 
 def test_coincident_spheres_stop_at_step_zero(lammps, tmp_path):
@@ -144,6 +146,7 @@ run 10
     assert result.returncode != 0 and match, result.output[-1500:]
     assert {int(match.group(1)), int(match.group(2))} == {1, 3}
     assert float(match.group(3)) == pytest.approx(2 * RADIUS) and int(match.group(5)) == 0
+    assert "the spheres were placed overlapping, or another command moved them" in result.output
 
 
 def test_infinite_position_upstream_is_named(lammps, tmp_path):

@@ -149,7 +149,7 @@ stamp=$here/.venv/.adpack-installed
 want=$(sha256sum "$here/postprocess/pyproject.toml" | cut -c1-16)
 if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
   "$here/.venv/bin/pip" install -q --upgrade pip >/dev/null
-  "$here/.venv/bin/pip" install -q -e "$here/postprocess[test]" > "$cache/pip.log" 2>&1 \
+  "$here/.venv/bin/pip" install -q -e "$here/postprocess[test,dev]" > "$cache/pip.log" 2>&1 \
     || { tail -30 "$cache/pip.log" >&2; false; }
   "$here/.venv/bin/python" -c "import adpack, MDAnalysis, scipy, matplotlib"
   echo "$want" > "$stamp"

@@ -39,10 +39,14 @@ class InputError(Exception):
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("run_dirs", nargs="*", metavar="RUN_DIR", help="run folders (params.json + dumps)")
-    parser.add_argument("--atoms", metavar="DUMP", help="a dump custom file (id type x y z radius ...) instead of run folders")
+    parser.add_argument(
+        "--atoms", metavar="DUMP", help="a dump custom file (id type x y z radius ...) instead of run folders"
+    )
     parser.add_argument("--contacts", metavar="DUMP_LOCAL", help="dump local of compute pair/local (with --atoms)")
     parser.add_argument("--params", metavar="JSON", help="run parameters (rp, rho, w, U0) for Ad (with --atoms)")
-    parser.add_argument("--out", metavar="DIR", help="output folder (default: the run folder, or the atoms dump's folder)")
+    parser.add_argument(
+        "--out", metavar="DIR", help="output folder (default: the run folder, or the atoms dump's folder)"
+    )
     parser.add_argument(
         "--contact-columns",
         metavar="MAP",
@@ -50,11 +54,21 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="map contact quantities to dump columns, e.g. 'id_i=c_ids[1],id_j=c_ids[2],normal_force=c_pf[1],state=c_pf[7]' "
         "(names or 0-based positions; default: by position after the two ids)",
     )
-    parser.add_argument("--contact-tolerance", type=float, default=0.0,
-                        help="geometric contact if distance < (r_i + r_j)(1 + TOL) (default 0, the seed's definition)")
-    parser.add_argument("--small-force-range", default="0,0.5", metavar="LO,HI", help="range of f for θ (default 0,0.5)")
-    parser.add_argument("--large-force-range", default="1.5,inf", metavar="LO,HI", help="range of f for β (default 1.5,inf)")
-    parser.add_argument("--bootstrap", type=int, default=100, metavar="N", help="bootstrap resamples for the P(f) fits (default 100)")
+    parser.add_argument(
+        "--contact-tolerance",
+        type=float,
+        default=0.0,
+        help="geometric contact if distance < (r_i + r_j)(1 + TOL) (default 0, the seed's definition)",
+    )
+    parser.add_argument(
+        "--small-force-range", default="0,0.5", metavar="LO,HI", help="range of f for θ (default 0,0.5)"
+    )
+    parser.add_argument(
+        "--large-force-range", default="1.5,inf", metavar="LO,HI", help="range of f for β (default 1.5,inf)"
+    )
+    parser.add_argument(
+        "--bootstrap", type=int, default=100, metavar="N", help="bootstrap resamples for the P(f) fits (default 100)"
+    )
     parser.add_argument("--no-figures", action="store_true", help="write analysis.json only")
 
 
@@ -125,7 +139,9 @@ def _jobs(args: argparse.Namespace) -> list[dict]:
             raise InputError(f"--contacts: file not found: {contacts}")
         params = _read_params(Path(args.params)) if args.params else None
         out = Path(args.out) if args.out else atoms.parent
-        return [{"atoms": atoms, "contacts": contacts, "params": params, "out": out, "label": atoms.stem, "run_dir": None}]
+        return [
+            {"atoms": atoms, "contacts": contacts, "params": params, "out": out, "label": atoms.stem, "run_dir": None}
+        ]
     if args.contacts or args.params:
         raise InputError("--contacts and --params go with --atoms; a run folder provides its own")
     jobs = []
@@ -142,7 +158,16 @@ def _jobs(args: argparse.Namespace) -> list[dict]:
         if atoms is None:
             raise InputError(f"{run_dir}: no final_atoms.dump (nor any *atoms*.dump) in the run folder")
         out = Path(args.out) if (args.out and len(args.run_dirs) == 1) else run_dir
-        jobs.append({"atoms": atoms, "contacts": contacts, "params": params, "out": out, "label": run_dir.name, "run_dir": run_dir})
+        jobs.append(
+            {
+                "atoms": atoms,
+                "contacts": contacts,
+                "params": params,
+                "out": out,
+                "label": run_dir.name,
+                "run_dir": run_dir,
+            }
+        )
     return jobs
 
 
@@ -151,7 +176,9 @@ def _analyse_and_write(job: dict, options: AnalysisOptions, figures: bool) -> di
     if job["run_dir"] is not None:
         run.summary["run_dir"] = str(job["run_dir"])
     if job["contacts"] is None:
-        run.summary["inputs"]["contacts_note"] = "no contact dump: Z_network and the force distributions are not computed"
+        run.summary["inputs"]["contacts_note"] = (
+            "no contact dump: Z_network and the force distributions are not computed"
+        )
     written = []
     if figures:
         from .plotting import FIGURE_NAMES, run_figures, save_figures
@@ -200,8 +227,14 @@ def main(args: argparse.Namespace) -> int:
             parts.append(f"Ad={summary['Ad']:.4g} ({summary['regime']})")
         print(f"{job['label']}: {', '.join(parts)} -> {Path(job['out']) / ANALYSIS_FILE}")
     if len(jobs) > 1 and results:
-        out_dir = Path(args.out) if args.out else Path(os.path.commonpath([str(Path(j["run_dir"]).resolve()) for j in jobs]))
-        if len(jobs) > 1 and out_dir in {Path(j["run_dir"]).resolve() for j in jobs} and len({j["run_dir"] for j in jobs}) > 1:
+        out_dir = (
+            Path(args.out) if args.out else Path(os.path.commonpath([str(Path(j["run_dir"]).resolve()) for j in jobs]))
+        )
+        if (
+            len(jobs) > 1
+            and out_dir in {Path(j["run_dir"]).resolve() for j in jobs}
+            and len({j["run_dir"] for j in jobs}) > 1
+        ):
             out_dir = out_dir.parent
         try:
             _write_collection(results, labels, out_dir, not args.no_figures)

@@ -146,10 +146,13 @@ def analyse_run(
     assert last is not None
     frame = last
     if frame.n_atoms < 2:
-        raise ValueError(f"{atoms_path}: the last frame (timestep {frame.timestep}) has {frame.n_atoms} atoms; nothing to analyse")
+        raise ValueError(
+            f"{atoms_path}: the last frame (timestep {frame.timestep}) has {frame.n_atoms} atoms; nothing to analyse"
+        )
     packing = analyse_packing(frame)
-    packing_max = analyse_packing(frame, floor=packing.floor,
-                                  h=float(np.max(frame.positions[:, 2] + frame.radii) - packing.floor))
+    packing_max = analyse_packing(
+        frame, floor=packing.floor, h=float(np.max(frame.positions[:, 2] + frame.radii) - packing.floor)
+    )
     history["timestep"].append(frame.timestep)
     history["n_atoms"].append(frame.n_atoms)
     history["h"].append(packing.h)
@@ -158,10 +161,14 @@ def analyse_run(
     z_geometric = geometric_coordination(frame, options.contact_tolerance)
     in_slab = slab_selection(frame, packing.slab_lower, packing.slab_upper)
     if not in_slab.any():
-        raise ValueError(f"{atoms_path}: no sphere centre lies in the slab {packing.slab_lower:g} .. {packing.slab_upper:g}")
+        raise ValueError(
+            f"{atoms_path}: no sphere centre lies in the slab {packing.slab_lower:g} .. {packing.slab_upper:g}"
+        )
     geometric = coordination_statistics(z_geometric, in_slab)
     try:
-        rdf = radial_distribution(frame, r_max=options.rdf_r_max, floor=packing.floor, h=packing.h, phi=packing.phi_slab)
+        rdf = radial_distribution(
+            frame, r_max=options.rdf_r_max, floor=packing.floor, h=packing.h, phi=packing.phi_slab
+        )
         rdf_note = ""
     except ValueError as exc:
         rdf, rdf_note = None, str(exc)
@@ -260,7 +267,9 @@ def _force_keys(forces: ForceAnalysis) -> dict:
         out[f"{prefix}_theta_error"] = _best_error(fit.theta_error_bootstrap, fit.theta_error) if fit else None
         out[f"{prefix}_beta"] = fit.beta if fit else None
         out[f"{prefix}_beta_error"] = _best_error(fit.beta_error_bootstrap, fit.beta_error) if fit else None
-        out[f"{prefix}_fit_ranges"] = {"theta": fit.as_dict()["small_range"], "beta": fit.as_dict()["large_range"]} if fit else None
+        out[f"{prefix}_fit_ranges"] = (
+            {"theta": fit.as_dict()["small_range"], "beta": fit.as_dict()["large_range"]} if fit else None
+        )
     out["force_fits"] = {
         "normal": forces.normal.as_dict(),
         "tangential": forces.tangential.as_dict() if forces.tangential else None,

@@ -142,7 +142,7 @@ class RunProgress:
                 return n_total * t
             ramp_end = min(t, t_insert_end)
             slope = (n_total - 1) / t_insert_end
-            done = ramp_end + 0.5 * slope * ramp_end ** 2
+            done = ramp_end + 0.5 * slope * ramp_end**2
             return done + n_total * max(0.0, t - t_insert_end)
 
         model = self.cost_model()

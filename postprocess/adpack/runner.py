@@ -27,9 +27,14 @@ from adpack.progress import ProgressDisplay, RunProgress
 #: cli.py hands the unparsed ``--name value`` pairs to this module in ``args.extra``
 ACCEPTS_EXTRA = True
 
-_SUMMARY_PREFIXES = ("adpack deposition: settled", "adpack deposition: all", "adpack collision: result",
-                     "adpack model: stiffness_scale auto",
-                     "adpack pulloff: result", "WARNING: adpack")
+_SUMMARY_PREFIXES = (
+    "adpack deposition: settled",
+    "adpack deposition: all",
+    "adpack collision: result",
+    "adpack model: stiffness_scale auto",
+    "adpack pulloff: result",
+    "WARNING: adpack",
+)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -37,17 +42,41 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.allow_abbrev = False  # --N must never be read as an abbreviation of --np
     parser.add_argument("scene", help=f"one of: {', '.join(scenes.SCENE_DECKS)}")
     parser.add_argument("--np", type=int, default=1, metavar="N", help="MPI ranks (runs under mpirun if > 1)")
-    parser.add_argument("--out", type=Path, default=None, metavar="DIR",
-                        help="run folder (default runs/<scene>-<timestamp>); must not exist or be empty")
-    parser.add_argument("--lmp", type=Path, default=None, metavar="PATH",
-                        help="LAMMPS executable (default $ADPACK_LMP or build/lmp of this checkout)")
-    parser.add_argument("--plugin", type=Path, default=None, metavar="PATH",
-                        help="adpackplugin.so (default $ADPACK_PLUGIN or build/adpackplugin.so)")
-    parser.add_argument("--Ad", type=float, default=None, metavar="AD",
-                        help="deposition: derive U0 from the adhesion number Ad = w/(2 rho U0^2 R), R = rp/2")
-    parser.add_argument("--fidelity", choices=("fast", "physical"), default="fast",
-                        help="fast (default): the decks' validated fast setting (deposition: stiffness_scale auto, "
-                             "docs/accuracy_cost.md); physical: the unscaled material (stiffness_scale 1)")
+    parser.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help="run folder (default runs/<scene>-<timestamp>); must not exist or be empty",
+    )
+    parser.add_argument(
+        "--lmp",
+        type=Path,
+        default=None,
+        metavar="PATH",
+        help="LAMMPS executable (default $ADPACK_LMP or build/lmp of this checkout)",
+    )
+    parser.add_argument(
+        "--plugin",
+        type=Path,
+        default=None,
+        metavar="PATH",
+        help="adpackplugin.so (default $ADPACK_PLUGIN or build/adpackplugin.so)",
+    )
+    parser.add_argument(
+        "--Ad",
+        type=float,
+        default=None,
+        metavar="AD",
+        help="deposition: derive U0 from the adhesion number Ad = w/(2 rho U0^2 R), R = rp/2",
+    )
+    parser.add_argument(
+        "--fidelity",
+        choices=("fast", "physical"),
+        default="fast",
+        help="fast (default): the decks' validated fast setting (deposition: stiffness_scale auto, "
+        "docs/accuracy_cost.md); physical: the unscaled material (stiffness_scale 1)",
+    )
     parser.add_argument("--dry-run", action="store_true", help="check the arguments, print the command, run nothing")
     parser.add_argument("--list-params", action="store_true", help="list the scene's parameters and defaults")
     parser.epilog = "Scene parameters: --NAME VALUE for any deck variable (see --list-params)."
@@ -132,8 +161,17 @@ def default_run_folder(scene: str) -> Path:
 
 def build_command(scene: str, assignments: dict[str, str], lmp: Path, plugin: Path, np: int) -> list[str]:
     """The command line that runs ``scene`` with ``assignments`` (run it in the run folder)."""
-    command = [str(lmp), "-in", str(scenes.deck_path(scene)), "-var", "inputs", str(scenes.inputs_dir()),
-               "-var", "plugin", str(plugin)]
+    command = [
+        str(lmp),
+        "-in",
+        str(scenes.deck_path(scene)),
+        "-var",
+        "inputs",
+        str(scenes.inputs_dir()),
+        "-var",
+        "plugin",
+        str(plugin),
+    ]
     for name, value in assignments.items():
         command += ["-var", name, value]
     if np > 1:
@@ -157,8 +195,9 @@ def _stream(command: list[str], folder: Path, scene: str) -> tuple[int, RunProgr
         env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
         env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
     with open(folder / "screen.txt", "w") as screen:
-        process = subprocess.Popen(command, cwd=folder, env=env, stdout=subprocess.PIPE,
-                                   stderr=subprocess.STDOUT, text=True, bufsize=1)
+        process = subprocess.Popen(
+            command, cwd=folder, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, bufsize=1
+        )
         assert process.stdout is not None
         try:
             for line in process.stdout:
@@ -189,13 +228,16 @@ def run(args: argparse.Namespace) -> int:
     assignments = resolve_parameters(args.scene, values, args.Ad)
     if getattr(args, "fidelity", "fast") == "physical":
         if "stiffness_scale" in values and values["stiffness_scale"] not in ("1", "1.0"):
-            raise RunError(f"--fidelity physical runs stiffness_scale 1, not --stiffness_scale {values['stiffness_scale']}")
+            raise RunError(
+                f"--fidelity physical runs stiffness_scale 1, not --stiffness_scale {values['stiffness_scale']}"
+            )
         assignments["stiffness_scale"] = "1"
     if args.np < 1:
         raise RunError(f"--np {args.np}: must be >= 1")
     lmp = _executable(args.lmp, "ADPACK_LMP", scenes.REPO_ROOT / "build" / "lmp", "LAMMPS (lmp)")
-    plugin = _executable(args.plugin, "ADPACK_PLUGIN", scenes.REPO_ROOT / "build" / "adpackplugin.so",
-                         "the adpack plugin")
+    plugin = _executable(
+        args.plugin, "ADPACK_PLUGIN", scenes.REPO_ROOT / "build" / "adpackplugin.so", "the adpack plugin"
+    )
     command = build_command(args.scene, assignments, lmp, plugin, args.np)
     folder = args.out if args.out is not None else default_run_folder(args.scene)
     if folder.exists() and (not folder.is_dir() or any(folder.iterdir())):
@@ -213,15 +255,24 @@ def run(args: argparse.Namespace) -> int:
     (folder / "params.json").write_text(json.dumps({"scene": args.scene, **assignments}, indent=2) + "\n")
 
     scale = assignments.get("stiffness_scale", scenes.deck_variables(args.scene).get("stiffness_scale", "1"))
-    print(f"adpack run {args.scene}: fidelity {getattr(args, 'fidelity', 'fast')}: stiffness_scale {scale} "
-          "(the value used is in params.json and the log)")
+    print(
+        f"adpack run {args.scene}: fidelity {getattr(args, 'fidelity', 'fast')}: stiffness_scale {scale} "
+        "(the value used is in params.json and the log)"
+    )
     started = time.monotonic()
     returncode, progress, summaries = _stream(command, folder, args.scene)
     wall = time.monotonic() - started
     record = {
-        "scene": args.scene, "assignments": assignments, "Ad_requested": args.Ad, "np": args.np,
-        "command": command, "returncode": returncode, "wall_time_s": wall, "final_step": progress.step,
-        "final_time_s": progress.sim_time, "particle_steps": progress.particle_steps,
+        "scene": args.scene,
+        "assignments": assignments,
+        "Ad_requested": args.Ad,
+        "np": args.np,
+        "command": command,
+        "returncode": returncode,
+        "wall_time_s": wall,
+        "final_step": progress.step,
+        "final_time_s": progress.sim_time,
+        "particle_steps": progress.particle_steps,
         "particle_steps_per_s": progress.particle_steps / wall if wall > 0 else None,
     }
     (folder / "run.json").write_text(json.dumps(record, indent=2) + "\n")

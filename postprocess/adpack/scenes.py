@@ -108,31 +108,58 @@ def deck_value(text: str) -> str:
     """The text a deck gets for a user value: ``auto`` becomes :data:`AUTO_VALUE`."""
     return AUTO_VALUE if text == "auto" else text
 
+
 #: admissible values of the deck variables (physics.md §1, design.md "Bad input"); a variable missing here
 #: is checked only as a number if its default is one.
 RULES: dict[str, Rule] = {
     # material (model.lmp)
-    "E": _positive(), "nu": Rule("float", low=-1.0, high=0.5, low_open=True, high_open=True),
-    "w": _nonnegative(), "e": Rule("float", low=0.0, high=1.0, low_open=True),
-    "mu": _nonnegative(), "theta": _nonnegative(), "twist_limit": _nonnegative(),
-    "adhesion": _ON_OFF, "sliding": _ON_OFF, "rolling": _ON_OFF, "twisting": _ON_OFF,
+    "E": _positive(),
+    "nu": Rule("float", low=-1.0, high=0.5, low_open=True, high_open=True),
+    "w": _nonnegative(),
+    "e": Rule("float", low=0.0, high=1.0, low_open=True),
+    "mu": _nonnegative(),
+    "theta": _nonnegative(),
+    "twist_limit": _nonnegative(),
+    "adhesion": _ON_OFF,
+    "sliding": _ON_OFF,
+    "rolling": _ON_OFF,
+    "twisting": _ON_OFF,
     "damping": Rule("choice", choices=("on", "off", "marshall")),
     "break": Rule("choice", choices=("neck", "pulloff")),
-    "dt_factor": _positive(), "skin_factor": _positive(),
+    "dt_factor": _positive(),
+    "skin_factor": _positive(),
     "stiffness_scale": Rule("float", low=0.0, high=1.0, low_open=True, words=("auto", AUTO_VALUE)),
     # deposition
-    "N": Rule("int", low=1), "rp": _positive(), "rho": _positive(), "U0": _positive(),
+    "N": Rule("int", low=1),
+    "rp": _positive(),
+    "rho": _positive(),
+    "U0": _positive(),
     "g": Rule("float", low=0.0, words=("auto", AUTO_VALUE)),
-    "L_rp": Rule("float", low=2.0, low_open=True), "H_L": _positive(), "seed": Rule("int", low=1),
-    "insert_clearance": _positive(), "settle_speed": _positive(), "settle_periods": _positive(),
-    "settle_disp": _positive(), "max_steps": _nonnegative("int"), "thermo_every": _nonnegative("int"),
-    "dump_every": _nonnegative("int"), "restart_every": _nonnegative("int"),
+    "L_rp": Rule("float", low=2.0, low_open=True),
+    "H_L": _positive(),
+    "seed": Rule("int", low=1),
+    "insert_clearance": _positive(),
+    "settle_speed": _positive(),
+    "settle_periods": _positive(),
+    "settle_disp": _positive(),
+    "max_steps": _nonnegative("int"),
+    "thermo_every": _nonnegative("int"),
+    "dump_every": _nonnegative("int"),
+    "restart_every": _nonnegative("int"),
     # collision
-    "r1": _positive(), "r2": _positive(), "V": _positive(), "b": Rule("float", low=0.0, high=1.0, high_open=True),
-    "gap": _positive(), "t_max_factor": _positive(), "print_every": _nonnegative("int"),
+    "r1": _positive(),
+    "r2": _positive(),
+    "V": _positive(),
+    "b": Rule("float", low=0.0, high=1.0, high_open=True),
+    "gap": _positive(),
+    "t_max_factor": _positive(),
+    "print_every": _nonnegative("int"),
     # pulloff
-    "delta0_ratio": Rule("float", low=-1.0, low_open=True), "v_pull": _nonnegative(), "pull_ratio": _positive(),
-    "end_ratio": _positive(), "samples": Rule("int", low=1),
+    "delta0_ratio": Rule("float", low=-1.0, low_open=True),
+    "v_pull": _nonnegative(),
+    "pull_ratio": _positive(),
+    "end_ratio": _positive(),
+    "samples": Rule("int", low=1),
 }
 
 
@@ -189,7 +216,8 @@ def validate(scene: str, values: dict[str, str]) -> None:
     for name, text in values.items():
         if name not in known:
             raise ParameterError(
-                f"unknown parameter --{name} for scene {scene} (its parameters: {', '.join(sorted(known))})")
+                f"unknown parameter --{name} for scene {scene} (its parameters: {', '.join(sorted(known))})"
+            )
         rule = SCENE_RULES.get(scene, {}).get(name, RULES.get(name))
         if rule is not None:
             rule.check(name, text)
@@ -199,7 +227,7 @@ def validate(scene: str, values: dict[str, str]) -> None:
 
 def adhesion_number(w: float, rho: float, U0: float, rp: float) -> float:
     """Ad = w / (2 rho_p U0^2 R) with R = rp / 2 (design.md; seed section 3)."""
-    return w / (2.0 * rho * U0 ** 2 * (0.5 * rp))
+    return w / (2.0 * rho * U0**2 * (0.5 * rp))
 
 
 def injection_speed_for(Ad: float, w: float, rho: float, rp: float) -> float:

@@ -59,8 +59,15 @@ FIG3_MIN_U0 = 0.2
 #: per-run quantities taken from analysis.json (CSV columns, and averaged per case)
 QUANTITIES = ("phi_slab", "Z_geometric_mean", "Z_network_mean", "fn_theta", "fn_beta", "ft_theta", "ft_beta")
 #: per-case columns: quantity name -> column stem (``<stem>_mean``, ``<stem>_sem``)
-CASE_STEMS = {"phi_slab": "phi", "Z_geometric_mean": "Z_geometric", "Z_network_mean": "Z_network",
-              "fn_theta": "fn_theta", "fn_beta": "fn_beta", "ft_theta": "ft_theta", "ft_beta": "ft_beta"}
+CASE_STEMS = {
+    "phi_slab": "phi",
+    "Z_geometric_mean": "Z_geometric",
+    "Z_network_mean": "Z_network",
+    "fn_theta": "fn_theta",
+    "fn_beta": "fn_beta",
+    "ft_theta": "ft_theta",
+    "ft_beta": "ft_beta",
+}
 
 #: deck variables a study sets itself for every run
 STUDY_VARIABLES = ("seed", "rp", "U0", "w")
@@ -140,8 +147,7 @@ def _case_from_ad(label: str, Ad: float, rp: float, w: float, rho: float) -> Cas
     return Case(label, rp, scenes.injection_speed_for(Ad, w, rho, rp), w)
 
 
-def fig3_case(Ad: float, rp: float = 1e-6, w: float = 0.03, rho: float = SEED_RHO,
-              min_U0: float = FIG3_MIN_U0) -> Case:
+def fig3_case(Ad: float, rp: float = 1e-6, w: float = 0.03, rho: float = SEED_RHO, min_U0: float = FIG3_MIN_U0) -> Case:
     """The fig3 rule: rp and w fixed, U0 from Ad; where that U0 is below ``min_U0``, U0 = ``min_U0`` and w from Ad.
 
     Parameters
@@ -156,7 +162,7 @@ def fig3_case(Ad: float, rp: float = 1e-6, w: float = 0.03, rho: float = SEED_RH
     U0 = scenes.injection_speed_for(Ad, w, rho, rp)
     if U0 < min_U0:
         U0 = min_U0
-        w = Ad * 2.0 * rho * U0 ** 2 * 0.5 * rp
+        w = Ad * 2.0 * rho * U0**2 * 0.5 * rp
     return Case(_ad_label(Ad), rp, U0, w)
 
 
@@ -171,21 +177,31 @@ FIG3_AD = (1e-3, 1e-2, 0.1, 0.5, 1.0, 2.4, 4.8, 9.6, 20.0, 48.0, 100.0, 500.0)
 PRESETS: dict[str, Preset] = {
     preset.name: preset
     for preset in (
-        Preset("table1",
-               "seed Table I rows with L = 20 rp (N = 1000 in the seed): rp = 1, 5, 10 um, U0 = 0.5 m/s, "
-               "w = 30 mJ/m^2 (Table III cases a, b, c: Ad = 48, 9.6, 4.8)",
-               _TABLE1, (("L_rp", "20"),)),
-        Preset("table3",
-               "seed Table III cases a-e (Ad = 48, 9.6, 4.8, 2.4, 0.96): a, b, c as table1; d and e with "
-               "rp = 1 um, w = 30 mJ/m^2 and U0 = sqrt(w / (2 rho Ad R)) (2.236 and 3.536 m/s)",
-               _TABLE1 + (_case_from_ad("d-Ad2.4", 2.4, 1e-6, 0.03, SEED_RHO),
-                          _case_from_ad("e-Ad0.96", 0.96, 1e-6, 0.03, SEED_RHO)),
-               (("L_rp", "20"),)),
-        Preset("fig3",
-               "phi(Ad) and Z(Ad) over Ad = 1e-3 ... 500 (12 values): rp = 1 um, w = 30 mJ/m^2, "
-               "U0 = sqrt(w / (2 rho Ad R)); where that is below 0.2 m/s (Ad > 300), U0 = 0.2 m/s and "
-               "w = 2 rho U0^2 R Ad (the seed: w = 50-250 mJ/m^2 at 0.2 m/s)",
-               tuple(fig3_case(Ad) for Ad in FIG3_AD)),
+        Preset(
+            "table1",
+            "seed Table I rows with L = 20 rp (N = 1000 in the seed): rp = 1, 5, 10 um, U0 = 0.5 m/s, "
+            "w = 30 mJ/m^2 (Table III cases a, b, c: Ad = 48, 9.6, 4.8)",
+            _TABLE1,
+            (("L_rp", "20"),),
+        ),
+        Preset(
+            "table3",
+            "seed Table III cases a-e (Ad = 48, 9.6, 4.8, 2.4, 0.96): a, b, c as table1; d and e with "
+            "rp = 1 um, w = 30 mJ/m^2 and U0 = sqrt(w / (2 rho Ad R)) (2.236 and 3.536 m/s)",
+            _TABLE1
+            + (
+                _case_from_ad("d-Ad2.4", 2.4, 1e-6, 0.03, SEED_RHO),
+                _case_from_ad("e-Ad0.96", 0.96, 1e-6, 0.03, SEED_RHO),
+            ),
+            (("L_rp", "20"),),
+        ),
+        Preset(
+            "fig3",
+            "phi(Ad) and Z(Ad) over Ad = 1e-3 ... 500 (12 values): rp = 1 um, w = 30 mJ/m^2, "
+            "U0 = sqrt(w / (2 rho Ad R)); where that is below 0.2 m/s (Ad > 300), U0 = 0.2 m/s and "
+            "w = 2 rho U0^2 R Ad (the seed: w = 50-250 mJ/m^2 at 0.2 m/s)",
+            tuple(fig3_case(Ad) for Ad in FIG3_AD),
+        ),
     )
 }
 
@@ -198,8 +214,10 @@ def preset_listing(rho: float = SEED_RHO) -> str:
         if preset.params:
             lines.append("  fixed: " + " ".join(f"--{k} {v}" for k, v in preset.params))
         for case in preset.cases:
-            lines.append(f"  {case.label:<10} rp = {case.rp:.4g} m  U0 = {case.U0:.4g} m/s  w = {case.w:.4g} J/m^2  "
-                         f"Ad = {case.adhesion_number(rho):.4g}")
+            lines.append(
+                f"  {case.label:<10} rp = {case.rp:.4g} m  U0 = {case.U0:.4g} m/s  w = {case.w:.4g} J/m^2  "
+                f"Ad = {case.adhesion_number(rho):.4g}"
+            )
     return "\n".join(lines)
 
 
@@ -253,8 +271,12 @@ class StudySpec:
 
     def identity(self) -> dict:
         """The comparable part of ``study.json``."""
-        return {"scene": SCENE, "cases": [asdict(c) for c in self.cases], "seeds": self.seeds,
-                "params": dict(sorted(self.params.items()))}
+        return {
+            "scene": SCENE,
+            "cases": [asdict(c) for c in self.cases],
+            "seeds": self.seeds,
+            "params": dict(sorted(self.params.items())),
+        }
 
     def description(self) -> dict:
         """The content of ``study.json``."""
@@ -310,8 +332,14 @@ def parse_case(text: str) -> tuple[float, float, float]:
     return rp, U0, w
 
 
-def build_spec(*, preset: str | None = None, ad: str | None = None, case: Sequence[str] | None = None,
-               seeds: int = 3, extra: Sequence[str] = ()) -> StudySpec:
+def build_spec(
+    *,
+    preset: str | None = None,
+    ad: str | None = None,
+    case: Sequence[str] | None = None,
+    seeds: int = 3,
+    extra: Sequence[str] = (),
+) -> StudySpec:
     """Check the command-line input and return the study it describes.
 
     Exactly one source of cases: ``preset``, ``ad`` (a comma-separated Ad list, U0 derived with the runs'
@@ -327,11 +355,13 @@ def build_spec(*, preset: str | None = None, ad: str | None = None, case: Sequen
 
     given = [name for name, value in (("--preset", preset), ("--Ad", ad), ("--case", case)) if value]
     if not given:
-        raise StudyError("no cases: give --preset NAME, --Ad A1,A2,... or --case rp,U0,w "
-                         f"(presets: {', '.join(PRESETS)})")
+        raise StudyError(
+            f"no cases: give --preset NAME, --Ad A1,A2,... or --case rp,U0,w (presets: {', '.join(PRESETS)})"
+        )
     if len(given) > 1:
-        raise StudyError(f"give one source of cases, not {' and '.join(given)} "
-                         "(--preset, --Ad and --case exclude each other)")
+        raise StudyError(
+            f"give one source of cases, not {' and '.join(given)} (--preset, --Ad and --case exclude each other)"
+        )
     if seeds < 1:
         raise StudyError(f"--seeds {seeds}: must be >= 1")
     try:
@@ -353,8 +383,9 @@ def build_spec(*, preset: str | None = None, ad: str | None = None, case: Sequen
         for name in ("rp", "w", "rho", *fixed):
             if name in params:
                 what = f"{name} = {fixed[name]}" if name in fixed else "rp, U0 and w of each case, for rho = 2500"
-                raise StudyError(f"--{name} {params[name]}: preset {preset} fixes {what}; "
-                                 "use --case or --Ad for other values")
+                raise StudyError(
+                    f"--{name} {params[name]}: preset {preset} fixes {what}; use --case or --Ad for other values"
+                )
         return StudySpec(preset, chosen.cases, seeds, {**params, **fixed})
     if ad:
         rp = float(params.pop("rp", defaults["rp"]))
@@ -498,8 +529,9 @@ class SubprocessLauncher:
         self.log_dir.mkdir(parents=True, exist_ok=True)
         env = dict(os.environ, PYTHONUNBUFFERED="1")
         with open(self.log_dir / f"{job.name}.log", "a") as log:
-            return subprocess.run(self.command(job), stdout=log, stderr=subprocess.STDOUT, env=env,
-                                  stdin=subprocess.DEVNULL).returncode
+            return subprocess.run(
+                self.command(job), stdout=log, stderr=subprocess.STDOUT, env=env, stdin=subprocess.DEVNULL
+            ).returncode
 
 
 def _tool_arguments(lmp: Path | None, plugin: Path | None) -> list[str]:
@@ -625,8 +657,9 @@ def summarise_cases(records: Sequence[RunRecord]) -> list[CaseSummary]:
         ok = [r for r in runs if r.status == "ok"]
         first = runs[0]
         ads = [r.Ad for r in ok if r.Ad is not None] or [r.Ad for r in runs if r.Ad is not None]
-        summary = CaseSummary(label, first.rp, first.U0, first.w, float(np.mean(ads)) if ads else None,
-                              first.N, len(runs), len(ok))
+        summary = CaseSummary(
+            label, first.rp, first.U0, first.w, float(np.mean(ads)) if ads else None, first.N, len(runs), len(ok)
+        )
         for q in QUANTITIES:
             values = [getattr(r, q) for r in ok if getattr(r, q) is not None]
             summary.means[q], summary.sems[q] = mean_and_sem(values)
@@ -662,9 +695,17 @@ def record_from_folder(folder: Path, label: str, case: Case | None = None, statu
     U0 = param("U0", case.U0 if case else None)
     w = param("w", case.w if case else None)
     seed, N = _finite_or_none(params.get("seed")), _finite_or_none(params.get("N"))
-    record = RunRecord(label, rp, U0, w, None, int(seed) if seed is not None else None,
-                       int(N) if N is not None else None, wall_time_s=_finite_or_none(run.get("wall_time_s")),
-                       folder=str(folder))
+    record = RunRecord(
+        label,
+        rp,
+        U0,
+        w,
+        None,
+        int(seed) if seed is not None else None,
+        int(N) if N is not None else None,
+        wall_time_s=_finite_or_none(run.get("wall_time_s")),
+        folder=str(folder),
+    )
     if analysis is not None:
         record.Ad = _finite_or_none(analysis.get("Ad"))
         for q in QUANTITIES:
@@ -745,8 +786,10 @@ def check_study_folder(out: Path, spec: StudySpec, force: bool) -> None:
     mine = json.loads(json.dumps(spec.identity()))
     if theirs != mine:
         differences = [key for key in mine if theirs.get(key) != mine[key]]
-        raise StudyError(f"--out {out} holds a different study (its {', '.join(differences)} differ from this "
-                         "command's): choose another --out, or --force to reuse the folder")
+        raise StudyError(
+            f"--out {out} holds a different study (its {', '.join(differences)} differ from this "
+            "command's): choose another --out, or --force to reuse the folder"
+        )
 
 
 class _Progress:
@@ -775,8 +818,10 @@ class _Progress:
         eta = float(np.mean(self.walls)) * remaining / max(1, min(self.jobs, remaining or 1))
         phi = f"{record.phi_slab:.4f}" if record.phi_slab is not None else "-"
         z = f"{record.Z_geometric_mean:.3f}" if record.Z_geometric_mean is not None else "-"
-        self._print(f"end   {job.case.label} seed {job.seed}: {record.status}, {wall:.1f} s, phi = {phi}, Z = {z} "
-                    f"({self.finished}/{self.total} done, ETA {_duration(eta) if remaining else '0 s'})")
+        self._print(
+            f"end   {job.case.label} seed {job.seed}: {record.status}, {wall:.1f} s, phi = {phi}, Z = {z} "
+            f"({self.finished}/{self.total} done, ETA {_duration(eta) if remaining else '0 s'})"
+        )
 
 
 def _duration(seconds: float) -> str:
@@ -787,10 +832,19 @@ def _duration(seconds: float) -> str:
     return f"{seconds / 3600:.1f} h"
 
 
-def run_study(spec: StudySpec, out: Path, jobs: int, launcher: Launcher | None = None, *,
-              lmp: Path | None = None, plugin: Path | None = None, force: bool = False,
-              options: AnalysisOptions | None = None, figure: bool = True,
-              stream: TextIO | None = None) -> StudyOutcome:
+def run_study(
+    spec: StudySpec,
+    out: Path,
+    jobs: int,
+    launcher: Launcher | None = None,
+    *,
+    lmp: Path | None = None,
+    plugin: Path | None = None,
+    force: bool = False,
+    options: AnalysisOptions | None = None,
+    figure: bool = True,
+    stream: TextIO | None = None,
+) -> StudyOutcome:
     """Run (or continue) a study in ``out`` and write its tables and figure.
 
     Parameters
@@ -848,9 +902,12 @@ def run_study(spec: StudySpec, out: Path, jobs: int, launcher: Launcher | None =
             outcome.moved_aside.append(target)
             print(f"moved unfinished {job.folder} aside to {target}", file=stream, flush=True)
     if outcome.skipped or outcome.analysed_only:
-        print(f"{outcome.skipped + outcome.analysed_only} of {len(all_jobs)} runs already finished "
-              f"({outcome.analysed_only} analysed now); {len(pending)} to run with {jobs} at a time",
-              file=stream, flush=True)
+        print(
+            f"{outcome.skipped + outcome.analysed_only} of {len(all_jobs)} runs already finished "
+            f"({outcome.analysed_only} analysed now); {len(pending)} to run with {jobs} at a time",
+            file=stream,
+            flush=True,
+        )
 
     progress = _Progress(len(pending), jobs, stream)
 
@@ -885,8 +942,9 @@ def run_study(spec: StudySpec, out: Path, jobs: int, launcher: Launcher | None =
                     future.cancel()
                 raise
     outcome.records = [records[job] for job in all_jobs]
-    outcome.cases = write_outputs(out, outcome.records, f"study {spec.name}: {len(spec.cases)} cases × "
-                                                        f"{spec.seeds} seeds", figure)
+    outcome.cases = write_outputs(
+        out, outcome.records, f"study {spec.name}: {len(spec.cases)} cases × {spec.seeds} seeds", figure
+    )
     return outcome
 
 
@@ -943,8 +1001,13 @@ def collected_label(folder: Path) -> str:
     return triple_label(value("rp"), value("U0"), value("w"))
 
 
-def collect(folders: Sequence[Path], out: Path, options: AnalysisOptions | None = None, figure: bool = True,
-            stream: TextIO | None = None) -> StudyOutcome:
+def collect(
+    folders: Sequence[Path],
+    out: Path,
+    options: AnalysisOptions | None = None,
+    figure: bool = True,
+    stream: TextIO | None = None,
+) -> StudyOutcome:
     """Gather finished run folders into a study summary in ``out``.
 
     Every folder is checked first (:func:`check_run_folder`); a bad one stops everything before anything is

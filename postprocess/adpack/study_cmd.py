@@ -37,20 +37,44 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     cases.add_argument("--Ad", metavar="A1,A2,...", help="adhesion numbers; U0 from Ad with the runs' rp, w, rho")
     cases.add_argument("--case", action="append", metavar="rp,U0,w", help="an explicit case (SI); repeatable")
     parser.add_argument("--seeds", type=int, default=3, metavar="K", help="seeds per case (default 3)")
-    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, metavar="J",
-                        help="concurrent single-rank LAMMPS runs (default: the number of CPUs)")
-    parser.add_argument("--out", type=Path, default=None, metavar="DIR",
-                        help="study folder (default studies/<preset-or-custom>-<timestamp>); reuse it to resume")
+    parser.add_argument(
+        "--jobs",
+        type=int,
+        default=os.cpu_count() or 1,
+        metavar="J",
+        help="concurrent single-rank LAMMPS runs (default: the number of CPUs)",
+    )
+    parser.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help="study folder (default studies/<preset-or-custom>-<timestamp>); reuse it to resume",
+    )
     parser.add_argument("--force", action="store_true", help="reuse an --out that holds a different study")
-    parser.add_argument("--plan", action="store_true",
-                        help="print one `adpack run` command per pending run and exit (nothing is created)")
-    parser.add_argument("--collect", nargs="+", type=Path, default=None, metavar="RUN_DIR",
-                        help="summarise finished run folders from anywhere into --out")
+    parser.add_argument(
+        "--plan",
+        action="store_true",
+        help="print one `adpack run` command per pending run and exit (nothing is created)",
+    )
+    parser.add_argument(
+        "--collect",
+        nargs="+",
+        type=Path,
+        default=None,
+        metavar="RUN_DIR",
+        help="summarise finished run folders from anywhere into --out",
+    )
     parser.add_argument("--list-presets", action="store_true", help="print the presets and their cases")
     parser.add_argument("--lmp", type=Path, default=None, metavar="PATH", help="LAMMPS executable for the runs")
     parser.add_argument("--plugin", type=Path, default=None, metavar="PATH", help="adpackplugin.so for the runs")
-    parser.add_argument("--bootstrap", type=int, default=100, metavar="N",
-                        help="bootstrap resamples of the P(f) fits in each run's analysis (default 100)")
+    parser.add_argument(
+        "--bootstrap",
+        type=int,
+        default=100,
+        metavar="N",
+        help="bootstrap resamples of the P(f) fits in each run's analysis (default 100)",
+    )
     parser.add_argument("--no-figure", action="store_true", help="skip study_phi_Z_vs_Ad.png")
     parser.epilog = "Deck parameters: --NAME VALUE for any deposition variable (adpack run deposition --list-params)."
 
@@ -66,16 +90,26 @@ def _run(args: argparse.Namespace) -> int:
     options = AnalysisOptions(n_bootstrap=args.bootstrap)
     extra = list(getattr(args, "extra", []) or [])
     if args.collect is not None:
-        given = [name for name, value in (("--preset", args.preset), ("--Ad", args.Ad), ("--case", args.case),
-                                          ("--plan", args.plan)) if value]
+        given = [
+            name
+            for name, value in (
+                ("--preset", args.preset),
+                ("--Ad", args.Ad),
+                ("--case", args.case),
+                ("--plan", args.plan),
+            )
+            if value
+        ]
         if given or extra:
             raise study.StudyError(f"--collect takes run folders and --out only, not {' '.join(given + extra)}")
         for folder in args.collect:
             study.check_run_folder(folder)
         out = args.out if args.out is not None else study.default_study_folder("collect")
         outcome = study.collect(args.collect, out, options, figure=not args.no_figure)
-        print(f"{len(outcome.records)} runs in {len(outcome.cases)} cases ({outcome.analysed_only} analysed now): "
-              f"{Path(out) / study.CASES_CSV}")
+        print(
+            f"{len(outcome.records)} runs in {len(outcome.cases)} cases ({outcome.analysed_only} analysed now): "
+            f"{Path(out) / study.CASES_CSV}"
+        )
         return 1 if outcome.failed else 0
 
     spec = study.build_spec(preset=args.preset, ad=args.Ad, case=args.case, seeds=args.seeds, extra=extra)
@@ -86,19 +120,34 @@ def _run(args: argparse.Namespace) -> int:
         jobs = [job for job, state in states.items() if state in ("absent", "unfinished")]
         for job in jobs:
             if states[job] == "unfinished":
-                print(f"# {job.folder} exists unfinished: move it aside before running its command "
-                      "(adpack study does that itself)", file=sys.stderr)
-        print(f"# {len(jobs)} of {len(states)} runs pending in study folder {Path(out).absolute()}; afterwards "
-              f"run the same adpack study command with --out {Path(out).absolute()} to analyse and summarise them",
-              file=sys.stderr)
+                print(
+                    f"# {job.folder} exists unfinished: move it aside before running its command "
+                    "(adpack study does that itself)",
+                    file=sys.stderr,
+                )
+        print(
+            f"# {len(jobs)} of {len(states)} runs pending in study folder {Path(out).absolute()}; afterwards "
+            f"run the same adpack study command with --out {Path(out).absolute()} to analyse and summarise them",
+            file=sys.stderr,
+        )
         for line in study.plan_commands(jobs, args.lmp, args.plugin):
             print(line)
         return 0
-    outcome = study.run_study(spec, out, args.jobs, lmp=args.lmp, plugin=args.plugin, force=args.force,
-                              options=options, figure=not args.no_figure)
-    print(f"study {spec.name}: {len(outcome.records)} runs ({outcome.skipped} skipped, {outcome.analysed_only} "
-          f"analysed only, {len(outcome.moved_aside)} moved aside, {outcome.launched} run, {outcome.failed} not ok): "
-          f"{Path(out).absolute() / study.CASES_CSV}")
+    outcome = study.run_study(
+        spec,
+        out,
+        args.jobs,
+        lmp=args.lmp,
+        plugin=args.plugin,
+        force=args.force,
+        options=options,
+        figure=not args.no_figure,
+    )
+    print(
+        f"study {spec.name}: {len(outcome.records)} runs ({outcome.skipped} skipped, {outcome.analysed_only} "
+        f"analysed only, {len(outcome.moved_aside)} moved aside, {outcome.launched} run, {outcome.failed} not ok): "
+        f"{Path(out).absolute() / study.CASES_CSV}"
+    )
     return 1 if outcome.failed else 0
 
 

@@ -3,6 +3,7 @@
 Both are located relative to this checkout; if they are missing the tests fail (never skip) with a message
 saying how to build them.
 """
+
 from __future__ import annotations
 
 import os
@@ -36,8 +37,15 @@ class Lammps:
         self.lmp = lmp
         self.plugin = plugin
 
-    def run(self, script: str, workdir: Path, np: int = 1, check: bool = True,
-            variables: dict[str, object] | None = None, timeout: float = 600) -> LammpsResult:
+    def run(
+        self,
+        script: str,
+        workdir: Path,
+        np: int = 1,
+        check: bool = True,
+        variables: dict[str, object] | None = None,
+        timeout: float = 600,
+    ) -> LammpsResult:
         workdir.mkdir(parents=True, exist_ok=True)
         (workdir / "in.lmp").write_text(script)
         cmd = [str(self.lmp), "-in", "in.lmp", "-var", "plugin", str(self.plugin)]
@@ -48,8 +56,12 @@ class Lammps:
             if mpirun is None:
                 pytest.fail("mpirun not found: install openmpi-bin (scripts/setup.sh does)")
             cmd = [mpirun, "--oversubscribe", "-np", str(np)] + cmd
-        env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-                   OMPI_MCA_rmaps_base_oversubscribe="1")
+        env = dict(
+            os.environ,
+            OMPI_ALLOW_RUN_AS_ROOT="1",
+            OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+            OMPI_MCA_rmaps_base_oversubscribe="1",
+        )
         proc = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=timeout)
         result = LammpsResult(proc.returncode, proc.stdout + proc.stderr, workdir)
         if check and proc.returncode != 0:
@@ -64,8 +76,14 @@ def pytest_report_header(config):
     version = "missing"
     if lmp.exists():
         proc = subprocess.run([str(lmp), "-h"], capture_output=True, text=True, timeout=60)
-        version = next((line.split(" - ", 1)[1].strip() for line in proc.stdout.splitlines()
-                        if line.startswith("Large-scale Atomic/Molecular") and " - " in line), "unknown")
+        version = next(
+            (
+                line.split(" - ", 1)[1].strip()
+                for line in proc.stdout.splitlines()
+                if line.startswith("Large-scale Atomic/Molecular") and " - " in line
+            ),
+            "unknown",
+        )
     return f"LAMMPS: {version} ({lmp})"
 
 

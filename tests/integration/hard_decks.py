@@ -1,5 +1,6 @@
 """Runs the repository's decks (inputs/*.lmp) from the hard-case tests, through the conftest `lammps` fixture,
 and reads their JSON outputs."""
+
 from __future__ import annotations
 
 import json
@@ -12,8 +13,9 @@ INPUTS = REPO / "inputs"
 
 def run_deck(lammps, deck: str, workdir: Path, variables: dict[str, object], np: int = 1, check: bool = True):
     """`lmp -in inputs/<deck>` with the given -var values, in workdir (the deck's outputs land there)."""
-    return lammps.run(f"include {INPUTS / deck}\n", workdir, np=np, check=check,
-                      variables={"inputs": INPUTS, **variables})
+    return lammps.run(
+        f"include {INPUTS / deck}\n", workdir, np=np, check=check, variables={"inputs": INPUTS, **variables}
+    )
 
 
 def read_json(path: Path) -> dict:

@@ -14,6 +14,7 @@ mid-way and continued with `run ... upto` from its last restart ends at the same
     run_killed(...)     starts a run, kills it (SIGKILL) once `kill_after` restart files exist, resumes
     packing_statistics  phi (slab 0.3h-0.8h) and mean geometric Z (slab) with the adpack package
 """
+
 from __future__ import annotations
 
 import math
@@ -110,13 +111,19 @@ def _final_lines() -> list[str]:
 def particle_molecule(d: Deposition) -> str:
     """The one-atom template in LAMMPS's classic molecule text format (read by every supported LAMMPS)."""
     mass = 4.0 / 3.0 * math.pi * d.rp**3 * d.rho
-    return (f"# adpack hard-case deposition particle\n\n1 atoms\n\nCoords\n\n1 0.0 0.0 0.0\n\nTypes\n\n1 1\n\n"
-            f"Diameters\n\n1 {2 * d.rp!r}\n\nMasses\n\n1 {mass!r}\n")
+    return (
+        f"# adpack hard-case deposition particle\n\n1 atoms\n\nCoords\n\n1 0.0 0.0 0.0\n\nTypes\n\n1 1\n\n"
+        f"Diameters\n\n1 {2 * d.rp!r}\n\nMasses\n\n1 {mass!r}\n"
+    )
 
 
 def start_script(d: Deposition) -> str:
     lines = [
-        "units si", "atom_style sphere", "atom_modify map array", "dimension 3", "boundary p p f",
+        "units si",
+        "atom_style sphere",
+        "atom_modify map array",
+        "dimension 3",
+        "boundary p p f",
         "processors * * 1",
         *_scene_lines(d),
         "region box block 0 ${L} 0 ${L} 0 ${zhi}",
@@ -161,8 +168,7 @@ def launch(lammps, script: str, workdir: Path, d: Deposition, np_: int = 1) -> s
     (workdir / "in.lmp").write_text(script)
     cmd, env = _command(lammps, np_)
     out = open(workdir / "screen.txt", "w")
-    return subprocess.Popen(cmd, cwd=workdir, env=env, stdout=out, stderr=subprocess.STDOUT,
-                            start_new_session=True)
+    return subprocess.Popen(cmd, cwd=workdir, env=env, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
 
 
 def restart_files(workdir: Path) -> list[Path]:
@@ -178,8 +184,10 @@ def run_killed(lammps, d: Deposition, workdir: Path, kill_after: int, timeout: f
     start = time.time()
     while len(restart_files(workdir)) < kill_after:
         if proc.poll() is not None:
-            raise RuntimeError(f"deposition ended (exit {proc.returncode}) before {kill_after} restart files: "
-                               f"{(workdir / 'screen.txt').read_text()[-2000:]}")
+            raise RuntimeError(
+                f"deposition ended (exit {proc.returncode}) before {kill_after} restart files: "
+                f"{(workdir / 'screen.txt').read_text()[-2000:]}"
+            )
         if time.time() - start > timeout:
             os.killpg(proc.pid, signal.SIGKILL)
             raise RuntimeError("timeout waiting for restart files")
@@ -197,10 +205,14 @@ def run_killed(lammps, d: Deposition, workdir: Path, kill_after: int, timeout: f
     proc = launch(lammps, resume_script(d, resume_from.name), workdir, d)
     proc.wait(timeout=timeout)
     if proc.returncode != 0:
-        raise RuntimeError(f"resumed deposition failed (exit {proc.returncode}): "
-                           f"{(workdir / 'screen.txt').read_text()[-3000:]}")
-    return {"restart_files_at_kill": len(files), "newest_restart_step": killed_after,
-            "resumed_from_step": int(resume_from.suffix[1:])}
+        raise RuntimeError(
+            f"resumed deposition failed (exit {proc.returncode}): {(workdir / 'screen.txt').read_text()[-3000:]}"
+        )
+    return {
+        "restart_files_at_kill": len(files),
+        "newest_restart_step": killed_after,
+        "resumed_from_step": int(resume_from.suffix[1:]),
+    }
 
 
 def run_plain(lammps, d: Deposition, workdir: Path, timeout: float = 3600) -> subprocess.Popen:
@@ -225,6 +237,12 @@ def packing_statistics(workdir: Path) -> dict:
     z = geometric_coordination(frame)
     in_slab = slab_selection(frame, packing.slab_lower, packing.slab_upper)
     speeds = np.linalg.norm(frame.velocities, axis=1) if frame.velocities is not None else np.zeros(1)
-    return {"n_atoms": int(frame.n_atoms), "h_rp": packing.h / frame.radii.mean(), "phi": packing.phi_slab,
-            "Z_mean": float(z[in_slab].mean()), "Z_mean_all": float(z.mean()),
-            "max_speed": float(speeds.max()), "finite": bool(np.isfinite(frame.positions).all())}
+    return {
+        "n_atoms": int(frame.n_atoms),
+        "h_rp": packing.h / frame.radii.mean(),
+        "phi": packing.phi_slab,
+        "Z_mean": float(z[in_slab].mean()),
+        "Z_mean_all": float(z.mean()),
+        "max_speed": float(speeds.max()),
+        "finite": bool(np.isfinite(frame.positions).all()),
+    }

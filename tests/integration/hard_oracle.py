@@ -7,6 +7,7 @@ In these units the head-on problem depends only on alpha and V/v* (§9, "key fac
     zeta'' = -f(x(zeta)) - alpha sqrt(2 x / 6^{1/3}) zeta',   f = 4x^3 - 4x^{3/2}   ((2.1), (4.2))
 with zeta = delta/delta_C and x = a/a0 the root of (2.2) on the branch x >= 6^{-2/3}.
 """
+
 from __future__ import annotations
 
 import math
@@ -83,6 +84,7 @@ def force_ratio(x):
 def jkr_potential(x):
     """§9.2: elastic energy stored in a JKR contact, dU = F_ne d(delta), in units F_C delta_C, with U = 0 at
     first touch (delta = 0): U(x) = 6^{1/3}[3.2 x^5 - (16/3) x^{7/2} + (4/3) x^2] - U(x(0))."""
+
     def antiderivative(x):
         return CBRT6 * (3.2 * x**5 - 16.0 / 3.0 * x**3.5 + 4.0 / 3.0 * x**2)
 
@@ -112,8 +114,17 @@ def head_on(speed_ratio: float, alpha: float, break_ratio: float = -1.0, t_end: 
     broken.direction = -1
     # resolve the contact: time scale min(Hertz time ~ V^{-1/5}, JKR period)
     t_end = t_end if t_end is not None else 200 * 6.313
-    sol = solve_ivp(rhs, (0.0, t_end), [0.0, speed_ratio], method="DOP853", rtol=1e-10, atol=1e-12,
-                    events=broken, max_step=0.05 * min(1.0, speed_ratio ** (-0.2)), dense_output=False)
+    sol = solve_ivp(
+        rhs,
+        (0.0, t_end),
+        [0.0, speed_ratio],
+        method="DOP853",
+        rtol=1e-10,
+        atol=1e-12,
+        events=broken,
+        max_step=0.05 * min(1.0, speed_ratio ** (-0.2)),
+        dense_output=False,
+    )
     zeta_max = float(np.max(sol.y[0]))
     if sol.status == 1:
         return HeadOn(False, float(-sol.y_events[0][0][1] / speed_ratio), zeta_max)
@@ -125,8 +136,17 @@ def hertz_max_overlap(m_eff: float, speed: float, E_eff: float, R: float) -> flo
     return (15.0 * m_eff * speed**2 / (16.0 * E_eff * math.sqrt(R))) ** 0.4
 
 
-def deck_timestep(m_eff: float, R: float, E: float, nu: float, w: float, speed: float, r_min: float,
-                  density: float, dt_factor: float = 0.02) -> float:
+def deck_timestep(
+    m_eff: float,
+    R: float,
+    E: float,
+    nu: float,
+    w: float,
+    speed: float,
+    r_min: float,
+    density: float,
+    dt_factor: float = 0.02,
+) -> float:
     """The time step rule of inputs/model.lmp (physics.md 12.5): dt_factor * min(t_c(V), T0, 10 T_R), with the
     Hertz contact time (9.5), the JKR period T0 = 6.313 t* (9.6) and the Rayleigh time T_R of r_min."""
     E_eff = E / (2.0 * (1.0 - nu * nu))

@@ -2,6 +2,7 @@
 material line), traced every `every` steps: per pair the centre distance, translational and rotational
 kinetic energy. Pairs sit far apart along y, so they never interact.
 """
+
 from __future__ import annotations
 
 import math
@@ -34,12 +35,25 @@ class PairSpec:
         return 4.0 / 3.0 * math.pi * self.radius**3 * DENSITY
 
 
-def pairs_script(pairs: list[PairSpec], dt: float, steps: int, every: int, pair_style: str = "pair_style jkr/marshall",
-                 E: float = 1e9, nu: float = 0.3, mu: float = 0.3, theta: float = 0.01) -> str:
+def pairs_script(
+    pairs: list[PairSpec],
+    dt: float,
+    steps: int,
+    every: int,
+    pair_style: str = "pair_style jkr/marshall",
+    E: float = 1e9,
+    nu: float = 0.3,
+    mu: float = 0.3,
+    theta: float = 0.01,
+) -> str:
     """Input text; trace.txt gets `time, then per pair: distance, ke (translational), erotate`."""
     top = len(pairs) * PAIR_SPACING
-    lines = [header((-PAIR_SPACING / 2, PAIR_SPACING / 2, -PAIR_SPACING / 2, top, -PAIR_SPACING / 2,
-                     PAIR_SPACING / 2), ntypes=len(pairs))]
+    lines = [
+        header(
+            (-PAIR_SPACING / 2, PAIR_SPACING / 2, -PAIR_SPACING / 2, top, -PAIR_SPACING / 2, PAIR_SPACING / 2),
+            ntypes=len(pairs),
+        )
+    ]
     for k, p in enumerate(pairs):
         t = k + 1
         y = k * PAIR_SPACING
@@ -74,7 +88,7 @@ def pairs_script(pairs: list[PairSpec], dt: float, steps: int, every: int, pair_
         "neigh_modify delay 0 every 1 check yes",
         f"timestep {dt!r}",
         "fix integrate all nve/sphere",
-        f"fix trace all print {every} \"{' '.join(columns)}\" file trace.txt screen no",
+        f'fix trace all print {every} "{" ".join(columns)}" file trace.txt screen no',
         "thermo 0",
         f"run {steps}",
         "write_dump all custom final.dump id type x y z vx vy vz omegax omegay omegaz modify format float %.17g sort id",
@@ -95,8 +109,7 @@ class PairTrace:
 
 def read_pair_traces(workdir: Path, count: int) -> list[PairTrace]:
     table = read_table(workdir / "trace.txt")
-    return [PairTrace(table[:, 0], table[:, 1 + 3 * k], table[:, 2 + 3 * k], table[:, 3 + 3 * k])
-            for k in range(count)]
+    return [PairTrace(table[:, 0], table[:, 1 + 3 * k], table[:, 2 + 3 * k], table[:, 3 + 3 * k]) for k in range(count)]
 
 
 def crossings(signal: np.ndarray) -> np.ndarray:

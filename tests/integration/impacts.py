@@ -4,6 +4,7 @@ Each impact is a pair of spheres approaching along x (relative speed V), or one 
 wall z = 0 (speed V). Impacts sit far apart, so they never interact; after the run, an impact whose
 partners are still within r_i + r_j + (break distance) is stuck, otherwise it bounced.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -28,9 +29,17 @@ class ImpactType:
     partner_type: int = 0  # type of the second sphere of a pair (0: the same type)
 
 
-def impact_script(kinds: list[ImpactType], speeds: list[list[float]], pair_style: str, coeffs: str,
-                  wall_fix: str, dt: float, steps: int, offset: float = 0.0,
-                  dump_every: int = 0) -> tuple[str, list[tuple[int, int, int, float]]]:
+def impact_script(
+    kinds: list[ImpactType],
+    speeds: list[list[float]],
+    pair_style: str,
+    coeffs: str,
+    wall_fix: str,
+    dt: float,
+    steps: int,
+    offset: float = 0.0,
+    dump_every: int = 0,
+) -> tuple[str, list[tuple[int, int, int, float]]]:
     """Input text and the impacts as (kind index, atom id 1, atom id 2 or 0 for the wall, speed).
     `offset` shifts the second sphere of each pair by offset * radius along z (oblique impact);
     `dump_every` > 0 writes the trajectory to traj.dump."""
@@ -63,8 +72,10 @@ def impact_script(kinds: list[ImpactType], speeds: list[list[float]], pair_style
                 # centres 2r + START_GAP apart, the second one offset * r higher
                 half = 0.5 * np.sqrt((2 * kind.radius + START_GAP) ** 2 - (offset * kind.radius) ** 2)
                 lines.append(f"create_atoms {kind.type} single {-float(half)!r} {y!r} {z!r}")
-                lines.append(f"create_atoms {kind.partner_type or kind.type} single {float(half)!r} {y!r} "
-                             f"{z + offset * kind.radius!r}")
+                lines.append(
+                    f"create_atoms {kind.partner_type or kind.type} single {float(half)!r} {y!r} "
+                    f"{z + offset * kind.radius!r}"
+                )
                 settings.append(f"set atom {atom_id + 1} vx {0.5 * v!r}")
                 settings.append(f"set atom {atom_id + 2} vx {-0.5 * v!r}")
                 impacts.append((kind_index, atom_id + 1, atom_id + 2, v))
@@ -87,8 +98,10 @@ def impact_script(kinds: list[ImpactType], speeds: list[list[float]], pair_style
         "thermo 0",
     ]
     if dump_every:
-        lines += [f"dump traj all custom {dump_every} traj.dump id type x y z vx vy vz",
-                  "dump_modify traj format float %.17g sort id"]
+        lines += [
+            f"dump traj all custom {dump_every} traj.dump id type x y z vx vy vz",
+            "dump_modify traj format float %.17g sort id",
+        ]
     lines += [
         f"run {steps}",
         "write_dump all custom final.dump id type x y z vx vy vz modify format float %.17g",

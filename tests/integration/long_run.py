@@ -8,6 +8,7 @@ Writes DIR/summary.json (per run: phi in the slab 0.3h-0.8h, mean geometric Z in
 prints the table. The scene and schedule are those of hard_deposition.py (the deck's model and injection
 rule on a fixed schedule). Runs are started `nice`d, `--jobs` at a time.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -48,8 +49,14 @@ def main() -> None:
         t0 = time.time()
         info = run_killed(lammps, d, args.out / f"killed_seed{args.killed_seed}", args.kill_after, timeout=6 * 3600)
         stats = packing_statistics(args.out / f"killed_seed{args.killed_seed}")
-        return {"run": "killed+resumed", "seed": args.killed_seed, **info, **stats,
-                "end_step": end_step(args.out / f"killed_seed{args.killed_seed}"), "wall_s": time.time() - t0}
+        return {
+            "run": "killed+resumed",
+            "seed": args.killed_seed,
+            **info,
+            **stats,
+            "end_step": end_step(args.out / f"killed_seed{args.killed_seed}"),
+            "wall_s": time.time() - t0,
+        }
 
     def plain(seed: int) -> dict:
         d = Deposition(N=args.N, seed=seed)
@@ -58,8 +65,13 @@ def main() -> None:
         proc = launch(lammps, start_script(d), workdir, d)
         if proc.wait() != 0:
             raise RuntimeError(f"seed {seed} failed: {(workdir / 'screen.txt').read_text()[-2000:]}")
-        return {"run": "uninterrupted", "seed": seed, **packing_statistics(workdir),
-                "end_step": end_step(workdir), "wall_s": time.time() - t0}
+        return {
+            "run": "uninterrupted",
+            "seed": seed,
+            **packing_statistics(workdir),
+            "end_step": end_step(workdir),
+            "wall_s": time.time() - t0,
+        }
 
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
         futures = [pool.submit(killed)] + [pool.submit(plain, s) for s in args.seeds]
@@ -67,8 +79,10 @@ def main() -> None:
     (args.out / "summary.json").write_text(json.dumps(results, indent=1, default=float))
     print(f"{'run':16s} {'seed':>4s} {'phi':>7s} {'Z slab':>7s} {'h/rp':>6s} {'steps':>9s} {'wall s':>7s}")
     for r in results:
-        print(f"{r['run']:16s} {r['seed']:4d} {r['phi']:7.4f} {r['Z_mean']:7.3f} {r['h_rp']:6.2f} "
-              f"{r['end_step']:9d} {r['wall_s']:7.0f}")
+        print(
+            f"{r['run']:16s} {r['seed']:4d} {r['phi']:7.4f} {r['Z_mean']:7.3f} {r['h_rp']:6.2f} "
+            f"{r['end_step']:9d} {r['wall_s']:7.0f}"
+        )
 
 
 if __name__ == "__main__":

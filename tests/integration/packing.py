@@ -2,6 +2,7 @@
 z = 0 with random velocities, in a box periodic in x and y (walls at both z ends). Used to check that
 newton on/off, 1 or 2 MPI ranks and a restart in the middle give the same trajectory.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -29,11 +30,18 @@ def particles() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return positions, radii, velocities
 
 
-def packing_script(newton: str, steps: int, restart_file: str | None = None, e: float = 0.5,
-                   skin: float = 0.02 * RADIUS, model_keywords: str = "") -> str:
+def packing_script(
+    newton: str,
+    steps: int,
+    restart_file: str | None = None,
+    e: float = 0.5,
+    skin: float = 0.02 * RADIUS,
+    model_keywords: str = "",
+) -> str:
     positions, radii, velocities = particles()
-    lines = [header((0.0, BOX_XY, 0.0, BOX_XY, 0.0, BOX_Z), boundary="p p f", newton=newton,
-                    extra_atom_modify="sort 0 0")]
+    lines = [
+        header((0.0, BOX_XY, 0.0, BOX_XY, 0.0, BOX_Z), boundary="p p f", newton=newton, extra_atom_modify="sort 0 0")
+    ]
     for p in positions.tolist():
         lines.append(f"create_atoms 1 single {p[0]!r} {p[1]!r} {p[2]!r}")
     for k, (r, v) in enumerate(zip(radii.tolist(), velocities.tolist()), start=1):
@@ -46,8 +54,9 @@ def packing_script(newton: str, steps: int, restart_file: str | None = None, e: 
     return "\n".join(lines) + "\n"
 
 
-def wall_and_run_lines(steps: int, restart_file: str | None, e: float, skin: float = 0.02 * RADIUS,
-                       model_keywords: str = "") -> list[str]:
+def wall_and_run_lines(
+    steps: int, restart_file: str | None, e: float, skin: float = 0.02 * RADIUS, model_keywords: str = ""
+) -> list[str]:
     lines = [
         f"fix walls all wall/jkr/marshall zplane 0.0 {BOX_Z!r} {material_words(e=e)} {model_keywords}".rstrip(),
         # by default a thin skin, so that lists are rebuilt (and histories handed over, atoms exchanged)
@@ -68,14 +77,18 @@ def wall_and_run_lines(steps: int, restart_file: str | None, e: float, skin: flo
     return lines
 
 
-def continuation_script(newton: str, steps: int, restart_file: str, e: float = 0.5,
-                        wall_keywords: str = "") -> str:
+def continuation_script(newton: str, steps: int, restart_file: str, e: float = 0.5, wall_keywords: str = "") -> str:
     """Reads the restart file and runs on (the pair style and its coefficients come from the file; the
     wall fix is defined again, with ``wall_keywords``)."""
-    return "\n".join([
-        "plugin load ${plugin}",
-        f"read_restart {restart_file}",
-        "comm_modify vel yes",
-        f"newton {newton}",
-        *wall_and_run_lines(steps, None, e, model_keywords=wall_keywords),
-    ]) + "\n"
+    return (
+        "\n".join(
+            [
+                "plugin load ${plugin}",
+                f"read_restart {restart_file}",
+                "comm_modify vel yes",
+                f"newton {newton}",
+                *wall_and_run_lines(steps, None, e, model_keywords=wall_keywords),
+            ]
+        )
+        + "\n"
+    )

@@ -3,6 +3,7 @@
 
 Also small helpers to write LAMMPS input headers and to read `fix print` / `dump` output.
 """
+
 from __future__ import annotations
 
 import math
@@ -67,14 +68,16 @@ class JkrScales:
         return math.sqrt(self.m_eff * self.delta_C / self.F_C)
 
 
-def equal_spheres(radius: float = RADIUS, density: float = DENSITY, w: float = WORK_OF_ADHESION,
-                  E: float = YOUNG, nu: float = POISSON) -> JkrScales:
+def equal_spheres(
+    radius: float = RADIUS, density: float = DENSITY, w: float = WORK_OF_ADHESION, E: float = YOUNG, nu: float = POISSON
+) -> JkrScales:
     m = sphere_mass(radius, density)
     return JkrScales(R=radius / 2.0, m_eff=m / 2.0, E_eff=effective_modulus(E, nu), w=w)
 
 
 def contact_radius_ratio(ov: float) -> float:
     """x = a/a0 for ov = delta/delta_C: the root of (2.2) on the physical branch x >= 6^{-2/3}, by bisection."""
+
     def overlap_ratio(x: float) -> float:
         return CBRT6 * (2.0 * x * x - 4.0 / 3.0 * math.sqrt(x))
 
@@ -98,8 +101,13 @@ def material_words(E=YOUNG, nu=POISSON, w=WORK_OF_ADHESION, e=1.0, mu=MU, theta=
     return f"E {E!r} nu {nu!r} w {w!r} e {e!r} mu {mu!r} theta {theta!r}"
 
 
-def header(box: tuple[float, float, float, float, float, float], ntypes: int = 1, boundary: str = "f f f",
-           newton: str = "on", extra_atom_modify: str = "") -> str:
+def header(
+    box: tuple[float, float, float, float, float, float],
+    ntypes: int = 1,
+    boundary: str = "f f f",
+    newton: str = "on",
+    extra_atom_modify: str = "",
+) -> str:
     """Common start of every input: SI units, spheres, ghost velocities, the plugin."""
     xlo, xhi, ylo, yhi, zlo, zhi = box
     return f"""units si
@@ -116,8 +124,11 @@ plugin load ${{plugin}}
 
 def read_table(path: Path) -> np.ndarray:
     """Numbers of a `fix print` file (comment lines skipped), one row per line."""
-    rows = [list(map(float, line.split())) for line in path.read_text().splitlines()
-            if line.strip() and not line.startswith("#")]
+    rows = [
+        list(map(float, line.split()))
+        for line in path.read_text().splitlines()
+        if line.strip() and not line.startswith("#")
+    ]
     return np.array(rows)
 
 
@@ -129,7 +140,7 @@ def read_last_dump(path: Path) -> np.ndarray:
         raise ValueError(f"{path} has no ATOMS frame")
     start = starts[-1]
     body = []
-    for line in lines[start + 1:]:
+    for line in lines[start + 1 :]:
         if line.startswith("ITEM:"):
             break
         body.append(list(map(float, line.split())))
@@ -146,7 +157,7 @@ def read_dump_frames(path: Path) -> np.ndarray:
         if lines[k].startswith("ITEM: NUMBER OF ATOMS"):
             n = int(lines[k + 1])
         if lines[k].startswith("ITEM: ATOMS"):
-            body = np.array([list(map(float, line.split())) for line in lines[k + 1:k + 1 + n]])
+            body = np.array([list(map(float, line.split())) for line in lines[k + 1 : k + 1 + n]])
             frames.append(body[np.argsort(body[:, 0])])
             k += n
         k += 1
@@ -164,21 +175,24 @@ def read_dump_local_frames(path: Path) -> list[tuple[int, np.ndarray]]:
         if lines[k].startswith("ITEM: NUMBER OF ENTRIES"):
             n = int(lines[k + 1])
         if lines[k].startswith("ITEM: ENTRIES"):
-            rows = np.array([list(map(float, line.split())) for line in lines[k + 1:k + 1 + n]])
+            rows = np.array([list(map(float, line.split())) for line in lines[k + 1 : k + 1 + n]])
             frames.append((step, rows.reshape(n, -1) if n else np.zeros((0, 0))))
             k += n
         k += 1
     return frames
 
 
-def held_pairs_script(gap: float, pair_lines: str, dt: float, steps: int, every: int, drag_speed: float = 0.01,
-                      spin: float = 1e5) -> str:
+def held_pairs_script(
+    gap: float, pair_lines: str, dt: float, steps: int, every: int, drag_speed: float = 0.01, spin: float = 1e5
+) -> str:
     """Three pairs held at centre distance `gap` with prescribed, constant kinematics (no integrator, so the
     geometry stays fixed while the springs load): sphere 2 is dragged along x at `drag_speed`, sphere 4
     rolled (Omega along y) and sphere 6 twisted (Omega along the normal z) at `spin`, each on its partner.
     `pair_lines` holds the pair_style and pair_coeff lines; pair/local (ids, p1..p7) is dumped every `every`
     steps to contacts.dump."""
-    return header((-4 * RADIUS, 28 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 6 * RADIUS)) + f"""
+    return (
+        header((-4 * RADIUS, 28 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 6 * RADIUS))
+        + f"""
 create_atoms 1 single 0 0 0
 create_atoms 1 single 0 0 {gap!r}
 create_atoms 1 single {10 * RADIUS!r} 0 0
@@ -199,3 +213,4 @@ dump contacts all local {every} contacts.dump c_ids[1] c_ids[2] c_pl[*]
 dump_modify contacts format float %.17g
 run {steps}
 """
+    )

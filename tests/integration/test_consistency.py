@@ -3,15 +3,27 @@
 
 Scene: packing.py, 216 adhesive spheres colliding with each other and with the wall for 2000 steps.
 """
+
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from packing import continuation_script, packing_script
-from scene import (EQUILIBRIUM_OVERLAP_RATIO, RADIUS, WORK_OF_ADHESION, JkrScales, effective_modulus,
-                   equal_spheres, header, material_words, read_dump_frames, read_dump_local_frames,
-                   read_last_dump, sphere_mass)
+from scene import (
+    EQUILIBRIUM_OVERLAP_RATIO,
+    RADIUS,
+    WORK_OF_ADHESION,
+    JkrScales,
+    effective_modulus,
+    equal_spheres,
+    header,
+    material_words,
+    read_dump_frames,
+    read_dump_local_frames,
+    read_last_dump,
+    sphere_mass,
+)
 
 STEPS = 2000
 DIAMETER = 2 * RADIUS
@@ -55,8 +67,11 @@ def test_list_rebuilds_keep_contact_history(lammps, tmp_path, newton, ranks):
     for skin in (0.2, 0.02):
         workdir = tmp_path / f"skin{skin}"
         lammps.run(packing_script(newton, STEPS, skin=skin * RADIUS), workdir, np=ranks)
-        builds = [int(line.split("=")[1]) for line in (workdir / "log.lammps").read_text().splitlines()
-                  if line.startswith("Neighbor list builds")]
+        builds = [
+            int(line.split("=")[1])
+            for line in (workdir / "log.lammps").read_text().splitlines()
+            if line.startswith("Neighbor list builds")
+        ]
         runs[skin] = (final_positions(workdir), builds[0])
     print(f"newton {newton}, {ranks} rank(s): list builds {runs[0.2][1]} vs {runs[0.02][1]}")
     assert runs[0.2][1] == 0 and runs[0.02][1] >= 5
@@ -87,10 +102,11 @@ def test_restart_keeps_the_stiffness_scale(lammps, tmp_path):
     reduced = tmp_path / "reduced"
     lammps.run(packing_script("on", STEPS, e=1.0, model_keywords=keywords), reduced)
     physical = uninterrupted(lammps, tmp_path / "physical", e=1.0)
-    lammps.run(packing_script("on", STEPS // 2, restart_file="half.restart", e=1.0, model_keywords=keywords),
-               tmp_path / "first")
-    lammps.run(continuation_script("on", STEPS // 2, "half.restart", e=1.0, wall_keywords=keywords),
-               tmp_path / "first")
+    lammps.run(
+        packing_script("on", STEPS // 2, restart_file="half.restart", e=1.0, model_keywords=keywords),
+        tmp_path / "first",
+    )
+    lammps.run(continuation_script("on", STEPS // 2, "half.restart", e=1.0, wall_keywords=keywords), tmp_path / "first")
     difference = np.abs(final_positions(reduced) - physical).max() / DIAMETER
     deviation = np.abs(final_positions(tmp_path / "first") - final_positions(reduced)).max() / DIAMETER
     print(f"reduced vs physical: {difference:.3e} d; restarted reduced vs uninterrupted: {deviation:.3e} d")
@@ -135,7 +151,9 @@ def rotating_pair_script(neigh_modify: str, newton: str) -> str:
     s = equal_spheres()
     gap = 2 * RADIUS - EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
     turn_rate = 5e5
-    return header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS), newton=newton) + f"""
+    return (
+        header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS), newton=newton)
+        + f"""
 create_atoms 1 single 0 0 {-gap / 2!r}
 create_atoms 1 single 0 0 {gap / 2!r}
 set type 1 diameter {2 * RADIUS!r}
@@ -153,6 +171,7 @@ dump contacts all local 14000 contacts.dump c_pl[4] c_pl[1] c_pl[2] c_pl[3]
 run 14000
 write_dump all custom final.dump id x y z vx vy vz modify format float %.17g
 """
+    )
 
 
 @pytest.mark.parametrize("newton, ranks", [("on", 1), ("on", 2), ("off", 1), ("off", 2)])
@@ -213,8 +232,10 @@ def test_wall_history_migrates_with_atoms(lammps, tmp_path):
         lammps.run(wall_drift_script(), tmp_path / f"np{ranks}", np=ranks)
     serial = read_dump_frames(tmp_path / "np1" / "traj.dump")
     overlap = RADIUS - serial[:, :, 3]
-    print(f"overlap range {overlap.min() / wall.delta_C:.3f} .. {overlap.max() / wall.delta_C:.3f} delta_C, "
-          f"x travelled {(serial[-1, :, 1] - serial[0, :, 1]).min() / RADIUS:.2f} r")
+    print(
+        f"overlap range {overlap.min() / wall.delta_C:.3f} .. {overlap.max() / wall.delta_C:.3f} delta_C, "
+        f"x travelled {(serial[-1, :, 1] - serial[0, :, 1]).min() / RADIUS:.2f} r"
+    )
     assert overlap.min() < -0.3 * wall.delta_C, "the spheres must swing into the neck"
     assert overlap.min() > -wall.delta_C, "the necks must hold"
     # the 2 ranks split x at 0 (= 8 r) and 4 r: 4 r of travel crosses one of them

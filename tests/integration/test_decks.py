@@ -26,8 +26,9 @@ from adpack.readers import read_last_atom_frame, read_last_contact_frame
 
 def adpack_run(capsys, scene: str, out: Path, lammps, *params: str) -> tuple[int, str, str]:
     """Run ``adpack run scene --out out params...`` with the test's LAMMPS and plugin."""
-    code = cli.main(["run", scene, "--out", str(out), "--lmp", str(lammps.lmp), "--plugin", str(lammps.plugin),
-                     *params])
+    code = cli.main(
+        ["run", scene, "--out", str(out), "--lmp", str(lammps.lmp), "--plugin", str(lammps.plugin), *params]
+    )
     captured = capsys.readouterr()
     return code, captured.out, captured.err
 
@@ -44,16 +45,37 @@ N_SMALL = 100
 @pytest.fixture(scope="module")
 def small_deposition(lammps, tmp_path_factory):
     out = tmp_path_factory.mktemp("deposition") / "run"
-    code = cli.main(["run", "deposition", "--N", str(N_SMALL), "--H_L", "1", "--out", str(out),
-                     "--lmp", str(lammps.lmp), "--plugin", str(lammps.plugin)])
+    code = cli.main(
+        [
+            "run",
+            "deposition",
+            "--N",
+            str(N_SMALL),
+            "--H_L",
+            "1",
+            "--out",
+            str(out),
+            "--lmp",
+            str(lammps.lmp),
+            "--plugin",
+            str(lammps.plugin),
+        ]
+    )
     return code, out
 
 
 def test_small_deposition_completes_with_its_run_folder(small_deposition):
     code, out = small_deposition
     assert code == 0, (out / "screen.txt").read_text()[-3000:]
-    for name in ("params.json", "command.txt", "log.lammps", "final_atoms.dump", "final_contacts.dump",
-                 "final.restart", "run.json"):
+    for name in (
+        "params.json",
+        "command.txt",
+        "log.lammps",
+        "final_atoms.dump",
+        "final_contacts.dump",
+        "final.restart",
+        "run.json",
+    ):
         assert (out / name).is_file(), name
     assert "-var N 100" in (out / "command.txt").read_text()
     run = read_json(out / "run.json")
@@ -70,7 +92,7 @@ def test_small_deposition_params_are_the_decks_derived_values(small_deposition):
     assert p["dU"] == pytest.approx(math.sqrt(p["U0"] ** 2 + 2 * p["g"] * p["H"]) / p["U0"] - 1, rel=1e-6)
     # g = auto: the largest g with dU <= 1 % and p_g/p_i <= 1 % (seed 2.2, 3.1), never below 9.81
     assert p["g_rule"] == "auto"
-    g_criteria = min(p["U0"] ** 2 * (1.01 ** 2 - 1) / (2 * p["H"]), 0.01 * 3 * p["U0"] ** 2 / (16 * p["rp"]))
+    g_criteria = min(p["U0"] ** 2 * (1.01**2 - 1) / (2 * p["H"]), 0.01 * 3 * p["U0"] ** 2 / (16 * p["rp"]))
     assert p["g"] == pytest.approx(max(9.81, g_criteria), rel=1e-8)
     assert p["g"] > 9.81 and p["dU"] == pytest.approx(0.01, rel=1e-6) and p["pg_pi"] < 0.01
     assert p["Ad"] == pytest.approx(p["w"] / (2 * p["rho"] * p["U0"] ** 2 * 0.5 * p["rp"]), rel=1e-9)
@@ -97,7 +119,7 @@ def test_small_deposition_final_state_is_a_settled_adhesive_packing(small_deposi
     # no overlap above 5 % of rp (minimum image in the periodic x and y)
     d = x[:, None, :] - x[None, :, :]
     d[..., :2] -= L * np.round(d[..., :2] / L)
-    dist = np.sqrt((d ** 2).sum(-1))
+    dist = np.sqrt((d**2).sum(-1))
     np.fill_diagonal(dist, np.inf)
     assert dist.min() > 2 * rp - 0.05 * rp
     # adhesive packing at Ad = 48: nothing is left floating; every particle rests on the plane or on
@@ -120,8 +142,11 @@ def test_small_deposition_met_its_settle_criterion(small_deposition):
     p = read_json(out / "params.json")
     log = (out / "log.lammps").read_text()
     assert f"adpack deposition: all {N_SMALL} particles injected" in log
-    settled = re.search(r"settled \((speed|displacement) criterion\) at step (\d+), t = (\S+) s: "
-                        r"max speed (\S+) m/s(, largest window-mean move (\S+) rp)?", log)
+    settled = re.search(
+        r"settled \((speed|displacement) criterion\) at step (\d+), t = (\S+) s: "
+        r"max speed (\S+) m/s(, largest window-mean move (\S+) rp)?",
+        log,
+    )
     assert settled, log[-2000:]
     if settled.group(1) == "displacement":
         assert float(settled.group(6)) < p["settle_disp"]
@@ -135,8 +160,24 @@ def test_deck_variables_reach_lammps(lammps, tmp_path, capsys):
     out = tmp_path / "run"
     # w and U0 chosen so that the particles stick at once (Ad = 133; at U0 = 0.5 m/s and w = 0.03 a
     # 5 um sphere bounces off the bare plane: V_cr ~ rp^(-5/6))
-    code, _, err = adpack_run(capsys, "deposition", out, lammps, "--N", "3", "--rp", "5e-6", "--H_L", "1",
-                              "--w", "0.15", "--U0", "0.3", "--settle_periods", "100")
+    code, _, err = adpack_run(
+        capsys,
+        "deposition",
+        out,
+        lammps,
+        "--N",
+        "3",
+        "--rp",
+        "5e-6",
+        "--H_L",
+        "1",
+        "--w",
+        "0.15",
+        "--U0",
+        "0.3",
+        "--settle_periods",
+        "100",
+    )
     assert code == 0, err
     p = read_json(out / "params.json")
     assert p["rp"] == 5e-6 and p["L"] == pytest.approx(1e-4) and p["H"] == pytest.approx(1e-4)
@@ -150,8 +191,7 @@ def test_deck_variables_reach_lammps(lammps, tmp_path, capsys):
 def test_gravity_warning_and_step_limit(lammps, tmp_path, capsys):
     # U0 = 0.05 m/s from H = 4 L = 80 um: U = sqrt(0.05^2 + 2 g H) = 0.0638 m/s, dU = 27.6 % > 4 %
     out = tmp_path / "run"
-    code, stdout, err = adpack_run(capsys, "deposition", out, lammps, "--N", "5", "--U0", "0.05",
-                                   "--max_steps", "3000")
+    code, stdout, err = adpack_run(capsys, "deposition", out, lammps, "--N", "5", "--U0", "0.05", "--max_steps", "3000")
     assert code == 3
     assert re.search(r"WARNING: adpack deposition: dU = \(U - U0\)/U0 = 27\.\d %", stdout)
     assert "ERROR: adpack deposition: step limit 3000 reached" in err
@@ -161,8 +201,9 @@ def test_gravity_warning_and_step_limit(lammps, tmp_path, capsys):
 def test_lammps_errors_are_passed_on(lammps, tmp_path, capsys):
     fake_plugin = tmp_path / "not-a-plugin.so"
     fake_plugin.write_text("")
-    code = cli.main(["run", "collision", "--out", str(tmp_path / "run"), "--lmp", str(lammps.lmp),
-                     "--plugin", str(fake_plugin)])
+    code = cli.main(
+        ["run", "collision", "--out", str(tmp_path / "run"), "--lmp", str(lammps.lmp), "--plugin", str(fake_plugin)]
+    )
     err = capsys.readouterr().err
     assert code != 0
     assert "ERROR: Unrecognized pair style 'jkr/marshall'" in err
@@ -204,9 +245,8 @@ def test_oblique_spinning_collision_turns_the_tangential_effects_on(lammps, tmp_
 # --- pull-off --------------------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("rule, break_ratio", [("neck", -1.0), ("pulloff", -3 ** (-2 / 3))])
-def test_pulloff_curve_peaks_at_minus_F_C_and_breaks_where_the_rule_says(lammps, tmp_path, capsys, rule,
-                                                                          break_ratio):
+@pytest.mark.parametrize("rule, break_ratio", [("neck", -1.0), ("pulloff", -(3 ** (-2 / 3)))])
+def test_pulloff_curve_peaks_at_minus_F_C_and_breaks_where_the_rule_says(lammps, tmp_path, capsys, rule, break_ratio):
     out = tmp_path / rule
     code, _, err = adpack_run(capsys, "pulloff", out, lammps, "--break", rule)
     assert code == 0, err

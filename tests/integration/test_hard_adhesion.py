@@ -11,6 +11,7 @@ Time step: the deck rule (hard_oracle.deck_timestep, 58 steps per JKR period). T
   rotation energy L.I^-1.L/2 that the conserved angular momentum L keeps, plus an undamped rolling oscillation
   (D4: no rolling damping) that stays below 5 % of the peak kinetic energy and does not grow.
 """
+
 import numpy as np
 import pytest
 
@@ -25,8 +26,11 @@ PERIODS = 170
 
 def test_strong_adhesion_sticks_and_rests(lammps, tmp_path):
     scales = equal_spheres(w=W)
-    pairs = [PairSpec(SPEED, W, 0.7), PairSpec(SPEED, W, 1.0),
-             PairSpec(SPEED, W, 0.7, impact_parameter=0.4, omega_i=(0.0, 2e5, 1e5), omega_j=(-1e5, 0.0, 0.0))]
+    pairs = [
+        PairSpec(SPEED, W, 0.7),
+        PairSpec(SPEED, W, 1.0),
+        PairSpec(SPEED, W, 0.7, impact_parameter=0.4, omega_i=(0.0, 2e5, 1e5), omega_j=(-1e5, 0.0, 0.0)),
+    ]
     dt = deck_timestep(scales.m_eff, scales.R, 1e9, 0.3, W, SPEED, RADIUS, 2500.0)
     period = 6.313 * scales.t_star
     steps = int(PERIODS * period / dt)
@@ -40,8 +44,10 @@ def test_strong_adhesion_sticks_and_rests(lammps, tmp_path):
 
     damped, undamped, oblique = traces
     ov = damped.overlap(RADIUS) / scales.delta_C
-    print(f"dt = {dt:.4g} s, {steps} steps; damped head-on: final overlap {ov[-1]:.7f} delta_C, "
-          f"KE final/KE0 = {damped.ke[-1] / ke0:.3g}")
+    print(
+        f"dt = {dt:.4g} s, {steps} steps; damped head-on: final overlap {ov[-1]:.7f} delta_C, "
+        f"KE final/KE0 = {damped.ke[-1] / ke0:.3g}"
+    )
     assert ov.min() > -1.0, "the damped pair broke"
     assert ov[-1] == pytest.approx(EQUILIBRIUM_OVERLAP_RATIO, abs=1e-5)
     assert np.ptp(ov[tail]) < 1e-6, "the pair at rest drifts"
@@ -54,16 +60,20 @@ def test_strong_adhesion_sticks_and_rests(lammps, tmp_path):
     bound = ke0 + (jkr_potential(0.76314) - jkr_potential(1.0)) * FdC
     ke = undamped.ke + undamped.erot
     early = slice(0, len(ke) // 10)
-    print(f"undamped head-on: overlap in [{ov.min():.4f}, {ov.max():.4f}] delta_C, KE max {ke.max() / FdC:.5f} "
-          f"F_C delta_C (bound {bound / FdC:.5f}); early/late max {ke[early].max() / FdC:.5f}/{ke[tail].max() / FdC:.5f}")
+    print(
+        f"undamped head-on: overlap in [{ov.min():.4f}, {ov.max():.4f}] delta_C, KE max {ke.max() / FdC:.5f} "
+        f"F_C delta_C (bound {bound / FdC:.5f}); early/late max {ke[early].max() / FdC:.5f}/{ke[tail].max() / FdC:.5f}"
+    )
     assert ov.min() > -1.0
     assert ke.max() < bound
     assert ke[tail].max() == pytest.approx(ke[early].max(), rel=0.01)
 
     ov = oblique.overlap(RADIUS) / scales.delta_C
     ke = oblique.ke + oblique.erot
-    print(f"damped oblique: final overlap {ov[-1]:.7f} delta_C (tail range {np.ptp(ov[tail]):.2g}), "
-          f"KE final/max {ke[-1] / ke.max():.3g}")
+    print(
+        f"damped oblique: final overlap {ov[-1]:.7f} delta_C (tail range {np.ptp(ov[tail]):.2g}), "
+        f"KE final/max {ke[-1] / ke.max():.3g}"
+    )
     assert ov.min() > -1.0
     assert ov[-1] == pytest.approx(EQUILIBRIUM_OVERLAP_RATIO, abs=1e-3)
     # what cannot decay: the rigid rotation of the stuck dimer carries its angular momentum L (conserved),
@@ -72,9 +82,11 @@ def test_strong_adhesion_sticks_and_rests(lammps, tmp_path):
     # The rest, in the tail, is the undamped rolling mode (D4: no rolling damping): it must not grow.
     internal = ke - rigid
     middle = slice(4 * len(ke) // 10, 5 * len(ke) // 10)
-    print(f"  rigid rotation energy {rigid / FdC:.5g} F_C delta_C; KE - rigid: max over 40-50 % of the run "
-          f"{internal[middle].max() / FdC:.4g}, over the last 10 % {internal[tail].max() / FdC:.4g}, "
-          f"min {internal[tail].min() / FdC:.3g} F_C delta_C; max KE {ke.max() / FdC:.4g}")
+    print(
+        f"  rigid rotation energy {rigid / FdC:.5g} F_C delta_C; KE - rigid: max over 40-50 % of the run "
+        f"{internal[middle].max() / FdC:.4g}, over the last 10 % {internal[tail].max() / FdC:.4g}, "
+        f"min {internal[tail].min() / FdC:.3g} F_C delta_C; max KE {ke.max() / FdC:.4g}"
+    )
     assert internal[tail].min() > -1e-3 * rigid
     assert internal[tail].max() < 0.05 * ke.max()
     assert internal[tail].max() < 1.05 * internal[middle].max()

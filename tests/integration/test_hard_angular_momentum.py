@@ -9,6 +9,7 @@ Why it can: every contact applies equal and opposite forces and torques whose mo
 arms r - delta/2 (D6), and velocity Verlet with nve/sphere conserves L of such forces exactly up to round-off.
 (With the bare radii as lever arms the drift would be ~ delta n x F_S per step per contact.)
 """
+
 import numpy as np
 
 from hard_oracle import deck_timestep
@@ -36,8 +37,10 @@ def test_spinning_agglomerate_keeps_angular_momentum(lammps, tmp_path):
     for p in positions.tolist():
         lines.append(f"create_atoms 1 single {p[0]!r} {p[1]!r} {p[2]!r}")
     for k, (r, v, w) in enumerate(zip(radii.tolist(), velocities.tolist(), spins.tolist()), start=1):
-        lines.append(f"set atom {k} diameter {2 * r!r} density {DENSITY!r} vx {v[0]!r} vy {v[1]!r} vz {v[2]!r} "
-                     f"omega {w[0]!r} {w[1]!r} {w[2]!r}")
+        lines.append(
+            f"set atom {k} diameter {2 * r!r} density {DENSITY!r} vx {v[0]!r} vy {v[1]!r} vz {v[2]!r} "
+            f"omega {w[0]!r} {w[1]!r} {w[2]!r}"
+        )
     lines += [
         "pair_style jkr/marshall",
         f"pair_coeff * * {material_words(e=0.7)}",
@@ -55,9 +58,9 @@ def test_spinning_agglomerate_keeps_angular_momentum(lammps, tmp_path):
         "compute slip all pair/local p2 p3 p4",
         "compute tangential all reduce max c_slip[1] c_slip[2] c_slip[3] inputs local",
         "compute n_contacts all reduce sum c_contacts inputs local",
-        "fix trace all print 100 \"$(step) $(angmom(all,x):%.17g) $(angmom(all,y):%.17g) $(angmom(all,z):%.17g) "
+        'fix trace all print 100 "$(step) $(angmom(all,x):%.17g) $(angmom(all,y):%.17g) $(angmom(all,z):%.17g) '
         "$(c_spin[1]:%.17g) $(c_spin[2]:%.17g) $(c_spin[3]:%.17g) $(c_tangential[1]:%.6g) $(c_tangential[2]:%.6g) "
-        "$(c_tangential[3]:%.6g)\" file angmom.txt screen no",
+        '$(c_tangential[3]:%.6g)" file angmom.txt screen no',
         "thermo 1000",
         "thermo_style custom step ke c_n_contacts",
         f"run {STEPS}",
@@ -69,9 +72,11 @@ def test_spinning_agglomerate_keeps_angular_momentum(lammps, tmp_path):
     change = np.linalg.norm(L - L[0], axis=1).max() / np.linalg.norm(L[0])
     spin_share = np.linalg.norm(table[0, 4:7]) / np.linalg.norm(L[0])
     exchanged = np.linalg.norm(table[:, 4:7] - table[0, 4:7], axis=1).max() / np.linalg.norm(L[0])
-    print(f"{count} spheres, dt = {dt:.4g} s, {STEPS} steps: |L - L0|/|L0| <= {change:.3g}; spin part "
-          f"{spin_share:.3g} of |L0|, spin-orbit exchange up to {exchanged:.3g} of |L0|; largest |F_S| "
-          f"{table[:, 7].max():.3g} N, |M_R| {table[:, 8].max():.3g} N m, |M_t| {table[:, 9].max():.3g} N m")
+    print(
+        f"{count} spheres, dt = {dt:.4g} s, {STEPS} steps: |L - L0|/|L0| <= {change:.3g}; spin part "
+        f"{spin_share:.3g} of |L0|, spin-orbit exchange up to {exchanged:.3g} of |L0|; largest |F_S| "
+        f"{table[:, 7].max():.3g} N, |M_R| {table[:, 8].max():.3g} N m, |M_t| {table[:, 9].max():.3g} N m"
+    )
     # the tangential effects did act, and moved angular momentum between spins and orbits
     assert table[:, 7].max() > 0 and table[:, 8].max() > 0 and table[:, 9].max() > 0
     assert exchanged > 1e-4

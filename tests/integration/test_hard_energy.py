@@ -14,6 +14,7 @@ w = 30 mJ/m^2 (JKR), same effects off: energy = kinetic + U(x) of §9.2 (U = 0 a
   O(F_C V dt) errors of the force jumps at formation and break (12.4): measured at the deck's time step and at
   1/16 of it; at formation (both pairs) the energy does not change beyond (8/9) F_C V dt.
 """
+
 import math
 
 import numpy as np
@@ -21,8 +22,19 @@ import pytest
 
 from hard_oracle import HYSTERESIS_LOSS, contact_radius_ratios, deck_timestep, jkr_potential
 from hard_pairs import PairSpec, crossings, pairs_script, read_pair_traces
-from scene import (DENSITY, RADIUS, YOUNG, POISSON, effective_modulus, equal_spheres, header, material_words,
-                   read_dump_local_frames, read_table, sphere_mass)
+from scene import (
+    DENSITY,
+    RADIUS,
+    YOUNG,
+    POISSON,
+    effective_modulus,
+    equal_spheres,
+    header,
+    material_words,
+    read_dump_local_frames,
+    read_table,
+    sphere_mass,
+)
 
 STEPS = 100_000
 NO_TANGENTIAL = "pair_style jkr/marshall damping off sliding off rolling off twisting off"
@@ -44,7 +56,7 @@ def gas_script(positions, radii, velocities, box, dt, steps, every) -> str:
         "compute rot all erotate/sphere",
         "compute contacts all pair/local p6",
         "compute ids all property/local patom1 patom2",
-        f"fix trace all print {every} \"$(step) $(ke:%.17g) $(c_rot:%.17g)\" file energy.txt screen no",
+        f'fix trace all print {every} "$(step) $(ke:%.17g) $(c_rot:%.17g)" file energy.txt screen no',
         f"dump contacts all local {every} contacts.dump c_ids[1] c_ids[2] c_contacts",
         "dump_modify contacts format float %.17g",
         "thermo 0",
@@ -102,9 +114,11 @@ def test_elastic_hertz_energy_conserved(lammps, tmp_path, count):
     in_contact = elastic > 0
     contacts_seen = int(in_contact.sum())
     episodes = int(np.count_nonzero(in_contact[1:] & ~in_contact[:-1]))
-    print(f"{count} spheres, dt = {dt:.4g} s, {STEPS} steps: max |E - E0|/E0 = {deviation:.3g}, drift of the "
-          f"mean (first vs last 10 %) {drift:.3g}; elastic energy > 0 in {contacts_seen} of {n} samples, "
-          f"max elastic/E0 = {elastic.max() / e0:.3g}; {episodes} collisions (2 spheres)")
+    print(
+        f"{count} spheres, dt = {dt:.4g} s, {STEPS} steps: max |E - E0|/E0 = {deviation:.3g}, drift of the "
+        f"mean (first vs last 10 %) {drift:.3g}; elastic energy > 0 in {contacts_seen} of {n} samples, "
+        f"max elastic/E0 = {elastic.max() / e0:.3g}; {episodes} collisions (2 spheres)"
+    )
     if count == 2:
         assert episodes >= 20, "too few collisions to test anything"
         assert elastic.max() > 0.5 * e0, "the collisions were not traced"
@@ -146,14 +160,16 @@ def test_stuck_jkr_pair_conserves_energy(lammps, tmp_path):
     # whole periods: from one upward crossing of the equilibrium overlap to another
     starts = crossings(ov - 1.2114)
     periods = 20
-    first = energy[starts[0]:starts[periods]].mean()
-    last = energy[starts[-1 - periods]:starts[-1]].mean()
+    first = energy[starts[0] : starts[periods]].mean()
+    last = energy[starts[-1 - periods] : starts[-1]].mean()
     oscillation = first - well_bottom
     drift = abs(last - first) / oscillation
-    fluctuation = np.ptp(energy[starts[0]:]) / oscillation
-    print(f"stuck pair, dt = {dt:.4g} s ({len(starts)} oscillations in {STEPS} steps): energy averaged over "
-          f"{periods} periods drifts by {drift:.3g} of the oscillation energy {oscillation:.4g} J; "
-          f"within a period it fluctuates by {fluctuation:.3g}")
+    fluctuation = np.ptp(energy[starts[0] :]) / oscillation
+    print(
+        f"stuck pair, dt = {dt:.4g} s ({len(starts)} oscillations in {STEPS} steps): energy averaged over "
+        f"{periods} periods drifts by {drift:.3g} of the oscillation energy {oscillation:.4g} J; "
+        f"within a period it fluctuates by {fluctuation:.3g}"
+    )
     # formation: U = 0 at first touch, so the energy right after it is the impact energy, up to the
     # force jump (-8/9 F_C) acting over the part of the step after touch, <= (8/9) F_C V dt (12.4)
     formed = int(np.argmax(touching))
@@ -183,8 +199,10 @@ def test_bouncing_jkr_pair_loses_the_hysteresis_energy(lammps, tmp_path, refinem
     assert formation_change < 8 / 9 * scales.F_C * speed * dt  # 12.4, as for the stuck pair
     loss = (ke0 - trace.ke[-1]) / (scales.F_C * scales.delta_C)
     jump = speed * dt / scales.delta_C
-    print(f"bouncing pair, dt = {dt:.4g} s (V dt/delta_C = {jump:.3g}): energy lost {loss:.5f} F_C delta_C "
-          f"(9.1: {HYSTERESIS_LOSS}), error {abs(loss - HYSTERESIS_LOSS) / HYSTERESIS_LOSS:.3g}")
+    print(
+        f"bouncing pair, dt = {dt:.4g} s (V dt/delta_C = {jump:.3g}): energy lost {loss:.5f} F_C delta_C "
+        f"(9.1: {HYSTERESIS_LOSS}), error {abs(loss - HYSTERESIS_LOSS) / HYSTERESIS_LOSS:.3g}"
+    )
     # 12.4: the force jumps at formation (-8/9 F_C) and break (-5/9 F_C) each cost up to F_jump x (V dt)
     assert loss == pytest.approx(HYSTERESIS_LOSS, abs=(8 / 9 + 5 / 9) * jump)
     # and without the jumps the loss is the exact one: at the fine step within 1 %

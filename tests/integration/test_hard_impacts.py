@@ -12,6 +12,7 @@ Asserted, per impact:
   energy away), and at V/v* > 1000 is within 1 % of e: the ODE gives e_eff/e = 0.9953 at V/v* = 1650
   (the §9.3 trend: e_eff -> e as V/v* grows), plus 0.5 % for the time discretisation.
 """
+
 import math
 
 import numpy as np
@@ -25,11 +26,14 @@ SPEED = 10.0  # m/s, relative approach speed
 CASES = [(1e-6, 0.0), (1e-6, 0.5), (50e-6, 0.0), (50e-6, 0.5)]
 
 
-@pytest.mark.parametrize("radius,impact_parameter", CASES,
-                         ids=[f"r{r * 1e6:g}um-b{b:g}" for r, b in CASES])
+@pytest.mark.parametrize("radius,impact_parameter", CASES, ids=[f"r{r * 1e6:g}um-b{b:g}" for r, b in CASES])
 def test_fast_impact(lammps, tmp_path, radius, impact_parameter):
-    run_deck(lammps, "collision.lmp", tmp_path,
-             {"V": SPEED, "r1": radius, "r2": radius, "b": impact_parameter, "print_every": 1})
+    run_deck(
+        lammps,
+        "collision.lmp",
+        tmp_path,
+        {"V": SPEED, "r1": radius, "r2": radius, "b": impact_parameter, "print_every": 1},
+    )
     params = read_json(tmp_path / "params.json")
     result = read_json(tmp_path / "result.json")
     trace = read_table(tmp_path / "collision.txt")
@@ -50,9 +54,11 @@ def test_fast_impact(lammps, tmp_path, radius, impact_parameter):
     assert after_contact.size, "the contact never ended"
     e_n = -trace[after_contact[0], 4] / V_n
     assert e_n == pytest.approx(result["e_n"], rel=1e-6)
-    print(f"r = {radius:g} m, b = {impact_parameter}: dt = {params['dt']:.4g} s, V_n/v* = {V_n / v_star:.1f}, "
-          f"max overlap {max_overlap:.5g} m (ODE {oracle.max_overlap_ratio * delta_C:.5g}, Hertz {hertz:.5g}), "
-          f"e_n = {e_n:.5f} (ODE {oracle.restitution:.5f}, e = {params['e']})")
+    print(
+        f"r = {radius:g} m, b = {impact_parameter}: dt = {params['dt']:.4g} s, V_n/v* = {V_n / v_star:.1f}, "
+        f"max overlap {max_overlap:.5g} m (ODE {oracle.max_overlap_ratio * delta_C:.5g}, Hertz {hertz:.5g}), "
+        f"e_n = {e_n:.5f} (ODE {oracle.restitution:.5f}, e = {params['e']})"
+    )
 
     assert max_overlap < 1.1 * hertz
     assert max_overlap == pytest.approx(oracle.max_overlap_ratio * delta_C, rel=0.02)

@@ -10,6 +10,7 @@ the seeds: |x - mean| <= max(3 sigma, max - min) of the three other seeds. Beyon
 restart continues the same trajectory, final positions agree to ~1e-11 r_p): its final positions equal those
 of the uninterrupted run with its own seed within 1e-6 r_p.
 """
+
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -45,19 +46,25 @@ def test_killed_deposition_continues_into_the_seed_spread(lammps, tmp_path):
         seeds = [f.result() for f in plain_futures]
 
     planned_end = seeds[0][1]
-    print(f"killed after {info['restart_files_at_kill']} restart files (newest at step "
-          f"{info['newest_restart_step']}), continued from step {info['resumed_from_step']} to {resumed_end}")
+    print(
+        f"killed after {info['restart_files_at_kill']} restart files (newest at step "
+        f"{info['newest_restart_step']}), continued from step {info['resumed_from_step']} to {resumed_end}"
+    )
     for label, stats in [("killed+resumed seed 1", resumed)] + [(f"seed {s}", st) for s, (st, _) in zip(SEEDS, seeds)]:
-        print(f"  {label:22s} phi = {stats['phi']:.4f}, Z = {stats['Z_mean']:.3f}, h = {stats['h_rp']:.2f} r_p, "
-              f"N = {stats['n_atoms']}")
+        print(
+            f"  {label:22s} phi = {stats['phi']:.4f}, Z = {stats['Z_mean']:.3f}, h = {stats['h_rp']:.2f} r_p, "
+            f"N = {stats['n_atoms']}"
+        )
     assert info["resumed_from_step"] >= 2 * RESTART_EVERY, "the run was not killed mid-way"
     assert resumed_end == planned_end
     assert resumed["n_atoms"] == N and resumed["finite"]
     for key in ("phi", "Z_mean"):
         values = np.array([st[key] for st, _ in seeds])
         allowed = max(3 * values.std(ddof=1), np.ptp(values))
-        print(f"  {key}: seeds {values.mean():.4f} +- {values.std(ddof=1):.4f} (range {np.ptp(values):.4f}); "
-              f"resumed {resumed[key]:.4f}, allowed deviation {allowed:.4f}")
+        print(
+            f"  {key}: seeds {values.mean():.4f} +- {values.std(ddof=1):.4f} (range {np.ptp(values):.4f}); "
+            f"resumed {resumed[key]:.4f}, allowed deviation {allowed:.4f}"
+        )
         assert abs(resumed[key] - values.mean()) <= allowed
 
     resumed_atoms = read_last_dump(tmp_path / "killed" / "final_atoms.dump")

@@ -14,14 +14,25 @@ ranks to 1e-10 relative (newton on: 2 ranks against serial; newton off: 2 ranks 
 and serial newton off against newton on). A lost or mis-transferred history would change the trajectory at
 the first crossing (the sliding force reaches 2e-9 N = 0.03 F_C, the rolling torque 5e-16 N m).
 """
+
 import math
 
 import numpy as np
 import pytest
 
 from hard_oracle import deck_timestep
-from scene import (DENSITY, RADIUS, YOUNG, POISSON, equal_spheres, header, material_words, read_dump_local_frames,
-                   read_last_dump, read_table)
+from scene import (
+    DENSITY,
+    RADIUS,
+    YOUNG,
+    POISSON,
+    equal_spheres,
+    header,
+    material_words,
+    read_dump_local_frames,
+    read_last_dump,
+    read_table,
+)
 
 STEPS = 20_000
 BOX_X = 8 * RADIUS
@@ -52,8 +63,10 @@ def edge_script(newton: str, dt: float) -> str:
             w = rng.normal(0.0, 1e4, 3).tolist()
             p, v = p.tolist(), v.tolist()
             lines.append(f"create_atoms 1 single {p[0]!r} {p[1]!r} {p[2]!r}")
-            settings.append(f"set atom {atom} diameter {2 * RADIUS!r} density {DENSITY!r} "
-                            f"vx {v[0]!r} vy {v[1]!r} vz {v[2]!r} omega {w[0]!r} {w[1]!r} {w[2]!r}")
+            settings.append(
+                f"set atom {atom} diameter {2 * RADIUS!r} density {DENSITY!r} "
+                f"vx {v[0]!r} vy {v[1]!r} vz {v[2]!r} omega {w[0]!r} {w[1]!r} {w[2]!r}"
+            )
     lines += settings
     lines += [
         "pair_style jkr/marshall",
@@ -65,7 +78,7 @@ def edge_script(newton: str, dt: float) -> str:
         "compute pairs all pair/local p6 p7",
         "compute extremes all reduce min c_pairs[1] inputs local",
         "compute n_alive all reduce sum c_pairs[2] inputs local",
-        "fix trace all print 20 \"$(step) $(c_extremes:%.10g)\" file necks.txt screen no",
+        'fix trace all print 20 "$(step) $(c_extremes:%.10g)" file necks.txt screen no',
         "compute ids all property/local patom1 patom2",
         "compute history all pair/local p2 p3 p4 p6",
         f"dump contacts all local {STEPS // 10} contacts.dump c_ids[1] c_ids[2] c_history[1] c_history[2] "
@@ -94,25 +107,38 @@ def test_necks_across_rank_and_periodic_boundaries(lammps, tmp_path):
     scales = equal_spheres()
     dt = deck_timestep(scales.m_eff, scales.R, YOUNG, POISSON, 0.03, 2.0 * PULL, RADIUS, DENSITY)
     runs = {}
-    for label, np_, newton in (("serial", 1, "on"), ("2 ranks", 2, "on"), ("serial newton off", 1, "off"),
-                               ("2 ranks newton off", 2, "off")):
+    for label, np_, newton in (
+        ("serial", 1, "on"),
+        ("2 ranks", 2, "on"),
+        ("serial newton off", 1, "off"),
+        ("2 ranks newton off", 2, "off"),
+    ):
         workdir = tmp_path / label.replace(" ", "_")
         lammps.run(edge_script(newton, dt), workdir, np=np_)
-        runs[label] = (read_last_dump(workdir / "final.dump"), contact_table(workdir), read_table(workdir / "necks.txt"))
+        runs[label] = (
+            read_last_dump(workdir / "final.dump"),
+            contact_table(workdir),
+            read_table(workdir / "necks.txt"),
+        )
 
     atoms, contacts, necks = runs["serial"]
     assert np.isfinite(atoms).all()
     min_overlap = necks[:, 1].min() / scales.delta_C
     crossings = DRIFT[0] * STEPS * dt / BOX_X
-    print(f"dt = {dt:.4g} s: deepest neck {min_overlap:.3f} delta_C, each pair crossed the box {crossings:.2f} "
-          f"times; {len(contacts)} contacts alive at the end")
+    print(
+        f"dt = {dt:.4g} s: deepest neck {min_overlap:.3f} delta_C, each pair crossed the box {crossings:.2f} "
+        f"times; {len(contacts)} contacts alive at the end"
+    )
     assert -1.0 < min_overlap < -0.3
     assert crossings > 3
     assert len(contacts) == len(AXES) * 11, "a neck broke"
-    assert (atoms[:, 1].min() > 3 * BOX_X), "the pairs did not migrate"
+    assert atoms[:, 1].min() > 3 * BOX_X, "the pairs did not migrate"
 
-    for label, reference in (("2 ranks", "serial"), ("2 ranks newton off", "serial newton off"),
-                             ("serial newton off", "serial")):
+    for label, reference in (
+        ("2 ranks", "serial"),
+        ("2 ranks newton off", "serial newton off"),
+        ("serial newton off", "serial"),
+    ):
         atoms, contacts, _ = runs[reference]
         other_atoms, other_contacts, _ = runs[label]
         assert other_atoms.shape == atoms.shape and other_contacts.shape == contacts.shape
@@ -124,7 +150,9 @@ def test_necks_across_rank_and_periodic_boundaries(lammps, tmp_path):
         # differ between decompositions even when the trajectories are identical: reported, not asserted.
         history = np.abs(other_contacts[:, 3] - contacts[:, 3]).max() / np.abs(contacts[:, 3]).max()
         damped = max(np.abs(other_contacts[:, c] - contacts[:, c]).max() / np.abs(contacts[:, c]).max() for c in (2, 4))
-        print(f"{label} vs {reference}: positions {position:.2g} r_p, velocities {velocity:.2g}, spins {spin:.2g}, "
-              f"|M_R| {history:.2g} (relative); |F_S|, |M_t| from compute pair/local {damped:.2g}")
+        print(
+            f"{label} vs {reference}: positions {position:.2g} r_p, velocities {velocity:.2g}, spins {spin:.2g}, "
+            f"|M_R| {history:.2g} (relative); |F_S|, |M_t| from compute pair/local {damped:.2g}"
+        )
         assert np.array_equal(other_contacts[:, :2], contacts[:, :2])
         assert max(position, velocity, spin, history) < 1e-10

@@ -12,13 +12,24 @@ LAMMPS needs for it, `neighbor ... multi` with `comm_modify mode multi` (binning
    the wall, small-large contacts form, and a forced rebuild every step for 50 steps at the end loses no
    alive contact (the same id pairs are alive before and after).
 """
+
 import math
 
 import numpy as np
 import pytest
 
 from hard_oracle import deck_timestep
-from scene import DENSITY, POISSON, YOUNG, JkrScales, effective_modulus, header, material_words, read_dump_local_frames, sphere_mass
+from scene import (
+    DENSITY,
+    POISSON,
+    YOUNG,
+    JkrScales,
+    effective_modulus,
+    header,
+    material_words,
+    read_dump_local_frames,
+    sphere_mass,
+)
 
 LARGE, SMALL = 5e-6, 0.5e-6
 SMALL_COUNT = 150
@@ -110,6 +121,7 @@ def deposition_script(dt: float, fall_steps: int, hold_steps: int, rng) -> str:
         for _ in range(count):
             for _attempt in range(10000):
                 p = np.array([rng.uniform(0, L), rng.uniform(0, L), rng.uniform(*z_range)])
+
                 def gap(q):  # minimum image in x and y
                     d = p - q
                     d[:2] -= L * np.round(d[:2] / L)
@@ -182,10 +194,12 @@ def test_polydisperse_mixture_deposits_and_settles(lammps, tmp_path):
     types = {int(r[0]): int(r[1]) for r in final}
     small_large = sum(1 for a, b in before if types[a] != types[b])
     necked = int((frames[0][1][:, 3] == 2).sum())
-    print(f"dt = {dt:.4g} s, {fall_steps} + {hold_steps} steps: KE {ke[0]:.3g} -> {ke[-1]:.3g} J, largest move "
-          f"over the hold {moved / SMALL:.3g} r_small, largest speed {speed:.3g} m/s; {len(before)} alive contacts "
-          f"({small_large} small-large, {necked} necked) before 50 forced rebuilds, {len(after)} after; "
-          f"lost {len(before - after)}, new {len(after - before)}")
+    print(
+        f"dt = {dt:.4g} s, {fall_steps} + {hold_steps} steps: KE {ke[0]:.3g} -> {ke[-1]:.3g} J, largest move "
+        f"over the hold {moved / SMALL:.3g} r_small, largest speed {speed:.3g} m/s; {len(before)} alive contacts "
+        f"({small_large} small-large, {necked} necked) before 50 forced rebuilds, {len(after)} after; "
+        f"lost {len(before - after)}, new {len(after - before)}"
+    )
     # settled: over the hold no centre moves more than r_small (a sphere still falling would cover
     # SMALL_SPEED * HOLD_TIME = 20 r_small; measured: up to 0.4 r_small, small spheres riding on large ones
     # that rock in the undamped rolling mode, D4), and the kinetic energy fell by > 100

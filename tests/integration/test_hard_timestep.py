@@ -11,6 +11,7 @@
   became infinite upstream (fix addforce with an infinite force) stops the run with the atom and the quantity
   ("non-finite position") before any dump is written with it.
 """
+
 import math
 import re
 
@@ -25,14 +26,18 @@ ROUNDING = 1e-3  # the warning's allowance for the decks' own arithmetic
 
 
 def advised(times: dict[str, float]) -> float:
-    return min(CONTACT_FRACTION * times["hertz"], CONTACT_FRACTION * times["jkr"], RAYLEIGH_FRACTION * times["rayleigh"])
+    return min(
+        CONTACT_FRACTION * times["hertz"], CONTACT_FRACTION * times["jkr"], RAYLEIGH_FRACTION * times["rayleigh"]
+    )
 
 
 def reported_times(log: str) -> dict[str, float]:
     times = {}
-    for key, pattern in (("hertz", r"Hertz contact time at impact speed \S+ m/s \(types 1 1\): (\S+) s"),
-                         ("jkr", r"JKR oscillation period 6.313 t\* \(types 1 1\):\s+(\S+) s"),
-                         ("rayleigh", r"Rayleigh time \(type 1\):\s+(\S+) s")):
+    for key, pattern in (
+        ("hertz", r"Hertz contact time at impact speed \S+ m/s \(types 1 1\): (\S+) s"),
+        ("jkr", r"JKR oscillation period 6.313 t\* \(types 1 1\):\s+(\S+) s"),
+        ("rayleigh", r"Rayleigh time \(type 1\):\s+(\S+) s"),
+    ):
         match = re.search(pattern, log)
         assert match, f"no '{key}' line in the pair style's report"
         times[key] = float(match.group(1))
@@ -52,12 +57,17 @@ def test_timestep_advice_and_warning(lammps, tmp_path, dt_factor, warns):
         "rayleigh": math.pi * RADIUS * math.sqrt(DENSITY / G) / (0.1631 * POISSON + 0.8766),
     }
     times = reported_times(result.output)
-    print(f"dt_factor {dt_factor}: dt = {params['dt']:.4g} s; reported {times}; expected "
-          f"{ {k: float(f'{v:.6g}') for k, v in expected.items()} }")
+    print(
+        f"dt_factor {dt_factor}: dt = {params['dt']:.4g} s; reported {times}; expected "
+        f"{ {k: float(f'{v:.6g}') for k, v in expected.items()} }"
+    )
     for key in expected:
         assert times[key] == pytest.approx(expected[key], rel=1e-4)
-    warning = re.search(r"WARNING: jkr/marshall: timestep (\S+) s exceeds the advised min\(t_c/50, T0/50, T_R/5\) "
-                        r"\(physics.md 12.5\); use timestep <= (\S+)", result.output)
+    warning = re.search(
+        r"WARNING: jkr/marshall: timestep (\S+) s exceeds the advised min\(t_c/50, T0/50, T_R/5\) "
+        r"\(physics.md 12.5\); use timestep <= (\S+)",
+        result.output,
+    )
     assert (warning is not None) == warns
     assert (params["dt"] > advised(expected) * (1 + ROUNDING)) == warns
     # the deck's rule at dt_factor 0.02 is the advice itself
@@ -70,10 +80,15 @@ def test_timestep_advice_and_warning(lammps, tmp_path, dt_factor, warns):
 LATTICE = 4  # cells per side of the packing that is made to diverge
 DT_UNIT = 8.65398e-10  # s: T_R/10 of r = 1 um, the unit of the time steps tried below
 # the pair style's advice for this packing (impact_speed 1 m/s): t_c(1 m/s)/50 (physics.md (9.5), 12.5)
-ADVISED = CONTACT_FRACTION * 2.86827 * (equal_spheres().m_eff ** 2
-                                        / (equal_spheres().R * equal_spheres().E_eff ** 2 * 1.0)) ** 0.2
-OVERLAP_ERROR = re.compile(r"ERROR.*jkr/marshall: atoms (\d+) and (\d+) overlap by (\S+) m, more than the smaller "
-                           r"radius (\S+) m, at step (\d+)")
+ADVISED = (
+    CONTACT_FRACTION
+    * 2.86827
+    * (equal_spheres().m_eff ** 2 / (equal_spheres().R * equal_spheres().E_eff ** 2 * 1.0)) ** 0.2
+)
+OVERLAP_ERROR = re.compile(
+    r"ERROR.*jkr/marshall: atoms (\d+) and (\d+) overlap by (\S+) m, more than the smaller "
+    r"radius (\S+) m, at step (\d+)"
+)
 
 
 def packing_script(dt: float) -> str:
@@ -113,8 +128,7 @@ def test_divergence_stops_with_the_atoms_named(lammps, tmp_path, factor, diverge
     values = dumped_values(tmp_path / "positions.dump")
     assert values.size and np.isfinite(values).all(), "NaN or inf written to the dump"
     match = OVERLAP_ERROR.search(result.output)
-    print(f"dt = {dt / ADVISED:.3g} x advised: exit {result.returncode}; "
-          + (match.group(0) if match else "no error"))
+    print(f"dt = {dt / ADVISED:.3g} x advised: exit {result.returncode}; " + (match.group(0) if match else "no error"))
     if not diverges:
         assert result.returncode == 0 and match is None
         return
@@ -128,7 +142,9 @@ def test_divergence_stops_with_the_atoms_named(lammps, tmp_path, factor, diverge
 
 
 def test_coincident_spheres_stop_at_step_zero(lammps, tmp_path):
-    script = header((-1e-5, 1e-5, -1e-5, 1e-5, -1e-5, 1e-5)) + f"""create_atoms 1 single 0 0 0
+    script = (
+        header((-1e-5, 1e-5, -1e-5, 1e-5, -1e-5, 1e-5))
+        + f"""create_atoms 1 single 0 0 0
 create_atoms 1 single 3e-6 0 0
 create_atoms 1 single 0 0 0
 set type 1 diameter {2 * RADIUS!r} density {DENSITY!r}
@@ -139,6 +155,7 @@ timestep 1e-10
 fix integrate all nve/sphere
 run 10
 """
+    )
     result = lammps.run(script, tmp_path, check=False)
     match = OVERLAP_ERROR.search(result.output)
     assert result.returncode != 0 and match, result.output[-1500:]
@@ -147,7 +164,9 @@ run 10
 
 
 def test_infinite_position_upstream_is_named(lammps, tmp_path):
-    script = header((-1e-5, 1e-5, -1e-5, 1e-5, -1e-5, 1e-5)) + f"""create_atoms 1 single 0 0 0
+    script = (
+        header((-1e-5, 1e-5, -1e-5, 1e-5, -1e-5, 1e-5))
+        + f"""create_atoms 1 single 0 0 0
 create_atoms 1 single 1.999e-6 0 0
 set type 1 diameter {2 * RADIUS!r} density {DENSITY!r}
 pair_style jkr/marshall
@@ -162,6 +181,7 @@ fix integrate all nve/sphere
 dump positions all custom 1 positions.dump id x y z vx vy vz
 run 3
 """
+    )
     result = lammps.run(script, tmp_path, check=False)
     match = re.search(r"ERROR.*jkr/marshall: atom (\d+) has a non-finite (position|velocity) \((\S+), ", result.output)
     assert result.returncode != 0 and match, result.output[-1500:]

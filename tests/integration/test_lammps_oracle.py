@@ -5,6 +5,7 @@ implements (cohesion gamma = w/2, closed-form a(delta) vs LAMMPS's quartic root,
 two-sphere collisions, head-on and oblique, sticking and bouncing, must follow the same trajectory.
 pair granular gets zero damping (viscoelastic eta_n0 = 0) and no tangential force (linear_nohistory 0 0).
 """
+
 import numpy as np
 import pytest
 
@@ -18,8 +19,10 @@ SPEEDS_V_STAR = [0.5, 0.8, 1.2, 2.0, 5.0]  # stick below, bounce above 0.9613 v*
 OURS = "pair_style jkr/marshall break pulloff damping off sliding off rolling off twisting off"
 OURS_COEFF = f"pair_coeff * * {material_words()}"
 ORACLE = "pair_style granular"
-ORACLE_COEFF = (f"pair_coeff * * jkr {YOUNG!r} 0.0 {POISSON!r} {WORK_OF_ADHESION / 2!r} "
-                "damping viscoelastic tangential linear_nohistory 0.0 0.0")
+ORACLE_COEFF = (
+    f"pair_coeff * * jkr {YOUNG!r} 0.0 {POISSON!r} {WORK_OF_ADHESION / 2!r} "
+    "damping viscoelastic tangential linear_nohistory 0.0 0.0"
+)
 
 
 @pytest.mark.parametrize("offset", [0.0, 0.6], ids=["head-on", "oblique"])
@@ -48,8 +51,10 @@ def test_trajectories_match_pair_granular_jkr(lammps, tmp_path, offset):
         worst_gap = max(worst_gap, np.max(np.abs(gap_ours - gap_oracle)) / s.delta_C)
         worst_velocity = max(worst_velocity, np.max(np.linalg.norm(rel_v_ours - rel_v_oracle, axis=1)) / speed)
         stuck += gap_ours[-1] < 0.5 * s.delta_C
-    print(f"offset {offset}: max |gap difference| = {worst_gap:.3e} delta_C, "
-          f"max |relative velocity difference| = {worst_velocity:.3e} V; {stuck} of {len(impacts)} stuck")
+    print(
+        f"offset {offset}: max |gap difference| = {worst_gap:.3e} delta_C, "
+        f"max |relative velocity difference| = {worst_velocity:.3e} V; {stuck} of {len(impacts)} stuck"
+    )
     assert 0 < stuck < len(impacts), "the scene must contain sticking and bouncing collisions"
     assert worst_gap < 1e-6
     assert worst_velocity < 1e-6

@@ -7,14 +7,28 @@ rolled (Omega along y) and twisted (Omega along the normal z) on sphere 1. Once 
 clamped: |F_S| = mu |F_ne + 2 F_C| (5.5), |M_R| = 4 F_C x^{3/2} theta R (6.4)-(6.5),
 |M_t| = (3 pi / 16) a F_crit (7.4); at equilibrium 2 mu F_C, 4 F_C theta R and (3 pi/16) a0 2 mu F_C.
 """
+
 import math
 
 import numpy as np
 import pytest
 
-from scene import (EQUILIBRIUM_OVERLAP_RATIO, MU, RADIUS, THETA, JkrScales, effective_modulus, held_pairs_script,
-                   equal_spheres, header, material_words, read_dump_local_frames, read_table, sphere_mass,
-                   WORK_OF_ADHESION)
+from scene import (
+    EQUILIBRIUM_OVERLAP_RATIO,
+    MU,
+    RADIUS,
+    THETA,
+    JkrScales,
+    effective_modulus,
+    held_pairs_script,
+    equal_spheres,
+    header,
+    material_words,
+    read_dump_local_frames,
+    read_table,
+    sphere_mass,
+    WORK_OF_ADHESION,
+)
 
 TWIST_COEFF = 3 * math.pi / 16  # D3 default
 
@@ -45,15 +59,22 @@ def test_sliding_rolling_twisting_limits(lammps, tmp_path, twist_coeff):
         radius = series(atom, 6)
         x = radius / s.a0
         F_crit = MU * np.abs(F_ne + 2 * s.F_C)
-        limit = {"sliding": F_crit,
-                 "rolling": 4 * s.F_C * x**1.5 * THETA * s.R,
-                 "twisting": twist_coeff * radius * F_crit}[name]
+        limit = {
+            "sliding": F_crit,
+            "rolling": 4 * s.F_C * x**1.5 * THETA * s.R,
+            "twisting": twist_coeff * radius * F_crit,
+        }[name]
         value = series(atom, column)
-        equilibrium_limit = {"sliding": 2 * MU * s.F_C, "rolling": 4 * s.F_C * THETA * s.R,
-                             "twisting": twist_coeff * s.a0 * 2 * MU * s.F_C}[name]
+        equilibrium_limit = {
+            "sliding": 2 * MU * s.F_C,
+            "rolling": 4 * s.F_C * THETA * s.R,
+            "twisting": twist_coeff * s.a0 * 2 * MU * s.F_C,
+        }[name]
         late = slice(len(value) * 3 // 4, None)
-        print(f"{name}: first sample {value[1] / limit[1]:.4f} of the limit, last {value[-1]:.6e} "
-              f"(limit {limit[-1]:.6e}, equilibrium value {equilibrium_limit:.6e})")
+        print(
+            f"{name}: first sample {value[1] / limit[1]:.4f} of the limit, last {value[-1]:.6e} "
+            f"(limit {limit[-1]:.6e}, equilibrium value {equilibrium_limit:.6e})"
+        )
         assert value[1] < 0.7 * limit[1], f"{name} spring must start below its limit"
         assert np.max(np.abs(value[late] / limit[late] - 1.0)) < 1e-6, f"{name} must sit at its limit"
         assert value[-1] == pytest.approx(equilibrium_limit, rel=1e-3)
@@ -72,7 +93,9 @@ def test_spinning_sphere_on_wall_stops_rolling(lammps, tmp_path):
     z0 = RADIUS - EQUILIBRIUM_OVERLAP_RATIO * wall.delta_C
     omega0 = 1e6  # rad/s: surface speed 1 m/s, far above the rolling spring's elastic range
     dt, steps = 1e-10, 20000
-    script = header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, 0.0, 4 * RADIUS)) + f"""
+    script = (
+        header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, 0.0, 4 * RADIUS))
+        + f"""
 create_atoms 1 single 0 0 {z0!r}
 set type 1 diameter {2 * RADIUS!r}
 set type 1 density 2500
@@ -93,6 +116,7 @@ variable wy equal c_spin_sum
 fix out all print 100 "${{s}} ${{x}} ${{z}} ${{vx}} ${{wy}}" file roll.txt screen no
 run {steps}
 """
+    )
     lammps.run(script, tmp_path)
     t = read_table(tmp_path / "roll.txt")
     x, z, vx, wy = t[:, 1], t[:, 2], t[:, 3], t[:, 4]
@@ -101,16 +125,19 @@ run {steps}
     # rolling phase: kinetic energy (7/10) m v^2 spent against the limit torque M = 4 F_C theta r
     rolled = 0.7 * m * v_roll**2 / (4 * wall.F_C * THETA * RADIUS / RADIUS)
     last = slice(len(x) * 3 // 4, None)
-    print(f"peak vx {vx.max():.4f} m/s (2/7 w0 r = {v_roll:.4f}), rolled {x[-1]:.4e} m "
-          f"(energy estimate {rolled:.4e} m)")
+    print(
+        f"peak vx {vx.max():.4f} m/s (2/7 w0 r = {v_roll:.4f}), rolled {x[-1]:.4e} m (energy estimate {rolled:.4e} m)"
+    )
     assert vx.max() == pytest.approx(v_roll, rel=0.05)
     assert x[-1] == pytest.approx(rolled, rel=0.2)
     # stopped: over the last quarter it only rocks within the rolling spring's range theta r. Without
     # rolling damping (6.6, D4) it keeps at most the spring's energy at the limit, k_R xi_crit^2 / (2 R)
     # = 2 F_C theta^2 r, as rolling kinetic energy (7/10) m v^2.
     v_rocking = math.sqrt(2 * wall.F_C * THETA**2 * RADIUS / (0.7 * m))
-    print(f"last quarter: x range {np.ptp(x[last]):.3e} m, max |vx| {np.abs(vx[last]).max():.4f} m/s "
-          f"(spring bound {v_rocking:.4f}), max |w| r {np.abs(wy[last]).max() * RADIUS:.4f} m/s")
+    print(
+        f"last quarter: x range {np.ptp(x[last]):.3e} m, max |vx| {np.abs(vx[last]).max():.4f} m/s "
+        f"(spring bound {v_rocking:.4f}), max |w| r {np.abs(wy[last]).max() * RADIUS:.4f} m/s"
+    )
     assert np.ptp(x[last]) < 2 * THETA * RADIUS
     assert np.abs(vx[last]).max() < 1.05 * v_rocking
     assert np.abs(wy[last]).max() * RADIUS < 1.05 * v_rocking

@@ -10,8 +10,16 @@ along the way, and single() (compute pair/local) against the force the pair styl
 import numpy as np
 import pytest
 
-from scene import (EQUILIBRIUM_OVERLAP_RATIO, PULLOFF_OVERLAP_RATIO, RADIUS, contact_radius_ratio,
-                   equal_spheres, header, material_words, read_table)
+from scene import (
+    EQUILIBRIUM_OVERLAP_RATIO,
+    PULLOFF_OVERLAP_RATIO,
+    RADIUS,
+    contact_radius_ratio,
+    equal_spheres,
+    header,
+    material_words,
+    read_table,
+)
 
 PULL_SPEED = 1.0  # m/s; irrelevant for the force without damping
 STEP_OVERLAP_RATIO = 0.002  # overlap change per step in units of delta_C
@@ -23,7 +31,9 @@ def run_pulloff(lammps, tmp_path, break_rule):
     start_overlap = EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
     end_ratio = -1.0 if break_rule == "neck" else PULLOFF_OVERLAP_RATIO
     steps = int((EQUILIBRIUM_OVERLAP_RATIO - end_ratio + 0.2) / STEP_OVERLAP_RATIO)
-    script = header((-4 * RADIUS, 8 * RADIUS, -3 * RADIUS, 3 * RADIUS, -3 * RADIUS, 3 * RADIUS)) + f"""
+    script = (
+        header((-4 * RADIUS, 8 * RADIUS, -3 * RADIUS, 3 * RADIUS, -3 * RADIUS, 3 * RADIUS))
+        + f"""
 create_atoms 1 single 0 0 0
 create_atoms 1 single {2 * RADIUS - start_overlap!r} 0 0
 set type 1 diameter {2 * RADIUS!r}
@@ -48,11 +58,15 @@ fix out all print 1 "${{s}} ${{force}} ${{radius}} ${{state}} ${{gap}} ${{fx2}}"
 thermo_modify format float %.17g
 run {steps}
 """
+    )
     lammps.run(script, tmp_path)
     table = read_table(tmp_path / "pull.txt")
     return s, {
-        "force": table[:, 1], "radius": table[:, 2], "state": table[:, 3],
-        "overlap": 2 * RADIUS - table[:, 4], "atom_force": table[:, 5],
+        "force": table[:, 1],
+        "radius": table[:, 2],
+        "state": table[:, 3],
+        "overlap": 2 * RADIUS - table[:, 4],
+        "atom_force": table[:, 5],
     }
 
 

@@ -21,21 +21,32 @@ import numpy as np
 import pytest
 
 from adpack import cli
-from scene import (EQUILIBRIUM_OVERLAP_RATIO, MU, RADIUS, THETA, WORK_OF_ADHESION, YOUNG, equal_spheres,
-                   held_pairs_script, material_words, read_dump_local_frames)
+from scene import (
+    EQUILIBRIUM_OVERLAP_RATIO,
+    MU,
+    RADIUS,
+    THETA,
+    WORK_OF_ADHESION,
+    YOUNG,
+    equal_spheres,
+    held_pairs_script,
+    material_words,
+    read_dump_local_frames,
+)
 
 LAMBDAS = (0.01, 0.001)
 
 
 def scaled(lam: float) -> dict[str, float]:
     """The model material of docs/reduced_stiffness.md."""
-    s = lam ** 0.4
-    return {"E": YOUNG * lam, "w": WORK_OF_ADHESION * s, "mu": MU / s, "twist_limit": 3 * math.pi / 16 * lam ** 0.2}
+    s = lam**0.4
+    return {"E": YOUNG * lam, "w": WORK_OF_ADHESION * s, "mu": MU / s, "twist_limit": 3 * math.pi / 16 * lam**0.2}
 
 
 def run_deck(lammps, capsys, scene: str, out, *params: str) -> dict:
-    code = cli.main(["run", scene, "--out", str(out), "--lmp", str(lammps.lmp), "--plugin", str(lammps.plugin),
-                     *params])
+    code = cli.main(
+        ["run", scene, "--out", str(out), "--lmp", str(lammps.lmp), "--plugin", str(lammps.plugin), *params]
+    )
     captured = capsys.readouterr()
     assert code == 0, captured.err
     return json.loads((out / "params.json").read_text())
@@ -51,16 +62,20 @@ def test_deck_keeps_the_physical_material_and_scales_the_model(lammps, tmp_path,
     assert physical["E_model"] == physical["E"] and physical["w_model"] == physical["w"]
     # v* kept, t* and the time step stretched by lambda^(-2/5) (t_c decides at both)
     assert reduced["v_star"] == pytest.approx(physical["v_star"], rel=1e-9)
-    assert reduced["t_star"] / physical["t_star"] == pytest.approx(0.01 ** -0.4, rel=1e-9)
-    assert reduced["dt"] / physical["dt"] == pytest.approx(0.01 ** -0.4, rel=1e-9)
-    assert reduced["F_C"] / physical["F_C"] == pytest.approx(0.01 ** 0.4, rel=1e-9)
+    assert reduced["t_star"] / physical["t_star"] == pytest.approx(0.01**-0.4, rel=1e-9)
+    assert reduced["dt"] / physical["dt"] == pytest.approx(0.01**-0.4, rel=1e-9)
+    assert reduced["F_C"] / physical["F_C"] == pytest.approx(0.01**0.4, rel=1e-9)
     # the deck's copy of the scaling rule agrees with the pair style's (core) one: the pair style reports
     # the characteristic times of the material it runs, and it does not warn about the deck's dt
     log = (tmp_path / "l001" / "log.lammps").read_text()
-    reported = {key: float(re.search(pattern + r"\s*([0-9.eE+-]+) s", log).group(1)) for key, pattern in
-                (("t_hertz", r"Hertz contact time at impact speed [0-9.]+ m/s \(types 1 1\):"),
-                 ("T_jkr", r"JKR oscillation period 6\.313 t\* \(types 1 1\):"),
-                 ("T_rayleigh", r"Rayleigh time \(type 1\):"))}
+    reported = {
+        key: float(re.search(pattern + r"\s*([0-9.eE+-]+) s", log).group(1))
+        for key, pattern in (
+            ("t_hertz", r"Hertz contact time at impact speed [0-9.]+ m/s \(types 1 1\):"),
+            ("T_jkr", r"JKR oscillation period 6\.313 t\* \(types 1 1\):"),
+            ("T_rayleigh", r"Rayleigh time \(type 1\):"),
+        )
+    }
     for key, value in reported.items():
         assert value == pytest.approx(reduced[key], rel=1e-5), key
     assert "WARNING" not in log
@@ -76,8 +91,20 @@ def test_head_on_impact_outcome_is_kept(lammps, tmp_path, capsys, lam):
     for name, factor in (("physical", 1.0), ("reduced", lam)):
         for V in ("0.5", "0.6"):
             out = tmp_path / f"{name}-{V}"
-            run_deck(lammps, capsys, "collision", out, "--V", V, "--e", "0.7", "--stiffness_scale", repr(factor),
-                     "--dt_factor", "0.002")
+            run_deck(
+                lammps,
+                capsys,
+                "collision",
+                out,
+                "--V",
+                V,
+                "--e",
+                "0.7",
+                "--stiffness_scale",
+                repr(factor),
+                "--dt_factor",
+                "0.002",
+            )
             outcomes[name, V] = json.loads((out / "result.json").read_text())
     assert outcomes["physical", "0.5"]["stuck"] == 1 and outcomes["reduced", "0.5"]["stuck"] == 1
     e_phys, e_red = outcomes["physical", "0.6"]["e_n"], outcomes["reduced", "0.6"]["e_n"]
@@ -128,7 +155,7 @@ def test_sliding_rolling_and_twisting_limits_and_springs_are_kept(lammps, tmp_pa
         series[name] = {"sliding": values(1, 3), "rolling": values(3, 4), "twisting": values(5, 5)}
         # each ends at its equilibrium limit: 2 mu F_C, 4 F_C theta R (9.9), in the model's F_C and mu
         assert series[name]["sliding"][-1] == pytest.approx(2 * m["mu"] * s.F_C, rel=1e-3)
-        assert series[name]["rolling"][-1] == pytest.approx(4 * s.F_C / lam ** 0.4 * THETA * s.R, rel=1e-3)
+        assert series[name]["rolling"][-1] == pytest.approx(4 * s.F_C / lam**0.4 * THETA * s.R, rel=1e-3)
     phys, red = series["physical"], series["reduced"]
     for effect in ("sliding", "rolling", "twisting"):
         assert red[effect][-1] == pytest.approx(phys[effect][-1], rel=1e-2), f"{effect} limit"
@@ -145,8 +172,24 @@ def test_deposition_auto_scale_follows_the_sticking_speed(lammps, tmp_path, caps
     critical sticking speed, V_cr = 3.3628 v* at e = 0.7 (physics.md 9.3; v* is the same in the model), else
     1. Ad = 48: U = 0.505 m/s < V_cr = 0.530 m/s; Ad = 1: U = 3.50 m/s. Only the set-up is run."""
     out = tmp_path / "run"
-    code = cli.main(["run", "deposition", "--out", str(out), "--lmp", str(lammps.lmp), "--plugin",
-                     str(lammps.plugin), "--N", "3", "--Ad", repr(Ad), "--max_steps", "10"])
+    code = cli.main(
+        [
+            "run",
+            "deposition",
+            "--out",
+            str(out),
+            "--lmp",
+            str(lammps.lmp),
+            "--plugin",
+            str(lammps.plugin),
+            "--N",
+            "3",
+            "--Ad",
+            repr(Ad),
+            "--max_steps",
+            "10",
+        ]
+    )
     capsys.readouterr()
     assert code == 3  # the step limit, by design: params.json is what is tested
     p = json.loads((out / "params.json").read_text())

@@ -7,11 +7,21 @@ e = 0.9 and 6.0572 v* for e = 0.5 (§9.3 table). A sphere (r, m) hitting the wal
 m* = m: here two spheres of radius 2r and density rho/4, which must stick below and bounce above the
 same speed as the wall impact.
 """
+
 import pytest
 
 from impacts import ImpactType, bisect_critical_speeds, impact_script, stuck_flags
-from scene import (DENSITY, PULLOFF_OVERLAP_RATIO, RADIUS, JkrScales, effective_modulus, equal_spheres,
-                   material_words, sphere_mass, WORK_OF_ADHESION)
+from scene import (
+    DENSITY,
+    PULLOFF_OVERLAP_RATIO,
+    RADIUS,
+    JkrScales,
+    effective_modulus,
+    equal_spheres,
+    material_words,
+    sphere_mass,
+    WORK_OF_ADHESION,
+)
 
 DT = 1e-11  # s: t*/1000 and delta_C / V ~ 1e-3 .. 5e-3 at the critical speeds
 DURATION_T_STAR = 40  # run length in units of t*: every bouncing impact has broken by then
@@ -46,19 +56,25 @@ def test_sticking_velocity_neck_rule_and_wall(lammps, tmp_path):
     """Undamped, e = 0.9 and e = 0.5 sphere pairs (break neck) and the wall against its equivalent pair."""
     m = sphere_mass()
     wall_equivalent = JkrScales(R=RADIUS, m_eff=m, E_eff=effective_modulus(), w=WORK_OF_ADHESION)
-    kinds = [ImpactType(1, RADIUS, DENSITY), ImpactType(2, RADIUS, DENSITY), ImpactType(3, RADIUS, DENSITY),
-             ImpactType(4, RADIUS, DENSITY, wall=True), ImpactType(5, 2 * RADIUS, DENSITY / 4)]
+    kinds = [
+        ImpactType(1, RADIUS, DENSITY),
+        ImpactType(2, RADIUS, DENSITY),
+        ImpactType(3, RADIUS, DENSITY),
+        ImpactType(4, RADIUS, DENSITY, wall=True),
+        ImpactType(5, 2 * RADIUS, DENSITY / 4),
+    ]
     pair = equal_spheres()
     scales = [pair, pair, pair, wall_equivalent, wall_equivalent]
-    coeffs = "\n".join([
-        f"pair_coeff 1 1 {material_words(e=1.0)}",
-        f"pair_coeff 2 2 {material_words(e=0.9)}",
-        f"pair_coeff 3 3 {material_words(e=0.5)}",
-        f"pair_coeff 4 4 {material_words(e=1.0)}",
-        f"pair_coeff 5 5 {material_words(e=1.0)}",
-    ])
-    ratios, brackets = _critical_speeds(lammps, tmp_path, kinds, scales, "neck", coeffs,
-                                        wall_fix=material_words(e=1.0))
+    coeffs = "\n".join(
+        [
+            f"pair_coeff 1 1 {material_words(e=1.0)}",
+            f"pair_coeff 2 2 {material_words(e=0.9)}",
+            f"pair_coeff 3 3 {material_words(e=0.5)}",
+            f"pair_coeff 4 4 {material_words(e=1.0)}",
+            f"pair_coeff 5 5 {material_words(e=1.0)}",
+        ]
+    )
+    ratios, brackets = _critical_speeds(lammps, tmp_path, kinds, scales, "neck", coeffs, wall_fix=material_words(e=1.0))
     names = ["undamped", "e=0.9", "e=0.5", "wall", "wall-equivalent pair"]
     for name, ratio, (lo, hi), s in zip(names, ratios, brackets, scales):
         print(f"{name}: V_cr = {ratio:.5f} v*  (bracket {lo / s.v_star:.5f} .. {hi / s.v_star:.5f})")
@@ -77,7 +93,6 @@ def test_sticking_velocity_pulloff_rule(lammps, tmp_path):
     """Undamped pair with `break pulloff` (LAMMPS's break point): 0.9613 v*."""
     kinds = [ImpactType(1, RADIUS, DENSITY)]
     scales = [equal_spheres()]
-    ratios, _ = _critical_speeds(lammps, tmp_path, kinds, scales, "pulloff",
-                                 f"pair_coeff 1 1 {material_words(e=1.0)}")
+    ratios, _ = _critical_speeds(lammps, tmp_path, kinds, scales, "pulloff", f"pair_coeff 1 1 {material_words(e=1.0)}")
     print(f"pulloff: V_cr = {ratios[0]:.5f} v*")
     assert ratios[0] == pytest.approx(0.9613, rel=0.01)

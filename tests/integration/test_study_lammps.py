@@ -33,8 +33,24 @@ def count_launches(monkeypatch):
 
 def test_tiny_study_runs_resumes_and_redoes_a_killed_run(lammps, tmp_path, capsys, count_launches):
     out = tmp_path / "study"
-    argv = ["study", "--Ad", "48,2.4", "--seeds", "2", "--jobs", "2", "--out", str(out), "--bootstrap", "10",
-            "--lmp", str(lammps.lmp), "--plugin", str(lammps.plugin), *SMALL]
+    argv = [
+        "study",
+        "--Ad",
+        "48,2.4",
+        "--seeds",
+        "2",
+        "--jobs",
+        "2",
+        "--out",
+        str(out),
+        "--bootstrap",
+        "10",
+        "--lmp",
+        str(lammps.lmp),
+        "--plugin",
+        str(lammps.plugin),
+        *SMALL,
+    ]
     assert cli.main(argv) == 0, capsys.readouterr()
     text = capsys.readouterr().out
     assert len(count_launches) == 4 and text.count("start ") == 4 and text.count("end   ") == 4

@@ -1,19 +1,32 @@
 """At init the pair style reports the characteristic times of the smallest particles present (physics.md
 (9.5), (9.6), 12.5) and warns when the timestep exceeds the advised min(t_c/50, T0/50, T_R/5) (12.5)."""
+
 import math
 import re
 
 import pytest
 
-from scene import (DENSITY, POISSON, RADIUS, YOUNG, JkrScales, effective_modulus, header, material_words,
-                   sphere_mass, WORK_OF_ADHESION)
+from scene import (
+    DENSITY,
+    POISSON,
+    RADIUS,
+    YOUNG,
+    JkrScales,
+    effective_modulus,
+    header,
+    material_words,
+    sphere_mass,
+    WORK_OF_ADHESION,
+)
 
 IMPACT_SPEED = 2.0
 SMALL = 0.5 * RADIUS  # type 2
 
 
 def advice_run(lammps, workdir, dt):
-    script = header((0.0, 10 * RADIUS, 0.0, 10 * RADIUS, 0.0, 10 * RADIUS), ntypes=2) + f"""
+    script = (
+        header((0.0, 10 * RADIUS, 0.0, 10 * RADIUS, 0.0, 10 * RADIUS), ntypes=2)
+        + f"""
 create_atoms 1 single {2 * RADIUS!r} {2 * RADIUS!r} {2 * RADIUS!r}
 create_atoms 2 single {6 * RADIUS!r} {6 * RADIUS!r} {6 * RADIUS!r}
 create_atoms 2 single {6 * RADIUS!r} {6 * RADIUS!r} {2 * RADIUS!r}
@@ -27,6 +40,7 @@ timestep {dt!r}
 fix integrate all nve/sphere
 run 0
 """
+    )
     return lammps.run(script, workdir).log()
 
 
@@ -44,9 +58,11 @@ def test_characteristic_times_are_reported_for_the_smallest_pair(lammps, tmp_pat
     period = 6.31300 * JkrScales(R=R, m_eff=m_eff, E_eff=E, w=WORK_OF_ADHESION).t_star  # (9.6)
     shear = YOUNG / (2 * (1 + POISSON))
     rayleigh = math.pi * SMALL * math.sqrt(DENSITY / shear) / (0.1631 * POISSON + 0.8766)  # 12.5
-    for label, expected, types in ((f"Hertz contact time at impact speed {IMPACT_SPEED:g} m/s", hertz, "types 2 2"),
-                                   ("JKR oscillation period 6.313 t*", period, "types 2 2"),
-                                   ("Rayleigh time", rayleigh, "type 2")):
+    for label, expected, types in (
+        (f"Hertz contact time at impact speed {IMPACT_SPEED:g} m/s", hertz, "types 2 2"),
+        ("JKR oscillation period 6.313 t*", period, "types 2 2"),
+        ("Rayleigh time", rayleigh, "type 2"),
+    ):
         which, value = reported(log, label)
         print(f"{label}: {value:.6g} s ({which}), expected {expected:.6g} s")
         assert which == types

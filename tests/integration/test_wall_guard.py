@@ -3,6 +3,7 @@ is past the wall plane (placed there, or carried there by a time step far too la
 not finite stops the run with an error naming the atom, the wall and the quantity, instead of producing a
 force from a meaningless overlap. (An infinite position itself is caught first by LAMMPS's own "Non-numeric
 atom coords" check at the next neighbour check, so only the overlap cases are tested here.)"""
+
 import re
 
 import pytest
@@ -12,7 +13,9 @@ from scene import RADIUS, header, material_words
 
 def wall_scene(z0: float, vz: float, dt: float, steps: int) -> str:
     pair_lines = f"pair_style jkr/marshall\npair_coeff * * {material_words(e=0.7)}"
-    return header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, -20 * RADIUS, 20 * RADIUS)) + f"""
+    return (
+        header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, -20 * RADIUS, 20 * RADIUS))
+        + f"""
 create_atoms 1 single 0 0 {z0!r}
 set type 1 diameter {2 * RADIUS!r} density 2500
 velocity all set 0 0 {vz!r} units box
@@ -23,6 +26,7 @@ timestep {dt!r}
 fix integrate all nve/sphere
 run {steps}
 """
+    )
 
 
 def error_line(output: str) -> str:
@@ -35,8 +39,9 @@ def test_sphere_placed_beyond_the_wall_stops_at_step_0(lammps, tmp_path):
     result = lammps.run(wall_scene(z0=-0.1 * RADIUS, vz=0.0, dt=1e-10, steps=10), tmp_path, check=False)
     assert result.returncode != 0
     line = error_line(result.output)
-    match = re.search(r"atom (\d+) overlaps the lower wall by (\S+) m, more than its radius (\S+) m.* at step (\d+)",
-                      line)
+    match = re.search(
+        r"atom (\d+) overlaps the lower wall by (\S+) m, more than its radius (\S+) m.* at step (\d+)", line
+    )
     assert match, line
     assert int(match.group(1)) == 1 and int(match.group(4)) == 0
     assert float(match.group(2)) == pytest.approx(1.1 * RADIUS, rel=1e-6)

@@ -24,7 +24,11 @@ def _rows(columns: Mapping[str, np.ndarray]) -> str:
 
 
 def atoms_frame_text(
-    timestep: int, lo: Sequence[float], hi: Sequence[float], columns: Mapping[str, np.ndarray], boundary: str = "pp pp fm"
+    timestep: int,
+    lo: Sequence[float],
+    hi: Sequence[float],
+    columns: Mapping[str, np.ndarray],
+    boundary: str = "pp pp fm",
 ) -> str:
     """Text of one ``dump custom`` frame with the given columns (name -> values)."""
     n = len(next(iter(columns.values())))
@@ -33,7 +37,11 @@ def atoms_frame_text(
 
 
 def local_frame_text(
-    timestep: int, lo: Sequence[float], hi: Sequence[float], columns: Mapping[str, np.ndarray], boundary: str = "pp pp fm"
+    timestep: int,
+    lo: Sequence[float],
+    hi: Sequence[float],
+    columns: Mapping[str, np.ndarray],
+    boundary: str = "pp pp fm",
 ) -> str:
     """Text of one ``dump local`` frame with the given columns (name -> values)."""
     n = len(next(iter(columns.values())))
@@ -66,8 +74,9 @@ def write_packing_dump(path: Path, positions: np.ndarray, radii: np.ndarray, lo,
     return path
 
 
-def synthetic_contacts(positions: np.ndarray, radii: np.ndarray, box_side: float, rng: np.random.Generator,
-                       neck_gap: float = 0.0):
+def synthetic_contacts(
+    positions: np.ndarray, radii: np.ndarray, box_side: float, rng: np.random.Generator, neck_gap: float = 0.0
+):
     """A ``dump local`` table for the pairs of a packing, as the decks write it.
 
     Every pair closer than r_i + r_j + neck_gap is listed with id columns

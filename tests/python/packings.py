@@ -34,7 +34,9 @@ def fcc(n_cells: int, n_planes: int, diameter: float):
         for i in range(n_cells):
             for j in range(n_cells):
                 for base in ((0.0, 0.0), (0.5, 0.5)):
-                    points.append(((i + base[0] + shift) % n_cells * a, (j + base[1]) % n_cells * a, 0.5 * diameter + p * 0.5 * a))
+                    points.append(
+                        ((i + base[0] + shift) % n_cells * a, (j + base[1]) % n_cells * a, 0.5 * diameter + p * 0.5 * a)
+                    )
     positions = np.array(points)
     lo = np.zeros(3)
     hi = np.array([n_cells * a, n_cells * a, 0.5 * diameter + n_planes * a + 20 * diameter])

@@ -15,12 +15,15 @@ from adpack.analysis.adhesion import (
 )
 
 
-@pytest.mark.parametrize("rp, U0, w, expected", [
-    (1e-6, 0.5, 0.030, 48.0),   # Table III case a (r_p = 1 um, Table I)
-    (5e-6, 0.5, 0.030, 9.6),    # case b
-    (10e-6, 0.5, 0.030, 4.8),   # case c
-    (5e-6, 1.0, 0.030, 2.4),    # case d
-])
+@pytest.mark.parametrize(
+    "rp, U0, w, expected",
+    [
+        (1e-6, 0.5, 0.030, 48.0),  # Table III case a (r_p = 1 um, Table I)
+        (5e-6, 0.5, 0.030, 9.6),  # case b
+        (10e-6, 0.5, 0.030, 4.8),  # case c
+        (5e-6, 1.0, 0.030, 2.4),  # case d
+    ],
+)
 def test_adhesion_number_of_the_seed_cases(rp, U0, w, expected):
     # Ad = w / (2 rho U0^2 R), R = rp / 2, rho = 2500 kg/m^3
     assert adhesion_number(w, 2500.0, U0, rp) == pytest.approx(expected, rel=1e-12)
@@ -37,7 +40,15 @@ def test_bad_parameters_are_named():
 
 def test_regimes():
     assert [regime(a) for a in (1e-4, 0.01, 0.011, 0.5, 1.0, 19.9, 20.0, 500.0)] == [
-        "RCP", "RCP", "RLP", "RLP", "adhesion", "adhesion", "asymptotic", "asymptotic"]
+        "RCP",
+        "RCP",
+        "RLP",
+        "RLP",
+        "adhesion",
+        "adhesion",
+        "asymptotic",
+        "asymptotic",
+    ]
 
 
 def test_z_fit_reproduces_table_iii_in_the_adhesion_regime():

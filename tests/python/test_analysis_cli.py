@@ -12,8 +12,20 @@ from dump_text_writer import atoms_frame_text, local_frame_text, sphere_columns,
 from packings import random_sequential_addition
 
 SCALE = 1e-6  # lengths in metres, as the SI decks write them
-DESIGN_KEYS = ("h", "phi_slab", "Z_geometric_mean", "Z_geometric_hist", "Z_network_mean", "gr", "Ad", "regime",
-               "fn_theta", "fn_beta", "ft_theta", "ft_beta")
+DESIGN_KEYS = (
+    "h",
+    "phi_slab",
+    "Z_geometric_mean",
+    "Z_geometric_hist",
+    "Z_network_mean",
+    "gr",
+    "Ad",
+    "regime",
+    "fn_theta",
+    "fn_beta",
+    "ft_theta",
+    "ft_beta",
+)
 FIGURES = ("packing_Z.png", "Z_distribution.png", "gr.png", "force_distribution.png", "phi_Z_vs_Ad.png")
 
 
@@ -58,10 +70,22 @@ def test_run_folder_gives_analysis_json_and_figures(tmp_path, capsys):
 def test_bare_dumps_with_out_folder(tmp_path):
     make_run(tmp_path / "run", names=("deposit_atoms.dump", "deposit_contacts.dump"))
     out = tmp_path / "results"
-    code = main(["analyze", "--atoms", str(tmp_path / "run" / "deposit_atoms.dump"),
-                 "--contacts", str(tmp_path / "run" / "deposit_contacts.dump"), "--out", str(out),
-                 "--no-figures", "--bootstrap", "0",
-                 "--contact-columns", "id_i=c_ids[1],id_j=c_ids[2],normal_force=c_pf[1],tangential_force=c_pf[2],state=c_pf[7]"])
+    code = main(
+        [
+            "analyze",
+            "--atoms",
+            str(tmp_path / "run" / "deposit_atoms.dump"),
+            "--contacts",
+            str(tmp_path / "run" / "deposit_contacts.dump"),
+            "--out",
+            str(out),
+            "--no-figures",
+            "--bootstrap",
+            "0",
+            "--contact-columns",
+            "id_i=c_ids[1],id_j=c_ids[2],normal_force=c_pf[1],tangential_force=c_pf[2],state=c_pf[7]",
+        ]
+    )
     assert code == 0
     result = json.loads((out / "analysis.json").read_text())
     assert "Ad" not in result and "regime" not in result  # no parameters given
@@ -78,7 +102,9 @@ def test_glob_fallback_and_several_runs(tmp_path):
     ads = sorted(float(line.split(",")[1]) for line in table[1:])
     assert ads == pytest.approx([6.0, 96.0])  # Ad scales as 1/U0^2
     assert (tmp_path / "runs" / "runs_phi_Z_vs_Ad.png").stat().st_size > 5000
-    assert json.loads((tmp_path / "runs" / "slow" / "analysis.json").read_text())["inputs"]["atoms"].endswith("a_atoms.dump")
+    assert json.loads((tmp_path / "runs" / "slow" / "analysis.json").read_text())["inputs"]["atoms"].endswith(
+        "a_atoms.dump"
+    )
 
 
 def test_missing_folder_and_files(tmp_path, capsys):
@@ -122,8 +148,22 @@ def test_bad_params_json_is_named(tmp_path, capsys):
 
 def test_force_errors_and_ranges_are_reported(tmp_path):
     make_run(tmp_path / "run")
-    assert main(["analyze", str(tmp_path / "run"), "--no-figures", "--bootstrap", "30",
-                 "--small-force-range", "0,0.6", "--large-force-range", "1.2,inf"]) == 0
+    assert (
+        main(
+            [
+                "analyze",
+                str(tmp_path / "run"),
+                "--no-figures",
+                "--bootstrap",
+                "30",
+                "--small-force-range",
+                "0,0.6",
+                "--large-force-range",
+                "1.2,inf",
+            ]
+        )
+        == 0
+    )
     result = json.loads((tmp_path / "run" / "analysis.json").read_text())
     normal = result["force_fits"]["normal"]
     assert result["fn_fit_ranges"] == {"theta": [0.0, 0.6], "beta": [1.2, None]}

@@ -43,7 +43,9 @@ def test_exactly_touching_lattice_needs_a_tolerance(tmp_path):
 
 def test_rattlers_and_chain_ends(tmp_path):
     # a chain of 4 touching spheres along x and one isolated sphere: Z = 1, 2, 2, 1, 0
-    positions = np.array([[1.0, 5.0, 5.0], [2.99, 5.0, 5.0], [4.98, 5.0, 5.0], [6.97, 5.0, 5.0], [5.0, 5.0, 12.0]]) * 1e-6
+    positions = (
+        np.array([[1.0, 5.0, 5.0], [2.99, 5.0, 5.0], [4.98, 5.0, 5.0], [6.97, 5.0, 5.0], [5.0, 5.0, 12.0]]) * 1e-6
+    )
     path = write_packing_dump(tmp_path / "chain.dump", positions, np.full(5, 1e-6), [0, 0, 0], [20e-6, 20e-6, 40e-6])
     frame = read_last_atom_frame(path)
     z = geometric_coordination(frame)

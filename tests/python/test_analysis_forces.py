@@ -64,9 +64,14 @@ def test_attractive_and_repulsive_are_separated(tmp_path):
     attractive = rng.gamma(1.5, 1.0 / 2.0, n // 2)  # a different law for the attractive half
     normal = np.r_[repulsive, -attractive] * 1e-7  # D10: negative = attractive
     m = normal.size
-    table = {"c_ids[1]": np.arange(m) % 500 + 1, "c_ids[2]": np.arange(m) % 499 + 2, "c_pf[1]": normal,
-             "c_pf[2]": rng.gamma(1.848, 1 / 0.888, m) * 1e-8,
-             **{f"c_pf[{k}]": np.zeros(m) for k in (3, 4, 5, 6)}, "c_pf[7]": np.ones(m)}
+    table = {
+        "c_ids[1]": np.arange(m) % 500 + 1,
+        "c_ids[2]": np.arange(m) % 499 + 2,
+        "c_pf[1]": normal,
+        "c_pf[2]": rng.gamma(1.848, 1 / 0.888, m) * 1e-8,
+        **{f"c_pf[{k}]": np.zeros(m) for k in (3, 4, 5, 6)},
+        "c_pf[7]": np.ones(m),
+    }
     table["c_pf[7]"][:100] = 0  # not in contact: left out
     path = tmp_path / "contacts.dump"
     path.write_text(local_frame_text(0, [0, 0, 0], [1, 1, 1], table))
@@ -82,5 +87,8 @@ def test_attractive_and_repulsive_are_separated(tmp_path):
     assert forces.attractive.beta == pytest.approx(2.0 * mean, rel=0.1)
     assert forces.tangential.theta == pytest.approx(0.848, rel=0.1)
     # the attractive and repulsive histograms add up to the unsigned one
-    total = sum(np.sum(np.asarray(forces.histograms[k]["P"]) * np.diff(forces.histograms[k]["edges"])) for k in ("attractive", "repulsive"))
+    total = sum(
+        np.sum(np.asarray(forces.histograms[k]["P"]) * np.diff(forces.histograms[k]["edges"]))
+        for k in ("attractive", "repulsive")
+    )
     assert total == pytest.approx(1.0, rel=1e-9)

@@ -52,8 +52,9 @@ def test_fcc_height_and_phi(tmp_path):
 def test_random_sequential_addition_phi(tmp_path):
     radius = 0.5e-6
     positions = random_sequential_addition(0.30, 12.0, 30.0, 0.5, seed=3) * 1e-6
-    path = write_packing_dump(tmp_path / "rsa.dump", positions, np.full(len(positions), radius),
-                              [0, 0, -1e-6], [12e-6, 12e-6, 32e-6])
+    path = write_packing_dump(
+        tmp_path / "rsa.dump", positions, np.full(len(positions), radius), [0, 0, -1e-6], [12e-6, 12e-6, 32e-6]
+    )
     result = analyse_packing(read_last_atom_frame(path))
     assert result.phi_slab == pytest.approx(0.30, abs=0.01)
     # the surface is the top of the box, within a couple of radii
@@ -84,7 +85,9 @@ def test_packing_fraction_over_deposition_frames(tmp_path):
     text = ""
     for layers in (2, 4, 6):
         positions, lo, hi = simple_cubic(4, layers, diameter)
-        text += atoms_frame_text(layers * 100, lo, hi, sphere_columns(positions, np.full(len(positions), 1e-6 * (1 + 1e-6))))
+        text += atoms_frame_text(
+            layers * 100, lo, hi, sphere_columns(positions, np.full(len(positions), 1e-6 * (1 + 1e-6)))
+        )
     path = tmp_path / "growing.dump"
     path.write_text(text)
     analysis = PackingFraction(iter_atom_frames(path)).run()

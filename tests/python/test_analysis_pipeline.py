@@ -20,7 +20,9 @@ def _growing_stack(path, layer_counts=(2, 4, 8)):
     for layers in layer_counts:
         positions, lo, hi = simple_cubic(6, layers, D)
         radii = np.full(len(positions), 0.5 * D * (1 + 1e-6))
-        text += atoms_frame_text(100 * layers, lo, hi, sphere_columns(positions, radii, {"c_contact": np.full(len(positions), 6)}))
+        text += atoms_frame_text(
+            100 * layers, lo, hi, sphere_columns(positions, radii, {"c_contact": np.full(len(positions), 6)})
+        )
     path.write_text(text)
     return lo, hi
 
@@ -41,8 +43,12 @@ def test_history_of_a_deposition_dump(tmp_path):
 
 def test_contacts_without_live_pairs(tmp_path):
     lo, hi = _growing_stack(tmp_path / "atoms.dump", (6,))
-    table = {"id1": np.array([1, 2]), "id2": np.array([2, 3]),
-             **{name: np.zeros(2) for name in ("fn", "ft", "m_roll", "m_twist", "a", "delta")}, "state": np.zeros(2)}
+    table = {
+        "id1": np.array([1, 2]),
+        "id2": np.array([2, 3]),
+        **{name: np.zeros(2) for name in ("fn", "ft", "m_roll", "m_twist", "a", "delta")},
+        "state": np.zeros(2),
+    }
     (tmp_path / "contacts.dump").write_text(local_frame_text(600, lo, hi, table))
     run = analyse_run(tmp_path / "atoms.dump", tmp_path / "contacts.dump", options=AnalysisOptions(n_bootstrap=0))
     assert run.summary["Z_network_mean"] == 0.0 and run.summary["n_contacts"] == 0

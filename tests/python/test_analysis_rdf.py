@@ -24,8 +24,10 @@ def test_seed_bin_widths():
     assert seed_bin_width(0.40, 2.0) == pytest.approx(0.04)
 
 
-@pytest.mark.parametrize("kind, shells, size", [("sc", SC_SHELLS, {"n_side": 8, "n_layers": 14}),
-                                                ("fcc", FCC_SHELLS, {"n_cells": 5, "n_planes": 25})])
+@pytest.mark.parametrize(
+    "kind, shells, size",
+    [("sc", SC_SHELLS, {"n_side": 8, "n_layers": 14}), ("fcc", FCC_SHELLS, {"n_cells": 5, "n_planes": 25})],
+)
 def test_lattice_shells(tmp_path, kind, shells, size):
     frame, _ = lattice_dump(tmp_path, kind, **size)
     d = 2e-6

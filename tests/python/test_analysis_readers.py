@@ -27,7 +27,9 @@ def _deposition_dump(path, counts=(3, 5, 8), seed=0):
     for step, n in enumerate(counts):
         positions = rng.uniform(0, 2e-5, (n, 3))
         radii = rng.uniform(0.9e-6, 1.1e-6, n)
-        text += atoms_frame_text(1000 * step, LO, HI, sphere_columns(positions, radii, {"c_coord": rng.integers(0, 4, n)}))
+        text += atoms_frame_text(
+            1000 * step, LO, HI, sphere_columns(positions, radii, {"c_coord": rng.integers(0, 4, n)})
+        )
         frames.append((positions, radii))
     path.write_text(text)
     return frames
@@ -116,8 +118,14 @@ def test_missing_radius_column_is_named(tmp_path):
 def test_scaled_positions_and_diameter(tmp_path):
     path = tmp_path / "scaled.dump"
     positions = np.array([[0.25, 0.5, 0.125], [0.75, 0.5, 0.5]])
-    columns = {"id": np.array([1, 2]), "type": np.array([1, 1]), "xs": positions[:, 0], "ys": positions[:, 1],
-               "zs": positions[:, 2], "diameter": np.array([2e-6, 3e-6])}
+    columns = {
+        "id": np.array([1, 2]),
+        "type": np.array([1, 1]),
+        "xs": positions[:, 0],
+        "ys": positions[:, 1],
+        "zs": positions[:, 2],
+        "diameter": np.array([2e-6, 3e-6]),
+    }
     path.write_text(atoms_frame_text(7, LO, HI, columns))
     frame = read_last_atom_frame(path)
     np.testing.assert_allclose(frame.positions, positions * np.array(HI))
@@ -126,7 +134,8 @@ def test_scaled_positions_and_diameter(tmp_path):
 
 def _contact_table(n=6):
     return {
-        "c_ids[1]": np.arange(1, n + 1), "c_ids[2]": np.arange(2, n + 2),
+        "c_ids[1]": np.arange(1, n + 1),
+        "c_ids[2]": np.arange(2, n + 2),
         **{f"c_pf[{k}]": np.full(n, float(k)) for k in range(1, 7)},
         "c_pf[7]": np.array([0, 1, 2, 1, 2, 0][:n]),
     }
@@ -139,8 +148,9 @@ def test_contact_columns_by_position(tmp_path):
     np.testing.assert_array_equal(frame.id_i, np.arange(1, 7))
     np.testing.assert_array_equal(frame.id_j, np.arange(2, 8))
     # p1..p7 in order: the k-th quantity holds the value k
-    for k, name in enumerate(("normal_force", "tangential_force", "rolling_torque", "twisting_torque",
-                              "contact_radius", "overlap"), start=1):
+    for k, name in enumerate(
+        ("normal_force", "tangential_force", "rolling_torque", "twisting_torque", "contact_radius", "overlap"), start=1
+    ):
         assert frame.quantities[name][0] == k
     np.testing.assert_array_equal(frame.alive(), [False, True, True, True, True, False])
 
@@ -154,7 +164,9 @@ def test_contact_columns_with_index_column_and_explicit_map(tmp_path):
     np.testing.assert_array_equal(frame.id_i, np.arange(1, 7))
     assert frame.quantities["state"][2] == 2
     # an explicit map: swap the meaning of two columns
-    mapping = ContactColumns.from_mapping({"id_i": "c_ids[1]", "id_j": "c_ids[2]", "normal_force": "c_pf[2]", "state": 9})
+    mapping = ContactColumns.from_mapping(
+        {"id_i": "c_ids[1]", "id_j": "c_ids[2]", "normal_force": "c_pf[2]", "state": 9}
+    )
     (frame,) = list(iter_contact_frames(path, mapping))
     assert frame.quantities["normal_force"][0] == 2.0
     assert set(frame.quantities) == {"normal_force", "state"}
@@ -207,8 +219,16 @@ def test_universe_refuses_changing_atom_count(tmp_path):
 def _deck_table(n=4):
     """The deposition deck's contact columns: ids, dist dx dy dz, p1..p7."""
     geometry = {"dist": np.full(n, 2e-6), "dx": np.full(n, 1e-6), "dy": np.zeros(n), "dz": np.full(n, -1e-6)}
-    values = {name: np.full(n, float(k)) for k, name in enumerate(("fn", "ft", "m_roll", "m_twist", "a", "delta"), start=1)}
-    return {"id1": np.arange(1, n + 1), "id2": np.arange(2, n + 2), **geometry, **values, "state": np.array([1, 2, 0, 1][:n])}
+    values = {
+        name: np.full(n, float(k)) for k, name in enumerate(("fn", "ft", "m_roll", "m_twist", "a", "delta"), start=1)
+    }
+    return {
+        "id1": np.arange(1, n + 1),
+        "id2": np.arange(2, n + 2),
+        **geometry,
+        **values,
+        "state": np.array([1, 2, 0, 1][:n]),
+    }
 
 
 @pytest.mark.parametrize("named", [True, False])
@@ -221,7 +241,8 @@ def test_contact_columns_of_the_deposition_deck(tmp_path, named):
     path.write_text(local_frame_text(100, LO, HI, table))
     (frame,) = list(iter_contact_frames(path))
     np.testing.assert_array_equal(frame.id_j, [2, 3, 4, 5])
-    for k, name in enumerate(("normal_force", "tangential_force", "rolling_torque", "twisting_torque",
-                              "contact_radius", "overlap"), start=1):
+    for k, name in enumerate(
+        ("normal_force", "tangential_force", "rolling_torque", "twisting_torque", "contact_radius", "overlap"), start=1
+    ):
         assert frame.quantities[name][0] == k, name
     np.testing.assert_array_equal(frame.alive(), [True, True, False, True])

@@ -25,8 +25,17 @@ def run_cli(*argv: str) -> int:
 
 def test_deposition_defaults_are_the_seed_table_ii_values():
     defaults = scenes.deck_variables("deposition")
-    seed_table = {"N": 1000, "rp": 1e-6, "rho": 2500, "U0": 0.5, "L_rp": 20, "H_L": 4, "w": 0.03,
-                  "mu": 0.3, "theta": 0.01}
+    seed_table = {
+        "N": 1000,
+        "rp": 1e-6,
+        "rho": 2500,
+        "U0": 0.5,
+        "L_rp": 20,
+        "H_L": 4,
+        "w": 0.03,
+        "mu": 0.3,
+        "theta": 0.01,
+    }
     for name, value in seed_table.items():
         assert float(defaults[name]) == pytest.approx(value, rel=1e-12), name
     # assumptions (physics.md §10), named in the README
@@ -62,8 +71,10 @@ def test_Ad_flag_derives_U0_from_the_runs_own_rp_w_rho(capsys, tmp_path):
     U0 = float(command[command.index("U0") + 1])
     assert U0 == pytest.approx(1.0, rel=1e-10)
     # with other rp and w given on the command line, those enter: U0 = sqrt(0.01/(2*2500*12*5e-6)) = sqrt(1/30)
-    assert run_cli("deposition", "--Ad", "12", "--rp", "1e-5", "--w", "0.01", "--out", str(tmp_path / "b"),
-                   "--dry-run") == 0
+    assert (
+        run_cli("deposition", "--Ad", "12", "--rp", "1e-5", "--w", "0.01", "--out", str(tmp_path / "b"), "--dry-run")
+        == 0
+    )
     command = shlex.split(capsys.readouterr().out.splitlines()[0])
     assert float(command[command.index("U0") + 1]) == pytest.approx(math.sqrt(1 / 30), rel=1e-10)
     assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
@@ -100,7 +111,10 @@ def test_Ad_flag_derives_U0_from_the_runs_own_rp_w_rho(capsys, tmp_path):
         (["deposition", "--g", "-2"], "--g -2: must be >= 0"),
         (["deposition", "--stiffness_scale", "0"], "--stiffness_scale 0: must be in (0, 1]"),
         (["collision", "--stiffness_scale", "2"], "--stiffness_scale 2: must be in (0, 1]"),
-        (["deposition", "--stiffness_scale", "0.1", "--fidelity", "physical"], "--fidelity physical runs stiffness_scale 1"),
+        (
+            ["deposition", "--stiffness_scale", "0.1", "--fidelity", "physical"],
+            "--fidelity physical runs stiffness_scale 1",
+        ),
     ],
 )
 def test_bad_arguments_stop_before_anything_runs(argv, message, capsys, tmp_path):
@@ -184,21 +198,51 @@ def test_progress_collects_lammps_errors():
     progress = RunProgress()
     progress.feed("ERROR: Unrecognized pair style 'jkr/marshall' (src/force.cpp:279)\n")
     progress.feed("ERROR on proc 1: Lost atoms: original 10 current 9\n")
-    assert progress.errors == ["ERROR: Unrecognized pair style 'jkr/marshall' (src/force.cpp:279)",
-                               "ERROR on proc 1: Lost atoms: original 10 current 9"]
+    assert progress.errors == [
+        "ERROR: Unrecognized pair style 'jkr/marshall' (src/force.cpp:279)",
+        "ERROR on proc 1: Lost atoms: original 10 current 9",
+    ]
 
 
 def test_fidelity_physical_runs_the_unscaled_material(capsys, tmp_path):
     out = tmp_path / "run"
-    assert run_cli("deposition", "--fidelity", "physical", "--dry-run", "--out", str(out), "--lmp", "/bin/true",
-                   "--plugin", "/bin/true") == 0
+    assert (
+        run_cli(
+            "deposition",
+            "--fidelity",
+            "physical",
+            "--dry-run",
+            "--out",
+            str(out),
+            "--lmp",
+            "/bin/true",
+            "--plugin",
+            "/bin/true",
+        )
+        == 0
+    )
     command = shlex.split(capsys.readouterr().out.splitlines()[0])
     assert command[command.index("stiffness_scale") + 1] == "1"
     assert run_cli("deposition", "--dry-run", "--out", str(out), "--lmp", "/bin/true", "--plugin", "/bin/true") == 0
     assert "stiffness_scale" not in capsys.readouterr().out  # fast: the deck's own default (auto)
     assert scenes.deck_variables("deposition")["stiffness_scale"] == scenes.AUTO_VALUE
     # --g auto and --stiffness_scale auto reach the deck as its spelling of auto
-    assert run_cli("deposition", "--g", "auto", "--stiffness_scale", "auto", "--dry-run", "--out", str(out),
-                   "--lmp", "/bin/true", "--plugin", "/bin/true") == 0
+    assert (
+        run_cli(
+            "deposition",
+            "--g",
+            "auto",
+            "--stiffness_scale",
+            "auto",
+            "--dry-run",
+            "--out",
+            str(out),
+            "--lmp",
+            "/bin/true",
+            "--plugin",
+            "/bin/true",
+        )
+        == 0
+    )
     command = shlex.split(capsys.readouterr().out.splitlines()[0])
     assert command[command.index("g") + 1] == command[command.index("stiffness_scale") + 1] == "-1"

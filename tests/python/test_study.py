@@ -30,8 +30,9 @@ def run_cli(*argv: str) -> int:
     return cli.main(["study", *argv])
 
 
-def write_fake_run(folder: Path, assignments: dict[str, str], returncode: int = 0, wall: float = 2.0,
-                   dumps: bool = True, seed: int = 4) -> None:
+def write_fake_run(
+    folder: Path, assignments: dict[str, str], returncode: int = 0, wall: float = 2.0, dumps: bool = True, seed: int = 4
+) -> None:
     """A run folder as ``adpack run deposition`` leaves it: params.json, the final dumps, run.json."""
     folder.mkdir(parents=True)
     params = {"scene": "deposition", "rho": 2500.0, "N": 0, **{k: float(v) for k, v in assignments.items()}}
@@ -44,13 +45,15 @@ def write_fake_run(folder: Path, assignments: dict[str, str], returncode: int = 
         columns["c_pf[6]"] = columns["c_pf[6]"] * SCALE
         lo, hi = [0, 0, -SCALE], [10 * SCALE, 10 * SCALE, 20 * SCALE]
         (folder / "final_atoms.dump").write_text(
-            atoms_frame_text(4000, lo, hi, sphere_columns(positions * SCALE, radii * SCALE)))
+            atoms_frame_text(4000, lo, hi, sphere_columns(positions * SCALE, radii * SCALE))
+        )
         (folder / "final_contacts.dump").write_text(local_frame_text(4000, lo, hi, columns))
         params["N"] = len(positions)
     params["seed"] = int(assignments["seed"])
     (folder / "params.json").write_text(json.dumps(params))
-    (folder / "run.json").write_text(json.dumps({"scene": "deposition", "assignments": assignments,
-                                                 "returncode": returncode, "wall_time_s": wall}))
+    (folder / "run.json").write_text(
+        json.dumps({"scene": "deposition", "assignments": assignments, "returncode": returncode, "wall_time_s": wall})
+    )
 
 
 class FakeLauncher:
@@ -89,7 +92,8 @@ def test_table1_preset_is_table_iii_cases_a_b_c():
     rows = [r for r in study.seed_table(1) if float(r["L_um"]) == 20 * float(r["rp_um"])]
     assert [(c.rp, c.U0, c.w) for c in preset.cases] == [
         pytest.approx((float(r["rp_um"]) * 1e-6, float(r["U0_m_s"]), float(r["w_mJ_m2"]) * 1e-3), rel=1e-12)
-        for r in rows]
+        for r in rows
+    ]
 
 
 def test_table3_preset_has_cases_a_to_e_with_the_tables_ad():
@@ -153,33 +157,36 @@ def test_seeds_are_deterministic_distinct_and_reach_the_deck(tmp_path):
 # --- bad input ---------------------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("argv, word", [
-    (["--preset", "nonesuch"], "nonesuch"),
-    (["--preset", "nonesuch"], "table1, table3, fig3"),
-    ([], "no cases"),
-    (["--N", "12"], "no cases"),
-    (["--Ad", "48", "--seeds", "0"], "--seeds 0"),
-    (["--Ad", "48", "--jobs", "0"], "--jobs 0"),
-    (["--Ad", "48", "--bogus", "1"], "--bogus"),
-    (["--Ad", "48", "--N", "0"], "--N 0"),
-    (["--Ad", "-1"], "--Ad -1"),
-    (["--Ad", "0"], "--Ad 0"),
-    (["--Ad", "48,x"], "--Ad x"),
-    (["--Ad", "48,,2"], "--Ad"),
-    (["--Ad", "48,48"], "given twice"),
-    (["--case", "1e-6,0.5"], "--case '1e-6,0.5'"),
-    (["--case", "1e-6,0.5,-0.03"], "-0.03"),
-    (["--case", "1e-6,fast,0.03"], "fast"),
-    (["--Ad", "48", "--case", "1e-6,0.5,0.03"], "--Ad and --case"),
-    (["--preset", "table1", "--Ad", "48"], "--preset and --Ad"),
-    (["--preset", "table1", "--case", "1e-6,0.5,0.03"], "--preset and --case"),
-    (["--preset", "table1", "--rp", "2e-6"], "--rp"),
-    (["--preset", "table1", "--L_rp", "40"], "--L_rp"),
-    (["--Ad", "48", "--U0", "1"], "--U0"),
-    (["--Ad", "48", "--seed", "5"], "--seed"),
-    (["--case", "1e-6,0.5,0.03", "--w", "0.1"], "--w"),
-    (["--Ad", "48", "--w", "0"], "w > 0"),
-])
+@pytest.mark.parametrize(
+    "argv, word",
+    [
+        (["--preset", "nonesuch"], "nonesuch"),
+        (["--preset", "nonesuch"], "table1, table3, fig3"),
+        ([], "no cases"),
+        (["--N", "12"], "no cases"),
+        (["--Ad", "48", "--seeds", "0"], "--seeds 0"),
+        (["--Ad", "48", "--jobs", "0"], "--jobs 0"),
+        (["--Ad", "48", "--bogus", "1"], "--bogus"),
+        (["--Ad", "48", "--N", "0"], "--N 0"),
+        (["--Ad", "-1"], "--Ad -1"),
+        (["--Ad", "0"], "--Ad 0"),
+        (["--Ad", "48,x"], "--Ad x"),
+        (["--Ad", "48,,2"], "--Ad"),
+        (["--Ad", "48,48"], "given twice"),
+        (["--case", "1e-6,0.5"], "--case '1e-6,0.5'"),
+        (["--case", "1e-6,0.5,-0.03"], "-0.03"),
+        (["--case", "1e-6,fast,0.03"], "fast"),
+        (["--Ad", "48", "--case", "1e-6,0.5,0.03"], "--Ad and --case"),
+        (["--preset", "table1", "--Ad", "48"], "--preset and --Ad"),
+        (["--preset", "table1", "--case", "1e-6,0.5,0.03"], "--preset and --case"),
+        (["--preset", "table1", "--rp", "2e-6"], "--rp"),
+        (["--preset", "table1", "--L_rp", "40"], "--L_rp"),
+        (["--Ad", "48", "--U0", "1"], "--U0"),
+        (["--Ad", "48", "--seed", "5"], "--seed"),
+        (["--case", "1e-6,0.5,0.03", "--w", "0.1"], "--w"),
+        (["--Ad", "48", "--w", "0"], "w > 0"),
+    ],
+)
 def test_bad_input_stops_with_exit_2_naming_it_and_creates_nothing(argv, word, tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
     out = tmp_path / "study"
@@ -266,12 +273,24 @@ def test_case_mean_and_standard_error_over_seeds(tmp_path):
         for k, phi in enumerate(phis):
             folder = tmp_path / label / f"seed-{k + 1}"
             folder.mkdir(parents=True)
-            (folder / "params.json").write_text(json.dumps({"rp": 1e-6, "U0": 0.5, "w": 0.03, "rho": 2500,
-                                                            "N": 30, "seed": k + 1}))
+            (folder / "params.json").write_text(
+                json.dumps({"rp": 1e-6, "U0": 0.5, "w": 0.03, "rho": 2500, "N": 30, "seed": k + 1})
+            )
             (folder / "run.json").write_text(json.dumps({"returncode": 0, "wall_time_s": 10.0 + k}))
-            (folder / "analysis.json").write_text(json.dumps({
-                "Ad": 48.0, "phi_slab": phi, "Z_geometric_mean": z_values[label][k], "Z_network_mean": None,
-                "fn_theta": 0.1 * (k + 1), "fn_beta": 1.0, "ft_theta": 0.2, "ft_beta": 2.0 + k}))
+            (folder / "analysis.json").write_text(
+                json.dumps(
+                    {
+                        "Ad": 48.0,
+                        "phi_slab": phi,
+                        "Z_geometric_mean": z_values[label][k],
+                        "Z_network_mean": None,
+                        "fn_theta": 0.1 * (k + 1),
+                        "fn_beta": 1.0,
+                        "ft_theta": 0.2,
+                        "ft_beta": 2.0 + k,
+                    }
+                )
+            )
             records.append(study.record_from_folder(folder, label))
     # a failed run does not enter the means
     failed = tmp_path / "A" / "seed-9"
@@ -448,8 +467,7 @@ def test_collect_stops_at_a_folder_that_is_not_a_run(tmp_path, capsys, breakage)
         bad.mkdir()
         (bad / "notes.txt").write_text("not a run")
     else:
-        write_fake_run(bad, job.assignments, returncode=1 if breakage == "failed" else 0,
-                       dumps=breakage != "no_dumps")
+        write_fake_run(bad, job.assignments, returncode=1 if breakage == "failed" else 0, dumps=breakage != "no_dumps")
         if breakage == "no_run_json":
             (bad / "run.json").unlink()
     out = tmp_path / "summary"

@@ -135,7 +135,11 @@ def fit_normal_distribution(z_values: np.ndarray) -> tuple[float, float, float |
     fractions[np.searchsorted(support, values)] = counts / z_values.size
     try:
         popt, pcov = curve_fit(
-            _normal_pdf, support.astype(float), fractions, p0=(mean, variance), bounds=([support.min(), 1e-3], [support.max(), 100.0])
+            _normal_pdf,
+            support.astype(float),
+            fractions,
+            p0=(mean, variance),
+            bounds=([support.min(), 1e-3], [support.max(), 100.0]),
         )
     except (RuntimeError, ValueError):
         return mean, variance, None, None, "moments"
@@ -195,7 +199,9 @@ class CoordinationNumber(FrameAnalysis):
     results.z : list of ndarray, Z per sphere of each frame
     """
 
-    def __init__(self, frames: Iterable[AtomFrame], tolerance: float = 0.0, slab: tuple[float, float] | None = None) -> None:
+    def __init__(
+        self, frames: Iterable[AtomFrame], tolerance: float = 0.0, slab: tuple[float, float] | None = None
+    ) -> None:
         super().__init__(frames)
         self._tolerance = tolerance
         self._slab = slab

@@ -87,7 +87,9 @@ def _fit_theta(forces: np.ndarray, beta: float, a: float, b: float) -> float:
     sum_f = float(np.sum(forces))
     n = forces.size
     negative_ll = lambda theta: -(theta * sum_log - beta * sum_f - n * _log_normaliser(theta, beta, a, b))  # noqa: E731
-    return float(optimize.minimize_scalar(negative_ll, bounds=(-0.999, 30.0), method="bounded", options={"xatol": 1e-10}).x)
+    return float(
+        optimize.minimize_scalar(negative_ll, bounds=(-0.999, 30.0), method="bounded", options={"xatol": 1e-10}).x
+    )
 
 
 def _fit_beta(forces: np.ndarray, theta: float, a: float, b: float, scale: float) -> float:
@@ -96,7 +98,11 @@ def _fit_beta(forces: np.ndarray, theta: float, a: float, b: float, scale: float
     n = forces.size
     negative_ll = lambda beta: -(theta * sum_log - beta * sum_f - n * _log_normaliser(theta, beta, a, b))  # noqa: E731
     lower = 1e-4 / scale if np.isinf(b) else -50.0 / scale
-    return float(optimize.minimize_scalar(negative_ll, bounds=(lower, 100.0 / scale), method="bounded", options={"xatol": 1e-12 / scale}).x)
+    return float(
+        optimize.minimize_scalar(
+            negative_ll, bounds=(lower, 100.0 / scale), method="bounded", options={"xatol": 1e-12 / scale}
+        ).x
+    )
 
 
 @dataclass
@@ -126,7 +132,9 @@ class ExponentFit:
         return out
 
 
-def _alternate(small: np.ndarray, large: np.ndarray, small_range, large_range, scale: float) -> tuple[float, float, int]:
+def _alternate(
+    small: np.ndarray, large: np.ndarray, small_range, large_range, scale: float
+) -> tuple[float, float, int]:
     a_l = large_range[0]
     beta = 1.0 / max(float(np.mean(large - a_l)), 1e-300) if np.isinf(large_range[1]) else 1.0 / scale
     theta = 0.0
@@ -172,16 +180,33 @@ def fit_exponents(
     magnitudes = np.abs(np.asarray(forces, dtype=float))
     magnitudes = magnitudes[magnitudes > 0.0]
     if magnitudes.size == 0:
-        return ExponentFit(None, None, None, None, small_range, large_range, 0, 0, 0, float("nan"), normalise, reason="no non-zero forces")
+        return ExponentFit(
+            None,
+            None,
+            None,
+            None,
+            small_range,
+            large_range,
+            0,
+            0,
+            0,
+            float("nan"),
+            normalise,
+            reason="no non-zero forces",
+        )
     mean = float(np.mean(magnitudes)) if mean_force is None else float(mean_force)
     f = magnitudes / mean if normalise else magnitudes
     scale = 1.0 if normalise else mean
     in_small = (f > small_range[0]) & (f <= small_range[1])
     in_large = (f >= large_range[0]) & (f <= large_range[1])
     n_small, n_large = int(in_small.sum()), int(in_large.sum())
-    result = ExponentFit(None, None, None, None, small_range, large_range, n_small, n_large, int(f.size), mean, normalise)
+    result = ExponentFit(
+        None, None, None, None, small_range, large_range, n_small, n_large, int(f.size), mean, normalise
+    )
     if n_small < MIN_FORCES_PER_RANGE or n_large < MIN_FORCES_PER_RANGE:
-        result.reason = f"too few forces in the fit ranges ({n_small} small, {n_large} large; need {MIN_FORCES_PER_RANGE} each)"
+        result.reason = (
+            f"too few forces in the fit ranges ({n_small} small, {n_large} large; need {MIN_FORCES_PER_RANGE} each)"
+        )
         return result
     theta, beta, iterations = _alternate(f[in_small], f[in_large], small_range, large_range, scale)
     _, var_log = _model_moments(theta, beta, *small_range, np.log)
@@ -227,7 +252,12 @@ def binned_density(values: np.ndarray, n_bins: int = 30, total: int | None = Non
     edges = np.geomspace(values.min(), values.max() * (1 + 1e-12), n_bins + 1)
     counts, _ = np.histogram(values, bins=edges)
     density = counts / (total * np.diff(edges))
-    return {"f": np.sqrt(edges[1:] * edges[:-1]).tolist(), "P": density.tolist(), "count": counts.tolist(), "edges": edges.tolist()}
+    return {
+        "f": np.sqrt(edges[1:] * edges[:-1]).tolist(),
+        "P": density.tolist(),
+        "count": counts.tolist(),
+        "edges": edges.tolist(),
+    }
 
 
 @dataclass

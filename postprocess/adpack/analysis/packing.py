@@ -79,7 +79,9 @@ def exposed_mask(frame: AtomFrame) -> np.ndarray:
         return exposed
     flat = frame.positions.copy()
     flat[:, 2] = 0.0
-    pairs, horizontal = self_pairs_within(flat, 2.0 * float(frame.radii.max()), frame.box, periodic=(*frame.box.periodic[:2], False))
+    pairs, horizontal = self_pairs_within(
+        flat, 2.0 * float(frame.radii.max()), frame.box, periodic=(*frame.box.periodic[:2], False)
+    )
     covering = horizontal < frame.radii[pairs[:, 0]] + frame.radii[pairs[:, 1]]
     pairs = pairs[covering]
     z = frame.positions[:, 2]

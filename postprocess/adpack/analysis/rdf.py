@@ -111,7 +111,7 @@ def ideal_counts(z_reference: np.ndarray, z_all: np.ndarray, edges: np.ndarray, 
     # pairs(j) = number of (reference, sphere) pairs whose heights differ by j bins
     correlation = fftconvolve(all_hist.astype(float), reference_hist[::-1].astype(float))
     centre = reference_hist.size - 1
-    pairs = np.clip(np.rint(correlation[centre - lag_max:centre + lag_max + 1]), 0, None)
+    pairs = np.clip(np.rint(correlation[centre - lag_max : centre + lag_max + 1]), 0, None)
     pairs[lag_max] -= z_reference.size  # a reference is not its own neighbour
     height_difference = np.abs(np.arange(-lag_max, lag_max + 1)) * resolution
     u2 = height_difference[:, None] ** 2
@@ -119,9 +119,7 @@ def ideal_counts(z_reference: np.ndarray, z_all: np.ndarray, edges: np.ndarray, 
     return np.pi / area * (pairs @ annulus)
 
 
-def neighbour_counts(
-    frame: AtomFrame, reference: np.ndarray, edges: np.ndarray
-) -> np.ndarray:
+def neighbour_counts(frame: AtomFrame, reference: np.ndarray, edges: np.ndarray) -> np.ndarray:
     """Histogram (summed over references) of centre distances from each reference sphere."""
     r_max = float(edges[-1])
     pairs, distances = pairs_within(frame.positions[reference], frame.positions, r_max, frame.box)
@@ -166,7 +164,9 @@ def radial_distribution(
     z = frame.positions[:, 2]
     reference = np.flatnonzero((z >= floor + 0.3 * h) & (z <= floor + 0.8 * h))
     if reference.size == 0:
-        raise ValueError(f"{frame.source}: no sphere centre lies in the slab {floor + 0.3 * h:g} .. {floor + 0.8 * h:g}")
+        raise ValueError(
+            f"{frame.source}: no sphere centre lies in the slab {floor + 0.3 * h:g} .. {floor + 0.8 * h:g}"
+        )
     observed = neighbour_counts(frame, reference, edges)
     area = float(frame.box.lengths[0] * frame.box.lengths[1])
     ideal = ideal_counts(z[reference], z, edges, area)

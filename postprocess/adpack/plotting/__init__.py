@@ -23,13 +23,24 @@ def run_figures(run) -> dict:
     """Build (not save) the figures of one :class:`adpack.pipeline.RunAnalysis`: name -> Figure."""
     summary = run.summary
     figures = {
-        "packing": packing_figure(run.frame, run.z_geometric, (run.packing.slab_lower, run.packing.slab_upper),
-                                  title=f"φ_slab = {run.packing.phi_slab:.3f}, <Z> = {run.geometric.mean:.2f}"),
+        "packing": packing_figure(
+            run.frame,
+            run.z_geometric,
+            (run.packing.slab_lower, run.packing.slab_upper),
+            title=f"φ_slab = {run.packing.phi_slab:.3f}, <Z> = {run.geometric.mean:.2f}",
+        ),
         "coordination": coordination_figure(run.geometric, run.network),
-        "adhesion": adhesion_figure([{
-            "Ad": summary.get("Ad"), "phi_slab": summary["phi_slab"], "Z_geometric_mean": summary["Z_geometric_mean"],
-            "Z_network_mean": summary.get("Z_network_mean"), "label": "this run",
-        }]),
+        "adhesion": adhesion_figure(
+            [
+                {
+                    "Ad": summary.get("Ad"),
+                    "phi_slab": summary["phi_slab"],
+                    "Z_geometric_mean": summary["Z_geometric_mean"],
+                    "Z_network_mean": summary.get("Z_network_mean"),
+                    "label": "this run",
+                }
+            ]
+        ),
     }
     if run.rdf is not None:
         figures["rdf"] = rdf_figure(run.rdf)

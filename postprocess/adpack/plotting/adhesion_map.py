@@ -28,10 +28,19 @@ def adhesion_figure(points: Sequence[dict], title: str = "") -> Figure:
     for k, p in enumerate(known):
         label = p.get("label") or f"run {k + 1}"
         phi_axes.plot(p["Ad"], p["phi_slab"], "o", ms=6, label=label if len(known) <= 8 else None)
-        z_axes.plot(p["Ad"], p["Z_geometric_mean"], "o", ms=6, label=f"{label} (geometric)" if len(known) <= 8 else None)
+        z_axes.plot(
+            p["Ad"], p["Z_geometric_mean"], "o", ms=6, label=f"{label} (geometric)" if len(known) <= 8 else None
+        )
         if p.get("Z_network_mean") is not None:
-            z_axes.plot(p["Ad"], p["Z_network_mean"], "s", ms=5, mfc="none", color=z_axes.lines[-1].get_color(),
-                        label=f"{label} (network)" if len(known) <= 8 else None)
+            z_axes.plot(
+                p["Ad"],
+                p["Z_network_mean"],
+                "s",
+                ms=5,
+                mfc="none",
+                color=z_axes.lines[-1].get_color(),
+                label=f"{label} (network)" if len(known) <= 8 else None,
+            )
     _finish_axes(phi_axes, z_axes)
     if not known:
         phi_axes.set_title("no run parameters: Ad unknown")
@@ -113,15 +122,42 @@ def study_figure(cases: Sequence, table: Sequence[dict] | None = None, title: st
         order = np.argsort(ad)
         ad = ad[order]
         ordered = [known[i] for i in order]
-        phi_axes.errorbar(ad, [c.means["phi_slab"] for c in ordered], yerr=[error(c, "phi_slab") for c in ordered],
-                          fmt="o-", ms=5, lw=0.8, capsize=3, color="C0", label="this study (mean ± s.e.)")
-        z_axes.errorbar(ad, [c.means.get("Z_geometric_mean", np.nan) for c in ordered],
-                        yerr=[error(c, "Z_geometric_mean") for c in ordered], fmt="o-", ms=5, lw=0.8, capsize=3,
-                        color="C0", label="this study, geometric")
+        phi_axes.errorbar(
+            ad,
+            [c.means["phi_slab"] for c in ordered],
+            yerr=[error(c, "phi_slab") for c in ordered],
+            fmt="o-",
+            ms=5,
+            lw=0.8,
+            capsize=3,
+            color="C0",
+            label="this study (mean ± s.e.)",
+        )
+        z_axes.errorbar(
+            ad,
+            [c.means.get("Z_geometric_mean", np.nan) for c in ordered],
+            yerr=[error(c, "Z_geometric_mean") for c in ordered],
+            fmt="o-",
+            ms=5,
+            lw=0.8,
+            capsize=3,
+            color="C0",
+            label="this study, geometric",
+        )
         network = [c.means.get("Z_network_mean", np.nan) for c in ordered]
         if np.isfinite(network).any():
-            z_axes.errorbar(ad, network, yerr=[error(c, "Z_network_mean") for c in ordered], fmt="s--", ms=5,
-                            mfc="none", lw=0.8, capsize=3, color="C1", label="this study, network")
+            z_axes.errorbar(
+                ad,
+                network,
+                yerr=[error(c, "Z_network_mean") for c in ordered],
+                fmt="s--",
+                ms=5,
+                mfc="none",
+                lw=0.8,
+                capsize=3,
+                color="C1",
+                label="this study, network",
+            )
     else:
         phi_axes.set_title("no analysed case with a known Ad")
     _finish_axes(phi_axes, z_axes)

@@ -22,17 +22,32 @@ def coordination_figure(geometric: CoordinationStatistics, network: Coordination
     for k, (label, stats, colour) in enumerate(series):
         values = np.asarray(stats.values)
         offset = (k - (len(series) - 1) / 2) * width
-        axes.bar(values + offset, stats.fractions, width=width, color=colour, alpha=0.6,
-                 label=f"{label}: <Z> = {stats.mean:.3f}")
+        axes.bar(
+            values + offset,
+            stats.fractions,
+            width=width,
+            color=colour,
+            alpha=0.6,
+            label=f"{label}: <Z> = {stats.mean:.3f}",
+        )
         z = np.linspace(-0.5, values.max() + 1.5, 300)
         if stats.fit_variance > 0:
-            pdf = np.exp(-((z - stats.fit_mean) ** 2) / (2 * stats.fit_variance)) / np.sqrt(2 * np.pi * stats.fit_variance)
-            axes.plot(z, pdf, color=colour, lw=1.5,
-                      label=f"normal fit: μ = {stats.fit_mean:.3f}, σ² = {stats.fit_variance:.3f}")
+            pdf = np.exp(-((z - stats.fit_mean) ** 2) / (2 * stats.fit_variance)) / np.sqrt(
+                2 * np.pi * stats.fit_variance
+            )
+            axes.plot(
+                z,
+                pdf,
+                color=colour,
+                lw=1.5,
+                label=f"normal fit: μ = {stats.fit_mean:.3f}, σ² = {stats.fit_variance:.3f}",
+            )
     axes.set_xlabel("coordination number Z")
     axes.set_ylabel("P(Z)")
-    axes.set_title(f"Z of the {geometric.n_spheres} spheres in the φ slab; "
-                   f"rattlers {geometric.rattler_fraction:.1%}, chain ends {geometric.chain_end_fraction:.1%}")
+    axes.set_title(
+        f"Z of the {geometric.n_spheres} spheres in the φ slab; "
+        f"rattlers {geometric.rattler_fraction:.1%}, chain ends {geometric.chain_end_fraction:.1%}"
+    )
     axes.legend(fontsize=8)
     return figure
 
@@ -49,7 +64,9 @@ def rdf_figure(rdf: RDFResult) -> Figure:
             axes.text(ratio, 0.98, label, transform=axes.get_xaxis_transform(), fontsize=7, ha="center", va="top")
     axes.set_xlabel("r / d")
     axes.set_ylabel("g(r)")
-    axes.set_title(f"g(r): Δr = {rdf.bin_width / rdf.diameter:.2f} d, {rdf.n_reference} reference spheres in the φ slab")
+    axes.set_title(
+        f"g(r): Δr = {rdf.bin_width / rdf.diameter:.2f} d, {rdf.n_reference} reference spheres in the φ slab"
+    )
     return figure
 
 
@@ -61,10 +78,22 @@ def _draw_fit(axes, fit: ExponentFit | None, colour: str, name: str) -> None:
     f_small = np.geomspace(max(lo_s, 1e-3), hi_s, 50)
     upper = hi_l if np.isfinite(hi_l) else max(lo_l * 4, lo_l + 6.0)
     f_large = np.linspace(lo_l, upper, 50)
-    axes.plot(f_small, fitted_density(fit, f_small, "small"), color=colour, lw=2.0, ls="--",
-              label=f"{name}: θ = {fit.theta:.3f} ± {fit.theta_error or 0:.3f} ({lo_s:g} < f ≤ {hi_s:g})")
-    axes.plot(f_large, fitted_density(fit, f_large, "large"), color=colour, lw=2.0, ls=":",
-              label=f"{name}: β = {fit.beta:.3f} ± {fit.beta_error or 0:.3f} (f ≥ {lo_l:g})")
+    axes.plot(
+        f_small,
+        fitted_density(fit, f_small, "small"),
+        color=colour,
+        lw=2.0,
+        ls="--",
+        label=f"{name}: θ = {fit.theta:.3f} ± {fit.theta_error or 0:.3f} ({lo_s:g} < f ≤ {hi_s:g})",
+    )
+    axes.plot(
+        f_large,
+        fitted_density(fit, f_large, "large"),
+        color=colour,
+        lw=2.0,
+        ls=":",
+        label=f"{name}: β = {fit.beta:.3f} ± {fit.beta_error or 0:.3f} (f ≥ {lo_l:g})",
+    )
 
 
 def force_figure(forces: ForceAnalysis) -> Figure:
@@ -89,7 +118,9 @@ def force_figure(forces: ForceAnalysis) -> Figure:
     if data and data["f"]:
         P = np.asarray(data["P"])
         keep = P > 0
-        tangential_axes.plot(np.asarray(data["f"])[keep], P[keep], "s", color="tab:green", ms=4, mfc="none", label="tangential")
+        tangential_axes.plot(
+            np.asarray(data["f"])[keep], P[keep], "s", color="tab:green", ms=4, mfc="none", label="tangential"
+        )
     _draw_fit(tangential_axes, forces.tangential, "tab:green", "tangential")
     tangential_axes.set_title("tangential force, f = |F_t| / <|F_t|>")
     for axes in (normal_axes, tangential_axes):

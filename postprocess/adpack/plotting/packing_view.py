@@ -13,7 +13,9 @@ from .style import new_figure, z_colours
 MAX_SPHERES_3D = 20000
 
 
-def packing_figure(frame: AtomFrame, z_per_sphere: np.ndarray, slab: tuple[float, float] | None = None, title: str = "") -> Figure:
+def packing_figure(
+    frame: AtomFrame, z_per_sphere: np.ndarray, slab: tuple[float, float] | None = None, title: str = ""
+) -> Figure:
     """Figure with a 3-D view (left) and an x–z side projection (right), spheres coloured by Z.
 
     The side projection draws every sphere at its true radius, far ones first
@@ -30,11 +32,17 @@ def packing_figure(frame: AtomFrame, z_per_sphere: np.ndarray, slab: tuple[float
     extent = float(np.max(np.ptp(positions, axis=0))) or 1.0
     order = shown[np.argsort(positions[shown, 1] - positions[shown, 0])]  # far spheres first
     view.scatter(
-        positions[order, 0], positions[order, 1], positions[order, 2],
-        c=z_per_sphere[order], cmap=cmap, norm=norm,
+        positions[order, 0],
+        positions[order, 1],
+        positions[order, 2],
+        c=z_per_sphere[order],
+        cmap=cmap,
+        norm=norm,
         # marker area in points^2: the projected box spans about 200 pt of the axis, a sphere 2r/extent of it
         s=(2.0 * radii[order] / extent * 200.0) ** 2,
-        depthshade=True, edgecolors="k", linewidths=0.1,
+        depthshade=True,
+        edgecolors="k",
+        linewidths=0.1,
     )
     lo, hi = frame.box.lo, frame.box.hi
     top = float(np.max(positions[:, 2] + radii))
@@ -48,9 +56,16 @@ def packing_figure(frame: AtomFrame, z_per_sphere: np.ndarray, slab: tuple[float
     view.set_title("3-D view")
     depth = np.argsort(-positions[:, 1])
     circles = EllipseCollection(
-        widths=2.0 * radii[depth], heights=2.0 * radii[depth], angles=0.0, units="xy",
-        offsets=positions[depth][:, [0, 2]], offset_transform=side.transData,
-        cmap=cmap, norm=norm, edgecolors="k", linewidths=0.15,
+        widths=2.0 * radii[depth],
+        heights=2.0 * radii[depth],
+        angles=0.0,
+        units="xy",
+        offsets=positions[depth][:, [0, 2]],
+        offset_transform=side.transData,
+        cmap=cmap,
+        norm=norm,
+        edgecolors="k",
+        linewidths=0.15,
     )
     circles.set_array(z_per_sphere[depth].astype(float))
     side.add_collection(circles)

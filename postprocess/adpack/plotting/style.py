@@ -24,7 +24,9 @@ DPI = 130
 def z_colours(z_max: int) -> tuple[ListedColormap, BoundaryNorm]:
     """A discrete colour map with one colour per integer Z in 0..z_max."""
     n = max(int(z_max), 1) + 1
-    base = matplotlib.colormaps["viridis"].resampled(n) if hasattr(matplotlib, "colormaps") else cm.get_cmap("viridis", n)
+    base = (
+        matplotlib.colormaps["viridis"].resampled(n) if hasattr(matplotlib, "colormaps") else cm.get_cmap("viridis", n)
+    )
     colours = base(range(n))
     return ListedColormap(colours), BoundaryNorm([k - 0.5 for k in range(n + 1)], n)
 

@@ -108,7 +108,11 @@ def _atom_frame(raw: RawFrame, source: str) -> AtomFrame:
     n = raw.data.shape[0]
     ids = need("id").astype(np.int64) if "id" in index else np.arange(1, n + 1, dtype=np.int64)
     types = need("type").astype(np.int64) if "type" in index else np.ones(n, dtype=np.int64)
-    velocities = np.column_stack([need(n_) for n_ in ("vx", "vy", "vz")]) if all(v in index for v in ("vx", "vy", "vz")) else None
+    velocities = (
+        np.column_stack([need(n_) for n_ in ("vx", "vy", "vz")])
+        if all(v in index for v in ("vx", "vy", "vz"))
+        else None
+    )
     columns = {name: raw.data[:, k] for k, name in enumerate(raw.columns)}
     return AtomFrame(
         timestep=raw.timestep,
@@ -139,7 +143,11 @@ def iter_atom_frames(path_or_handle: str | os.PathLike | IO[str]) -> Iterator[At
     DumpFormatError
         Truncated or malformed file; the message names the file and line.
     """
-    source = str(path_or_handle) if isinstance(path_or_handle, (str, os.PathLike)) else getattr(path_or_handle, "name", "<dump>")
+    source = (
+        str(path_or_handle)
+        if isinstance(path_or_handle, (str, os.PathLike))
+        else getattr(path_or_handle, "name", "<dump>")
+    )
     for raw in iter_raw_frames(path_or_handle, "ATOMS"):
         yield _atom_frame(raw, str(source))
 

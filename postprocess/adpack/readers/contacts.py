@@ -106,12 +106,16 @@ class ContactColumns:
                 continue
             if isinstance(chosen, int):
                 if not 0 <= chosen < len(header):
-                    raise DumpFormatError(source, line, f"column position {chosen} for {f.name} is outside the {len(header)} columns")
+                    raise DumpFormatError(
+                        source, line, f"column position {chosen} for {f.name} is outside the {len(header)} columns"
+                    )
                 positions[f.name] = chosen
             elif chosen in header:
                 positions[f.name] = header.index(chosen)
             else:
-                raise DumpFormatError(source, line, f"column {chosen!r} for {f.name} not in the ENTRIES header: {' '.join(header)}")
+                raise DumpFormatError(
+                    source, line, f"column {chosen!r} for {f.name} not in the ENTRIES header: {' '.join(header)}"
+                )
         explicit = bool(positions)
         for quantity, aliases in _NAME_ALIASES.items():
             if quantity in positions:
@@ -133,7 +137,9 @@ class ContactColumns:
                     positions[quantity] = column
         for required in ("id_i", "id_j"):
             if required not in positions:
-                raise DumpFormatError(source, line, f"cannot locate the atom-id column {required} in: {' '.join(header)}")
+                raise DumpFormatError(
+                    source, line, f"cannot locate the atom-id column {required} in: {' '.join(header)}"
+                )
         return positions
 
 
@@ -192,8 +198,9 @@ def _contact_frame(raw: RawFrame, columns: ContactColumns, source: str) -> Conta
         if np.any((state < -0.5) | (state > 2.5)):
             bad = int(np.argmax((state < -0.5) | (state > 2.5)))
             raise DumpFormatError(
-                source, raw.first_line, f"contact state must be 0, 1 or 2; row {bad + 1} has {state[bad]} "
-                "(is the column mapping right?)"
+                source,
+                raw.first_line,
+                f"contact state must be 0, 1 or 2; row {bad + 1} has {state[bad]} (is the column mapping right?)",
             )
     return ContactFrame(
         timestep=raw.timestep,
@@ -218,7 +225,11 @@ def iter_contact_frames(
         Column mapping; default: descriptive names, else by position.
     """
     columns = columns or ContactColumns()
-    source = str(path_or_handle) if isinstance(path_or_handle, (str, os.PathLike)) else getattr(path_or_handle, "name", "<dump>")
+    source = (
+        str(path_or_handle)
+        if isinstance(path_or_handle, (str, os.PathLike))
+        else getattr(path_or_handle, "name", "<dump>")
+    )
     for raw in iter_raw_frames(path_or_handle, "ENTRIES"):
         yield _contact_frame(raw, columns, str(source))
 

@@ -99,7 +99,9 @@ class _LineSource:
     def expect_line(self, what: str) -> str:
         line = self.next_line()
         if line is None:
-            raise DumpFormatError(self.name, self.line_number + 1, f"file ends where {what} was expected (truncated dump)")
+            raise DumpFormatError(
+                self.name, self.line_number + 1, f"file ends where {what} was expected (truncated dump)"
+            )
         return line
 
     def error(self, message: str, line: int | None = None) -> DumpFormatError:

@@ -51,7 +51,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--contact-columns",
         metavar="MAP",
         default="",
-        help="map contact quantities to dump columns, e.g. 'id_i=c_ids[1],id_j=c_ids[2],normal_force=c_pf[1],state=c_pf[7]' "
+        help="map contact quantities to dump columns, e.g. "
+        "'id_i=c_ids[1],id_j=c_ids[2],normal_force=c_pf[1],state=c_pf[7]' "
         "(names or 0-based positions; default: by position after the two ids)",
     )
     parser.add_argument(

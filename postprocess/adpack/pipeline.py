@@ -183,16 +183,19 @@ def analyse_run(
         "params": dict(params or {}),
         "units": UNITS,
         "definitions": {
-            "h": "mean top (z + r) of the exposed spheres (no higher sphere within horizontal distance r_i + r_j) above the floor",
+            "h": "mean top (z + r) of the exposed spheres (no higher sphere within horizontal distance r_i + r_j) "
+            "above the floor",
             "floor": "lowest sphere bottom min(z - r)",
             "h_max, phi_slab_hmax": "the same with h = the highest sphere top above the floor",
             "phi_slab": "exact sphere volume (caps) in floor + [0.3 h, 0.8 h] over Lx Ly times slab thickness",
-            "Z_geometric": f"centre distance < (r_i + r_j)(1 + {options.contact_tolerance:g}); mean over centres in the slab",
-            "Z_network": "contacts with state 1 (compressed) or 2 (necked) in the contact dump; mean over centres in the slab",
+            "Z_geometric": f"centre distance < (r_i + r_j)(1 + {options.contact_tolerance:g}); "
+            "mean over centres in the slab",
+            "Z_network": "contacts with state 1 (compressed) or 2 (necked) in the contact dump; "
+            "mean over centres in the slab",
             "gr": "references: centres in the slab; neighbours: all spheres; normalised by the ideal gas with the same "
             "height profile (spheres keep their z, uniform in the periodic x, y)",
-            "forces": "f = |F| / mean |F| of live contacts; theta from MLE in the small range, beta in the large range, "
-            "of P(f) ~ f^theta exp(-beta f); signed normal force positive = repulsive",
+            "forces": "f = |F| / mean |F| of live contacts; theta from MLE in the small range, "
+            "beta in the large range, of P(f) ~ f^theta exp(-beta f); signed normal force positive = repulsive",
             "Ad": "w / (2 rho U0^2 R), R = rp / 2",
         },
         "n_atoms": frame.n_atoms,
@@ -260,7 +263,8 @@ def _force_keys(forces: ForceAnalysis) -> dict:
         "n_repulsive": forces.n_repulsive,
         "mean_normal_force": forces.mean_normal_force,
         "mean_tangential_force": forces.mean_tangential_force,
-        "force_error_method": "bootstrap over contacts if computed, else inverse Fisher information with the other exponent fixed",
+        "force_error_method": "bootstrap over contacts if computed, "
+        "else inverse Fisher information with the other exponent fixed",
     }
     for prefix, fit in (("fn", forces.normal), ("ft", forces.tangential)):
         out[f"{prefix}_theta"] = fit.theta if fit else None

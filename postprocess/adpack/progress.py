@@ -13,8 +13,9 @@ from __future__ import annotations
 import re
 import sys
 import time as wallclock
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable, TextIO
+from typing import TextIO
 
 _PLAN = re.compile(r"^adpack plan:(.*)$")
 _PLAN_ITEM = re.compile(r"(\w+)\s*=\s*(\S+)")
@@ -44,7 +45,8 @@ class RunProgress:
     clock: Callable[[], float] = wallclock.monotonic  # wall clock (replaceable in tests)
     started: float | None = None
     dt: float | None = None  # time step, from consecutive thermo rows
-    # normal equations of the cost fit: sums of s*s, s*p, p*p, s*w, p*w over intervals (s steps, p particle-steps, w wall)
+    # normal equations of the cost fit: sums of s*s, s*p, p*p, s*w, p*w over intervals
+    # (s steps, p particle-steps, w wall)
     _fit: list[float] = field(default_factory=lambda: [0.0] * 5)
     _last_wall: float | None = None
 

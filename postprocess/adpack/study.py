@@ -31,11 +31,12 @@ import subprocess
 import sys
 import threading
 import time
+from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
 from dataclasses import asdict, dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Callable, Iterable, Sequence, TextIO
+from typing import TextIO
 
 import numpy as np
 
@@ -560,7 +561,7 @@ def check_tools(lmp: Path | None, plugin: Path | None) -> None:
             raise StudyError(f"{what} not found at {path}: run `bash scripts/setup.sh` (or pass --lmp/--plugin)")
 
 
-# --- records and statistics --------------------------------------------------------------------------------------------
+# --- records and statistics -------------------------------------------------------------------------------------------
 
 
 @dataclass
@@ -757,7 +758,7 @@ def write_outputs(out: Path, records: Sequence[RunRecord], title: str, figure: b
     return cases
 
 
-# --- running a study ----------------------------------------------------------------------------------------------------
+# --- running a study --------------------------------------------------------------------------------------------------
 
 
 @dataclass
@@ -957,7 +958,7 @@ def _analyse_job(job: Job, options: AnalysisOptions | None, stream: TextIO) -> R
     return record_from_folder(job.folder, job.case.label, job.case)
 
 
-# --- collecting run folders from anywhere ------------------------------------------------------------------------------
+# --- collecting run folders from anywhere -----------------------------------------------------------------------------
 
 
 def check_run_folder(folder: Path) -> None:

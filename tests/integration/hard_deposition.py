@@ -27,7 +27,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-
 from conftest import REPO
 
 INPUTS = REPO / "inputs"
@@ -221,7 +220,7 @@ def run_plain(lammps, d: Deposition, workdir: Path, timeout: float = 3600) -> su
 
 def end_step(workdir: Path) -> int:
     text = (workdir / "screen.txt").read_text()
-    line = [l for l in text.splitlines() if l.startswith("adpack hard deposition: finished at step")][-1]
+    line = [row for row in text.splitlines() if row.startswith("adpack hard deposition: finished at step")][-1]
     return int(line.split("step")[1].split(",")[0])
 
 

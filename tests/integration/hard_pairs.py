@@ -10,7 +10,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-
 from scene import DENSITY, RADIUS, header, material_words, read_table
 
 PAIR_SPACING = 20 * RADIUS  # between pairs (far beyond any cutoff)
@@ -91,7 +90,8 @@ def pairs_script(
         f'fix trace all print {every} "{" ".join(columns)}" file trace.txt screen no',
         "thermo 0",
         f"run {steps}",
-        "write_dump all custom final.dump id type x y z vx vy vz omegax omegay omegaz modify format float %.17g sort id",
+        "write_dump all custom final.dump id type x y z vx vy vz omegax omegay omegaz "
+        "modify format float %.17g sort id",
     ]
     return "\n".join(lines) + "\n"
 

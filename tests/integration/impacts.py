@@ -11,7 +11,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-
 from scene import RADIUS, header, read_last_dump
 
 SPACING = 12 * RADIUS  # between impacts (larger than any cutoff)

@@ -6,7 +6,6 @@ newton on/off, 1 or 2 MPI ranks and a restart in the middle give the same trajec
 from __future__ import annotations
 
 import numpy as np
-
 from scene import RADIUS, header, material_words
 
 CELLS = 6  # per direction

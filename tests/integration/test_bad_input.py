@@ -1,7 +1,6 @@
 """Bad input stops LAMMPS with an error that names the keyword and the value (design.md, LAMMPS interface)."""
 
 import pytest
-
 from scene import RADIUS, header, material_words
 
 

@@ -8,7 +8,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from packing import continuation_script, packing_script
 from scene import (
     EQUILIBRIUM_OVERLAP_RATIO,

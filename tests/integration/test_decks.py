@@ -19,7 +19,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from adpack import cli
 from adpack.readers import read_last_atom_frame, read_last_contact_frame
 

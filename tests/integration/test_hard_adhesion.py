@@ -14,7 +14,6 @@ Time step: the deck rule (hard_oracle.deck_timestep, 58 steps per JKR period). T
 
 import numpy as np
 import pytest
-
 from hard_oracle import EQUILIBRIUM_OVERLAP_RATIO, deck_timestep, jkr_potential
 from hard_pairs import PairSpec, pairs_script, read_pair_traces
 from scene import RADIUS, equal_spheres, read_last_dump

@@ -1,9 +1,9 @@
 """Hard case 6 (issue 6): a freely spinning adhesive agglomerate keeps its angular momentum.
 
 216 spheres (6 x 6 x 6 simple cubic cluster, spacing 2 um, radii 1 um + 0.05-0.3 delta_C: every bond
-starts as a JKR contact with overlap 0.1-0.6 delta_C), no gravity, no wall, all effects on (adhesion, damping e = 0.7, sliding,
-rolling, twisting), rigid rotation omega0 = 1e4 rad/s plus random velocities (0.03 m/s) and spins: the
-contacts slide, roll and twist. Total angular momentum about the centre of mass,
+starts as a JKR contact with overlap 0.1-0.6 delta_C), no gravity, no wall, all effects on (adhesion,
+damping e = 0.7, sliding, rolling, twisting), rigid rotation omega0 = 1e4 rad/s plus random velocities
+(0.03 m/s) and spins: the contacts slide, roll and twist. Total angular momentum about the centre of mass,
 L = sum m (x - x_cm) x v + sum (2/5) m r^2 omega, must stay within 1e-8 relative over 1e4 steps.
 Why it can: every contact applies equal and opposite forces and torques whose moments cancel with the lever
 arms r - delta/2 (D6), and velocity Verlet with nve/sphere conserves L of such forces exactly up to round-off.
@@ -11,9 +11,8 @@ arms r - delta/2 (D6), and velocity Verlet with nve/sphere conserves L of such f
 """
 
 import numpy as np
-
 from hard_oracle import deck_timestep
-from scene import DENSITY, RADIUS, YOUNG, POISSON, equal_spheres, header, material_words, read_table
+from scene import DENSITY, POISSON, RADIUS, YOUNG, equal_spheres, header, material_words, read_table
 
 CELLS = 6
 STEPS = 10_000

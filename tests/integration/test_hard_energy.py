@@ -15,18 +15,15 @@ w = 30 mJ/m^2 (JKR), same effects off: energy = kinetic + U(x) of §9.2 (U = 0 a
   1/16 of it; at formation (both pairs) the energy does not change beyond (8/9) F_C V dt.
 """
 
-import math
-
 import numpy as np
 import pytest
-
 from hard_oracle import HYSTERESIS_LOSS, contact_radius_ratios, deck_timestep, jkr_potential
 from hard_pairs import PairSpec, crossings, pairs_script, read_pair_traces
 from scene import (
     DENSITY,
+    POISSON,
     RADIUS,
     YOUNG,
-    POISSON,
     effective_modulus,
     equal_spheres,
     header,

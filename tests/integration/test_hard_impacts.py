@@ -7,17 +7,17 @@ Asserted, per impact:
 - no blow-up: the deck separates the pair and every reported number is finite;
 - the largest overlap stays below the undamped Hertz estimate (15 m* V_n^2 / (16 E sqrt(R)))^{2/5} + 10 %,
   and equals the overlap of the reference ODE of physics.md §9 (hard_oracle.head_on) within 2 %;
-- the normal restitution e_n (relative normal speed at the break over V_n) equals the effective restitution of that ODE at the same V_n/v* within 1 %
-  (head-on and oblique: the normal problem hardly feels the sliding), is below e (adhesion only takes
-  energy away), and at V/v* > 1000 is within 1 % of e: the ODE gives e_eff/e = 0.9953 at V/v* = 1650
-  (the §9.3 trend: e_eff -> e as V/v* grows), plus 0.5 % for the time discretisation.
+- the normal restitution e_n (relative normal speed at the break over V_n) equals the effective restitution
+  of that ODE at the same V_n/v* within 1 % (head-on and oblique: the normal problem hardly feels the
+  sliding), is below e (adhesion only takes energy away), and at V/v* > 1000 is within 1 % of e: the ODE
+  gives e_eff/e = 0.9953 at V/v* = 1650 (the §9.3 trend: e_eff -> e as V/v* grows), plus 0.5 % for the time
+  discretisation.
 """
 
 import math
 
 import numpy as np
 import pytest
-
 from hard_decks import read_json, run_deck
 from hard_oracle import alpha_exact, head_on, hertz_max_overlap
 from scene import read_table

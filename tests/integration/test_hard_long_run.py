@@ -1,8 +1,8 @@
 """Hard case 10 (issue 6), CI size: the seed's deposition (hard_deposition.py: the deck's scene, model and
 injection rule on a fixed schedule) at N = 120 with restart files every 100 000 steps, killed (SIGKILL) once
 4 restart files exist and continued from the last complete one, against the uninterrupted run with the same
-seed and three uninterrupted runs with other random seeds. The full-size version (N = 1000) is tests/integration/long_run.py (by hand; numbers in
-docs/hard_cases.md).
+seed and three uninterrupted runs with other random seeds. The full-size version (N = 1000) is
+tests/integration/long_run.py (by hand; numbers in docs/hard_cases.md).
 
 Asserted: the continued run reaches the planned end step with all N particles and finite positions; its
 packing fraction phi (slab 0.3h-0.8h) and mean geometric Z (spheres in that slab) lie within the spread of
@@ -14,10 +14,8 @@ of the uninterrupted run with its own seed within 1e-6 r_p.
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
-
-from scene import read_last_dump
-
 from hard_deposition import Deposition, end_step, launch, packing_statistics, run_killed, start_script
+from scene import read_last_dump
 
 N = 120
 SEEDS = [2, 3, 4]

@@ -18,14 +18,12 @@ the first crossing (the sliding force reaches 2e-9 N = 0.03 F_C, the rolling tor
 import math
 
 import numpy as np
-import pytest
-
 from hard_oracle import deck_timestep
 from scene import (
     DENSITY,
+    POISSON,
     RADIUS,
     YOUNG,
-    POISSON,
     equal_spheres,
     header,
     material_words,

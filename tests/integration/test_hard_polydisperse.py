@@ -17,7 +17,6 @@ import math
 
 import numpy as np
 import pytest
-
 from hard_oracle import deck_timestep
 from scene import (
     DENSITY,
@@ -122,7 +121,7 @@ def deposition_script(dt: float, fall_steps: int, hold_steps: int, rng) -> str:
             for _attempt in range(10000):
                 p = np.array([rng.uniform(0, L), rng.uniform(0, L), rng.uniform(*z_range)])
 
-                def gap(q):  # minimum image in x and y
+                def gap(q, p=p):  # minimum image in x and y
                     d = p - q
                     d[:2] -= L * np.round(d[:2] / L)
                     return np.linalg.norm(d)

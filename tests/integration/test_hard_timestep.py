@@ -17,7 +17,6 @@ import re
 
 import numpy as np
 import pytest
-
 from hard_decks import read_json, run_deck
 from scene import DENSITY, POISSON, RADIUS, YOUNG, equal_spheres, header, material_words
 

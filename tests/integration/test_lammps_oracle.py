@@ -8,7 +8,6 @@ pair granular gets zero damping (viscoelastic eta_n0 = 0) and no tangential forc
 
 import numpy as np
 import pytest
-
 from impacts import ImpactType, impact_script
 from scene import DENSITY, POISSON, RADIUS, WORK_OF_ADHESION, YOUNG, equal_spheres, material_words, read_dump_frames
 

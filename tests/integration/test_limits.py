@@ -12,22 +12,21 @@ import math
 
 import numpy as np
 import pytest
-
 from scene import (
     EQUILIBRIUM_OVERLAP_RATIO,
     MU,
     RADIUS,
     THETA,
+    WORK_OF_ADHESION,
     JkrScales,
     effective_modulus,
-    held_pairs_script,
     equal_spheres,
     header,
+    held_pairs_script,
     material_words,
     read_dump_local_frames,
     read_table,
     sphere_mass,
-    WORK_OF_ADHESION,
 )
 
 TWIST_COEFF = 3 * math.pi / 16  # D3 default

@@ -9,7 +9,6 @@ along the way, and single() (compute pair/local) against the force the pair styl
 
 import numpy as np
 import pytest
-
 from scene import (
     EQUILIBRIUM_OVERLAP_RATIO,
     PULLOFF_OVERLAP_RATIO,

@@ -19,7 +19,6 @@ import re
 
 import numpy as np
 import pytest
-
 from adpack import cli
 from scene import (
     EQUILIBRIUM_OVERLAP_RATIO,
@@ -144,7 +143,7 @@ def test_sliding_rolling_and_twisting_limits_and_springs_are_kept(lammps, tmp_pa
         lammps.run(script, tmp_path / name)
         frames = read_dump_local_frames(tmp_path / name / "contacts.dump")
 
-        def values(atom: int, column: int) -> np.ndarray:
+        def values(atom: int, column: int, frames=frames) -> np.ndarray:
             out = []
             for _, rows in frames:
                 match = rows[(rows[:, 0] == atom) | (rows[:, 1] == atom)]

@@ -4,7 +4,6 @@ Sphere pairs for e = 0.5 and 0.9 at 0.1 and 1 m/s, and a sphere on the wall for 
 """
 
 import pytest
-
 from impacts import ImpactType, impact_script
 from scene import DENSITY, RADIUS, material_words, read_last_dump
 
@@ -43,7 +42,8 @@ def test_restitution_equals_e_without_adhesion(lammps, tmp_path, style, w):
 
 def test_unlike_types_mix_or_take_explicit_coefficients(lammps, tmp_path):
     """D9: an unset pair 1-2 mixes e geometrically (sqrt(0.5 * 0.9) = 0.6708); an explicit pair_coeff 4 3
-    uses its own e = 0.8 (core::same_material). Types 1 and 3 have e = 0.5, types 2 and 4 e = 0.9; 1 hits 2, 3 hits 4."""
+    uses its own e = 0.8 (core::same_material). Types 1 and 3 have e = 0.5, types 2 and 4 e = 0.9;
+    1 hits 2, 3 hits 4."""
     kinds = [ImpactType(1, RADIUS, DENSITY, partner_type=2), ImpactType(3, RADIUS, DENSITY, partner_type=4)]
     coeffs = "\n".join(
         [

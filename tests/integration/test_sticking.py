@@ -9,18 +9,17 @@ same speed as the wall impact.
 """
 
 import pytest
-
 from impacts import ImpactType, bisect_critical_speeds, impact_script, stuck_flags
 from scene import (
     DENSITY,
     PULLOFF_OVERLAP_RATIO,
     RADIUS,
+    WORK_OF_ADHESION,
     JkrScales,
     effective_modulus,
     equal_spheres,
     material_words,
     sphere_mass,
-    WORK_OF_ADHESION,
 )
 
 DT = 1e-11  # s: t*/1000 and delta_C / V ~ 1e-3 .. 5e-3 at the critical speeds

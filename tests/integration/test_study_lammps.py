@@ -8,10 +8,8 @@ the test checks the study machinery, not the physics of the packings. About 20 s
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import pytest
-
 from adpack import cli, study
 
 SMALL = ["--N", "40", "--L_rp", "10", "--H_L", "2", "--settle_periods", "100", "--e", "0.3", "--settle_speed", "0.2"]

@@ -5,18 +5,17 @@ import math
 import re
 
 import pytest
-
 from scene import (
     DENSITY,
     POISSON,
     RADIUS,
+    WORK_OF_ADHESION,
     YOUNG,
     JkrScales,
     effective_modulus,
     header,
     material_words,
     sphere_mass,
-    WORK_OF_ADHESION,
 )
 
 IMPACT_SPEED = 2.0

@@ -7,7 +7,6 @@ atom coords" check at the next neighbour check, so only the overlap cases are te
 import re
 
 import pytest
-
 from scene import RADIUS, header, material_words
 
 

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from adpack.analysis.adhesion import (
     SEED_TABLE_III,
     adhesion_number,

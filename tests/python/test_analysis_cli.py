@@ -6,7 +6,6 @@ import json
 
 import numpy as np
 import pytest
-
 from adpack.cli import main
 from dump_text_writer import atoms_frame_text, local_frame_text, sphere_columns, synthetic_contacts
 from packings import random_sequential_addition

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from adpack.analysis.forces import analyse_contact_forces, binned_density, fit_exponents
 from adpack.readers import iter_contact_frames
 from dump_text_writer import local_frame_text

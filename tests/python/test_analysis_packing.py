@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from adpack.analysis.packing import PackingFraction, analyse_packing, exposed_mask, sphere_volume_between
 from adpack.readers import iter_atom_frames, read_last_atom_frame
 from dump_text_writer import atoms_frame_text, sphere_columns, write_packing_dump

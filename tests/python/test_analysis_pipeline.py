@@ -6,7 +6,6 @@ import json
 
 import numpy as np
 import pytest
-
 from adpack.cli import main
 from adpack.pipeline import AnalysisOptions, analyse_run
 from dump_text_writer import atoms_frame_text, local_frame_text, sphere_columns

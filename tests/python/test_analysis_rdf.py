@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from adpack.analysis.rdf import RadialDistribution, radial_distribution, seed_bin_width
 from adpack.readers import iter_atom_frames, read_last_atom_frame
 from dump_text_writer import write_packing_dump

@@ -11,7 +11,6 @@ import shlex
 from pathlib import Path
 
 import pytest
-
 from adpack import cli, scenes
 from adpack.progress import RunProgress
 

@@ -15,8 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from adpack import cli, scenes, study
+from adpack import cli, study
 from adpack.analysis.adhesion import SEED_TABLE_III
 from adpack.pipeline import AnalysisOptions
 from dump_text_writer import atoms_frame_text, local_frame_text, sphere_columns, synthetic_contacts

@@ -10,7 +10,7 @@ protocol and a ``results`` object (MDAnalysis' ``Results``).
 from __future__ import annotations
 
 import itertools
-from typing import Iterable
+from collections.abc import Iterable
 
 from MDAnalysis.analysis.results import Results
 
@@ -32,7 +32,7 @@ class FrameAnalysis:
         self.n_frames = 0
         self.timesteps: list[int] = []
 
-    def run(self, start: int | None = None, stop: int | None = None, step: int | None = None) -> "FrameAnalysis":
+    def run(self, start: int | None = None, stop: int | None = None, step: int | None = None) -> FrameAnalysis:
         """Analyse frames ``start:stop:step`` and return ``self``."""
         self._prepare()
         for frame in itertools.islice(self._frames, start, stop, step):

@@ -31,8 +31,8 @@ Distribution and normal fit (seed Table III)
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import asdict, dataclass, field
-from typing import Iterable
 
 import numpy as np
 from scipy.optimize import curve_fit

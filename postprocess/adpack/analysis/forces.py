@@ -139,7 +139,7 @@ def _alternate(
     beta = 1.0 / max(float(np.mean(large - a_l)), 1e-300) if np.isinf(large_range[1]) else 1.0 / scale
     theta = 0.0
     iterations = 0
-    for iterations in range(1, 101):
+    for iterations in range(1, 101):  # noqa: B007 - the count of the last iteration is returned
         theta_new = _fit_theta(small, beta, *small_range)
         beta_new = _fit_beta(large, theta_new, *large_range, scale)
         converged = abs(theta_new - theta) < 1e-7 and abs(beta_new - beta) < 1e-7 / scale

@@ -31,9 +31,9 @@ import numpy as np
 from MDAnalysis.lib.distances import capped_distance, self_capped_distance
 from scipy.spatial import cKDTree
 
-Backend = Literal["mdanalysis", "scipy"]
-
 from ..readers.lammps_text import Box
+
+Backend = Literal["mdanalysis", "scipy"]
 
 
 def _search_frame(points: list[np.ndarray], box: Box, cutoff: float, periodic: np.ndarray):

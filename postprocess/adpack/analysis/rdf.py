@@ -37,8 +37,8 @@ Normalisation for a finite slab
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import Iterable
 
 import numpy as np
 from scipy.signal import fftconvolve

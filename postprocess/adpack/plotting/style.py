@@ -10,12 +10,11 @@ import matplotlib
 
 matplotlib.use("Agg")  # files only, no display (must precede any pyplot import elsewhere)
 
+import matplotlib.cm as cm  # noqa: E402
 from matplotlib.colors import BoundaryNorm, ListedColormap  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 from ..results_io import default_file_mode  # noqa: E402
-
-import matplotlib.cm as cm  # noqa: E402
 
 #: figures are written at this resolution
 DPI = 130

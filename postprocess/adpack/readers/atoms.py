@@ -14,8 +14,9 @@ Everything is float64; ids and types are int64.
 from __future__ import annotations
 
 import os
+from collections.abc import Iterator
 from dataclasses import dataclass, field
-from typing import IO, Iterator
+from typing import IO
 
 import numpy as np
 
@@ -58,7 +59,7 @@ class AtomFrame:
         """Number of atoms in the frame."""
         return int(self.ids.shape[0])
 
-    def sorted_by_id(self) -> "AtomFrame":
+    def sorted_by_id(self) -> AtomFrame:
         """Return a copy with the atoms ordered by id."""
         order = np.argsort(self.ids, kind="stable")
         return AtomFrame(

@@ -29,8 +29,9 @@ are recognised first; anything else is mapped explicitly with
 from __future__ import annotations
 
 import os
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, fields
-from typing import IO, Iterator, Mapping
+from typing import IO
 
 import numpy as np
 
@@ -82,7 +83,7 @@ class ContactColumns:
     state: str | int | None = None
 
     @classmethod
-    def from_mapping(cls, mapping: Mapping[str, str | int]) -> "ContactColumns":
+    def from_mapping(cls, mapping: Mapping[str, str | int]) -> ContactColumns:
         """Build from ``{"normal_force": "c_pf[1]", ...}``; unknown keys raise ValueError."""
         known = {f.name for f in fields(cls)}
         for key in mapping:

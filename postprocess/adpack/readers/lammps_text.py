@@ -27,9 +27,10 @@ from __future__ import annotations
 import itertools
 import os
 import warnings
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import IO, Iterator
+from typing import IO
 
 import numpy as np
 
@@ -139,7 +140,7 @@ def _locate_bad_row(path: str | None, first_row_line: int, n_rows: int, n_column
     """Re-read a block that numpy refused, to name the first malformed line (error path only)."""
     if path is None or not os.path.exists(path):
         return None
-    with open(path, "r", encoding="ascii", errors="replace") as handle:
+    with open(path, encoding="ascii", errors="replace") as handle:
         for line_number, line in enumerate(handle, start=1):
             if line_number < first_row_line:
                 continue
@@ -208,7 +209,7 @@ def iter_raw_frames(path_or_handle: str | os.PathLike | IO[str], kind: str) -> I
         path = str(path_or_handle)
         if not Path(path).is_file():
             raise FileNotFoundError(f"dump file not found: {path}")
-        handle: IO[str] = open(path, "r", encoding="ascii", errors="replace")
+        handle: IO[str] = open(path, encoding="ascii", errors="replace")
         owns_handle = True
     else:
         handle = path_or_handle

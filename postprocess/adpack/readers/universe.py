@@ -9,7 +9,7 @@ visualisation tools); adpack's own analyses work on the float64
 from __future__ import annotations
 
 import os
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 

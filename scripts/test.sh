@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The README's test command: set everything up (cached), then run the core unit tests (ctest), the
-# Python and LAMMPS integration tests (pytest) with the pinned LAMMPS, and the LAMMPS integration tests
-# again with each other supported LAMMPS version (built into build-lammps<version>/).
+# The README's test command: set everything up (cached), then lint the Python (ruff), run the core unit
+# tests (ctest), the Python and LAMMPS integration tests (pytest) with the pinned LAMMPS, and the LAMMPS
+# integration tests again with each other supported LAMMPS version (built into build-lammps<version>/).
 # Extra arguments go to every pytest run (e.g. -k pulloff).
 #
 # Environment:
@@ -17,12 +17,23 @@ for v in $others; do
   ADPACK_LAMMPS=$v bash scripts/setup.sh --build-dir "build-lammps$v"
 done
 
+# The lint and every pytest run go ahead even if an earlier check failed; the script fails if any did.
+summary=()
+status=0
+
+# The Python of postprocess/ and tests/ is linted and its formatting checked (config: postprocess/pyproject.toml;
+# to fix: .venv/bin/ruff check --fix ... and .venv/bin/ruff format ... with the same arguments).
+echo "== lint and format (ruff)"
+ruff=(.venv/bin/ruff --config postprocess/pyproject.toml)
+rc=0
+"${ruff[@]}" check postprocess tests || rc=$?
+"${ruff[@]}" format --check postprocess tests || rc=$?
+summary+=("lint and format (ruff): exit $rc")
+[ "$rc" = 0 ] || status=1
+
 echo "== core unit tests (ctest)"
 ctest --test-dir build --output-on-failure -j "$(nproc)"
 
-# Every pytest run goes ahead even if an earlier one failed; the script fails if any did.
-summary=()
-status=0
 run_pytest() {  # label, then pytest arguments
   local label=$1 rc=0
   shift

@@ -3,8 +3,8 @@
 The decks in ``inputs/`` are the single source of truth: a scene's parameters and their defaults are read
 from the ``variable NAME index VALUE`` lines of its deck and of the shared snippet ``inputs/model.lmp``
 (the deck's own lines first, as LAMMPS sees them). This module adds what a deck cannot say: which values
-are admissible, so that bad input stops before LAMMPS starts, and the adhesion-number relation
-Ad = w / (2 rho_p U0^2 R), R = rp / 2 (design.md; seed section 3), used to derive U0 from a requested Ad.
+are admissible, so that bad input stops before LAMMPS starts, and the U0 of a requested adhesion number
+Ad = w / (2 rho_p U0^2 R), R = rp / 2 (design.md; seed section 3; the formula is :mod:`adpack.formulas`).
 """
 
 from __future__ import annotations
@@ -14,6 +14,9 @@ import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
+
+from . import formulas
+from .formulas import adhesion_number as adhesion_number  # re-exported for the scenes' users
 
 #: repository root (postprocess/adpack/scenes.py -> ../..)
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -225,11 +228,6 @@ def validate(scene: str, values: dict[str, str]) -> None:
             raise ParameterError(f"--{name} {text}: must be a number")
 
 
-def adhesion_number(w: float, rho: float, U0: float, rp: float) -> float:
-    """Ad = w / (2 rho_p U0^2 R) with R = rp / 2 (design.md; seed section 3)."""
-    return w / (2.0 * rho * U0**2 * (0.5 * rp))
-
-
 def injection_speed_for(Ad: float, w: float, rho: float, rp: float) -> float:
     """U0 that gives adhesion number ``Ad``: U0 = sqrt(w / (2 rho_p Ad R)), R = rp / 2.
 
@@ -241,4 +239,4 @@ def injection_speed_for(Ad: float, w: float, rho: float, rp: float) -> float:
         raise ParameterError(f"--Ad {Ad:g} needs w > 0 (w = {w:g}: without adhesion Ad = 0 for every U0)")
     if not (rho > 0 and rp > 0):
         raise ParameterError(f"--Ad {Ad:g} needs rho > 0 and rp > 0 (rho = {rho:g}, rp = {rp:g})")
-    return math.sqrt(w / (2.0 * rho * Ad * 0.5 * rp))
+    return formulas.injection_speed(Ad, w, rho, rp)

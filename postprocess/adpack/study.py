@@ -15,7 +15,7 @@ pass-through deck parameters for every run.  Every (case, seed) pair is a :class
 5. writes ``study_runs.csv`` (one row per run), ``study.csv`` (one row per case: mean and standard error over
    the seeds) and the figure ``study_phi_Z_vs_Ad.png``, all atomically.
 
-The adhesion number is Ad = w / (2 rho U0^2 R), R = rp / 2 (:func:`adpack.scenes.adhesion_number`).
+The adhesion number is Ad = w / (2 rho U0^2 R), R = rp / 2 (:func:`adpack.formulas.adhesion_number`).
 """
 
 from __future__ import annotations
@@ -40,7 +40,7 @@ from typing import TextIO
 
 import numpy as np
 
-from . import __version__, scenes
+from . import __version__, formulas, scenes
 from .pipeline import AnalysisOptions, analyse_run, find_dump
 from .results_io import write_csv_atomic, write_json_atomic
 
@@ -104,7 +104,7 @@ class Case:
 
     def adhesion_number(self, rho: float) -> float:
         """Ad = w / (2 rho U0² R), R = rp / 2, with particle density ``rho`` [kg/m³]."""
-        return scenes.adhesion_number(self.w, rho, self.U0, self.rp)
+        return formulas.adhesion_number(self.w, rho, self.U0, self.rp)
 
     def assignments(self) -> dict[str, str]:
         """The deck variables this case sets (text as passed to LAMMPS)."""
@@ -163,7 +163,7 @@ def fig3_case(Ad: float, rp: float = 1e-6, w: float = 0.03, rho: float = SEED_RH
     U0 = scenes.injection_speed_for(Ad, w, rho, rp)
     if U0 < min_U0:
         U0 = min_U0
-        w = Ad * 2.0 * rho * U0**2 * 0.5 * rp
+        w = formulas.work_of_adhesion(Ad, rho, U0, rp)
     return Case(_ad_label(Ad), rp, U0, w)
 
 
@@ -713,7 +713,10 @@ def record_from_folder(folder: Path, label: str, case: Case | None = None, statu
             setattr(record, q, _finite_or_none(analysis.get(q)))
     if record.Ad is None and all(math.isfinite(x) for x in (rp, U0, w)):
         rho = _finite_or_none(params.get("rho")) or float(scenes.deck_variables(SCENE)["rho"])
-        record.Ad = scenes.adhesion_number(w, rho, U0, rp)
+        try:
+            record.Ad = formulas.adhesion_number(w, rho, U0, rp)
+        except ValueError:  # parameters of no adhesion number (e.g. U0 = 0): the row has none
+            pass
     if status is not None:
         record.status = status
     elif run.get("returncode") != 0:

@@ -1,6 +1,6 @@
 r"""The adhesion number Ad, its regime, and the seed's fits φ(Ad) and Z(Ad).
 
-Adhesion number (seed §3.1; physics.md §10)
+Adhesion number (seed §3.1; physics.md §10; computed by :func:`adpack.formulas.adhesion_number`)
 
 .. math::  Ad = \frac{w}{2 \rho_p U_0^2 R}, \qquad R = \frac{r_p}{2},
 
@@ -28,6 +28,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..formulas import adhesion_number as adhesion_number  # the one source of Ad (re-exported)
+
 PHI_RCP = 0.64
 PHI_FIT_ALPHA = 0.134
 PHI_FIT_ALPHA_ERROR = 0.005
@@ -49,23 +51,6 @@ SEED_TABLE_III: tuple[tuple[float, float, float, float, float], ...] = (
 
 #: upper bounds of the regimes (seed §3.1), in increasing order
 REGIME_BOUNDS: tuple[tuple[str, float], ...] = (("RCP", 0.01), ("RLP", 1.0), ("adhesion", 20.0), ("asymptotic", np.inf))
-
-
-def adhesion_number(w: float, rho: float, U0: float, rp: float) -> float:
-    """Ad = w / (2 ρ U0² R) with R = rp / 2 (SI units in, dimensionless out).
-
-    Raises
-    ------
-    ValueError
-        Naming the parameter if one is not positive (w may be zero).
-    """
-    for name, value in (("rho", rho), ("U0", U0), ("rp", rp)):
-        if not np.isfinite(value) or value <= 0:
-            raise ValueError(f"adhesion number: {name} must be positive, got {value!r}")
-    if not np.isfinite(w) or w < 0:
-        raise ValueError(f"adhesion number: w must be >= 0, got {w!r}")
-    effective_radius = 0.5 * rp
-    return float(w / (2.0 * rho * U0**2 * effective_radius))
 
 
 def regime(ad: float) -> str:

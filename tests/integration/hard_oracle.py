@@ -136,6 +136,40 @@ def hertz_max_overlap(m_eff: float, speed: float, E_eff: float, R: float) -> flo
     return (15.0 * m_eff * speed**2 / (16.0 * E_eff * math.sqrt(R))) ** 0.4
 
 
+@dataclass(frozen=True)
+class TimeScales:
+    """The time scales a pair's time step is set against (physics.md 12.5), in s."""
+
+    hertz: float  # (9.5): undamped Hertz contact time t_c at the impact speed
+    jkr: float  # (9.6): JKR period T0 = 6.313 t*; inf without adhesion (w = 0)
+    rayleigh: float  # 12.5: Rayleigh time T_R of the smallest particle
+
+    def deck_timestep(self, dt_factor: float = 0.02) -> float:
+        """The rule of inputs/model.lmp: dt_factor * min(t_c, T0, 10 T_R)."""
+        return float(dt_factor * min(self.hertz, self.jkr, 10 * self.rayleigh))
+
+    def advised_timestep(self) -> float:
+        """The pair style's advice (12.5): min(t_c/50, T0/50, T_R/5)."""
+        return min(self.hertz / 50, self.jkr / 50, self.rayleigh / 5)
+
+
+def time_scales(
+    m_eff: float, R: float, E: float, nu: float, w: float, speed: float, r_min: float, density: float
+) -> TimeScales:
+    """The Hertz contact time (9.5) at ``speed``, the JKR period T0 = 6.313 t* (9.6) and the Rayleigh time T_R
+    (12.5) of ``r_min``, for a pair of one material (E, nu, w) with effective radius R and reduced mass m*."""
+    E_eff = E / (2.0 * (1.0 - nu * nu))
+    t_hertz = 2.868265699195333 * (m_eff**2 / (R * E_eff**2 * speed)) ** 0.2
+    T0 = math.inf
+    if w > 0:
+        F_C = 1.5 * math.pi * w * R
+        a0 = (4.5 * math.pi * w * R**2 / E_eff) ** (1.0 / 3.0)
+        delta_C = a0**2 / (2.0 * CBRT6 * R)
+        T0 = 6.31300 * math.sqrt(m_eff * delta_C / F_C)
+    G = E / (2.0 * (1.0 + nu))
+    return TimeScales(t_hertz, T0, math.pi * r_min * math.sqrt(density / G) / (0.1631 * nu + 0.8766))
+
+
 def deck_timestep(
     m_eff: float,
     R: float,
@@ -148,15 +182,6 @@ def deck_timestep(
     dt_factor: float = 0.02,
 ) -> float:
     """The time step rule of inputs/model.lmp (physics.md 12.5): dt_factor * min(t_c(V), T0, 10 T_R), with the
-    Hertz contact time (9.5), the JKR period T0 = 6.313 t* (9.6) and the Rayleigh time T_R of r_min."""
-    E_eff = E / (2.0 * (1.0 - nu * nu))
-    t_hertz = 2.868265699195333 * (m_eff**2 / (R * E_eff**2 * speed)) ** 0.2
-    times = [t_hertz]
-    if w > 0:
-        F_C = 1.5 * math.pi * w * R
-        a0 = (4.5 * math.pi * w * R**2 / E_eff) ** (1.0 / 3.0)
-        delta_C = a0**2 / (2.0 * CBRT6 * R)
-        times.append(6.31300 * math.sqrt(m_eff * delta_C / F_C))
-    G = E / (2.0 * (1.0 + nu))
-    times.append(10 * math.pi * r_min * math.sqrt(density / G) / (0.1631 * nu + 0.8766))
-    return float(dt_factor * min(times))
+    Hertz contact time (9.5), the JKR period T0 = 6.313 t* (9.6) and the Rayleigh time T_R of r_min.
+    tests/integration/test_rules_decks.py ties it to the decks' own dt."""
+    return time_scales(m_eff, R, E, nu, w, speed, r_min, density).deck_timestep(dt_factor)

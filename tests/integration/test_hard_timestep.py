@@ -12,22 +12,16 @@
   ("non-finite position") before any dump is written with it.
 """
 
-import math
 import re
+from dataclasses import asdict
 
 import numpy as np
 import pytest
 from hard_decks import read_json, run_deck
-from scene import DENSITY, POISSON, RADIUS, YOUNG, equal_spheres, header, material_words
+from hard_oracle import time_scales
+from scene import DENSITY, POISSON, RADIUS, WORK_OF_ADHESION, YOUNG, equal_spheres, header, material_words
 
-CONTACT_FRACTION, RAYLEIGH_FRACTION = 1 / 50, 1 / 5  # physics.md 12.5: dt <= min(t_c/50, T0/50, T_R/5)
 ROUNDING = 1e-3  # the warning's allowance for the decks' own arithmetic
-
-
-def advised(times: dict[str, float]) -> float:
-    return min(
-        CONTACT_FRACTION * times["hertz"], CONTACT_FRACTION * times["jkr"], RAYLEIGH_FRACTION * times["rayleigh"]
-    )
 
 
 def reported_times(log: str) -> dict[str, float]:
@@ -49,12 +43,8 @@ def test_timestep_advice_and_warning(lammps, tmp_path, dt_factor, warns):
     result = run_deck(lammps, "collision.lmp", tmp_path, {"V": speed, "dt_factor": dt_factor})
     params = read_json(tmp_path / "params.json")
     scales = equal_spheres()
-    G = YOUNG / (2 * (1 + POISSON))
-    expected = {
-        "hertz": 2.86827 * (scales.m_eff**2 / (scales.R * scales.E_eff**2 * speed)) ** 0.2,
-        "jkr": 6.31300 * scales.t_star,
-        "rayleigh": math.pi * RADIUS * math.sqrt(DENSITY / G) / (0.1631 * POISSON + 0.8766),
-    }
+    oracle = time_scales(scales.m_eff, scales.R, YOUNG, POISSON, WORK_OF_ADHESION, speed, RADIUS, DENSITY)
+    expected = asdict(oracle)
     times = reported_times(result.output)
     print(
         f"dt_factor {dt_factor}: dt = {params['dt']:.4g} s; reported {times}; expected "
@@ -68,22 +58,20 @@ def test_timestep_advice_and_warning(lammps, tmp_path, dt_factor, warns):
         result.output,
     )
     assert (warning is not None) == warns
-    assert (params["dt"] > advised(expected) * (1 + ROUNDING)) == warns
+    assert (params["dt"] > oracle.advised_timestep() * (1 + ROUNDING)) == warns
     # the deck's rule at dt_factor 0.02 is the advice itself
-    assert params["dt"] == pytest.approx(advised(expected) * dt_factor / 0.02, rel=1e-4)
+    assert params["dt"] == pytest.approx(oracle.advised_timestep() * dt_factor / 0.02, rel=1e-4)
     if warns:
         assert float(warning.group(1)) == pytest.approx(params["dt"], rel=1e-5)
-        assert float(warning.group(2)) == pytest.approx(advised(expected), rel=1e-4)
+        assert float(warning.group(2)) == pytest.approx(oracle.advised_timestep(), rel=1e-4)
 
 
 LATTICE = 4  # cells per side of the packing that is made to diverge
 DT_UNIT = 8.65398e-10  # s: T_R/10 of r = 1 um, the unit of the time steps tried below
 # the pair style's advice for this packing (impact_speed 1 m/s): t_c(1 m/s)/50 (physics.md (9.5), 12.5)
-ADVISED = (
-    CONTACT_FRACTION
-    * 2.86827
-    * (equal_spheres().m_eff ** 2 / (equal_spheres().R * equal_spheres().E_eff ** 2 * 1.0)) ** 0.2
-)
+ADVISED = time_scales(
+    equal_spheres().m_eff, equal_spheres().R, YOUNG, POISSON, WORK_OF_ADHESION, 1.0, RADIUS, DENSITY
+).advised_timestep()
 OVERLAP_ERROR = re.compile(
     r"ERROR.*jkr/marshall: atoms (\d+) and (\d+) overlap by (\S+) m, more than the smaller "
     r"radius (\S+) m, at step (\d+)"

@@ -1,22 +1,11 @@
 """At init the pair style reports the characteristic times of the smallest particles present (physics.md
 (9.5), (9.6), 12.5) and warns when the timestep exceeds the advised min(t_c/50, T0/50, T_R/5) (12.5)."""
 
-import math
 import re
 
 import pytest
-from scene import (
-    DENSITY,
-    POISSON,
-    RADIUS,
-    WORK_OF_ADHESION,
-    YOUNG,
-    JkrScales,
-    effective_modulus,
-    header,
-    material_words,
-    sphere_mass,
-)
+from hard_oracle import time_scales
+from scene import DENSITY, POISSON, RADIUS, WORK_OF_ADHESION, YOUNG, header, material_words, sphere_mass
 
 IMPACT_SPEED = 2.0
 SMALL = 0.5 * RADIUS  # type 2
@@ -51,16 +40,14 @@ def reported(log: str, label: str) -> tuple[str, float]:
 
 def test_characteristic_times_are_reported_for_the_smallest_pair(lammps, tmp_path):
     log = advice_run(lammps, tmp_path, dt=1e-11)
-    m = sphere_mass(SMALL)
-    R, m_eff, E = SMALL / 2, m / 2, effective_modulus()
-    hertz = 2.86827 * (m_eff**2 / (R * E**2 * IMPACT_SPEED)) ** 0.2  # (9.5)
-    period = 6.31300 * JkrScales(R=R, m_eff=m_eff, E_eff=E, w=WORK_OF_ADHESION).t_star  # (9.6)
-    shear = YOUNG / (2 * (1 + POISSON))
-    rayleigh = math.pi * SMALL * math.sqrt(DENSITY / shear) / (0.1631 * POISSON + 0.8766)  # 12.5
+    # (9.5), (9.6) and 12.5 of the smaller pair, type 2 - type 2
+    times = time_scales(
+        sphere_mass(SMALL) / 2, SMALL / 2, YOUNG, POISSON, WORK_OF_ADHESION, IMPACT_SPEED, SMALL, DENSITY
+    )
     for label, expected, types in (
-        (f"Hertz contact time at impact speed {IMPACT_SPEED:g} m/s", hertz, "types 2 2"),
-        ("JKR oscillation period 6.313 t*", period, "types 2 2"),
-        ("Rayleigh time", rayleigh, "type 2"),
+        (f"Hertz contact time at impact speed {IMPACT_SPEED:g} m/s", times.hertz, "types 2 2"),
+        ("JKR oscillation period 6.313 t*", times.jkr, "types 2 2"),
+        ("Rayleigh time", times.rayleigh, "type 2"),
     ):
         which, value = reported(log, label)
         print(f"{label}: {value:.6g} s ({which}), expected {expected:.6g} s")

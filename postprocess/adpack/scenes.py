@@ -112,16 +112,22 @@ def deck_value(text: str) -> str:
     return AUTO_VALUE if text == "auto" else text
 
 
-#: admissible values of the deck variables (physics.md §1, design.md "Bad input"); a variable missing here
-#: is checked only as a number if its default is one.
-RULES: dict[str, Rule] = {
-    # material (model.lmp)
+#: admissible values of the material keywords (model.lmp; physics.md §1). The pair style checks the same
+#: ranges (its table in plugin/; tests/python/test_rules_material_ranges.py compares the two).
+MATERIAL_RULES: dict[str, Rule] = {
     "E": _positive(),
     "nu": Rule("float", low=-1.0, high=0.5, low_open=True, high_open=True),
     "w": _nonnegative(),
     "e": Rule("float", low=0.0, high=1.0, low_open=True),
     "mu": _nonnegative(),
     "theta": _nonnegative(),
+}
+
+#: admissible values of the deck variables (physics.md §1, design.md "Bad input"); a variable missing here
+#: is checked only as a number if its default is one.
+RULES: dict[str, Rule] = {
+    **MATERIAL_RULES,
+    # model rules and numerics (model.lmp)
     "twist_limit": _nonnegative(),
     "adhesion": _ON_OFF,
     "sliding": _ON_OFF,

@@ -14,6 +14,7 @@ of the uninterrupted run with its own seed within 1e-6 r_p.
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
+import pytest
 from hard_deposition import Deposition, end_step, launch, packing_statistics, run_killed, start_script
 from scene import read_last_dump
 
@@ -22,6 +23,7 @@ SEEDS = [2, 3, 4]
 RESTART_EVERY = 80_000
 
 
+@pytest.mark.slow  # ~40 s: four depositions of N = 120, one killed and continued
 def test_killed_deposition_continues_into_the_seed_spread(lammps, tmp_path):
     def killed():
         d = Deposition(N=N, seed=1, restart_every=RESTART_EVERY)

@@ -21,14 +21,15 @@ import json
 import math
 import os
 import sys
+from dataclasses import asdict, astuple, dataclass, fields
 from pathlib import Path
 
-from .pipeline import AnalysisOptions, analyse_run, find_dump, run_summary_row
+from .pipeline import AnalysisOptions, analyse_run, find_dump
 from .readers.contacts import ContactColumns
 from .readers.lammps_text import DumpFormatError
-from .results_io import write_csv_atomic, write_json_atomic
+from .report import RunRow, summary_line, write_analysis
+from .results_io import write_csv_atomic
 
-ANALYSIS_FILE = "analysis.json"
 SUMMARY_FILE = "runs_summary.csv"
 SUMMARY_FIGURE = "runs_phi_Z_vs_Ad.png"
 
@@ -125,7 +126,24 @@ def _options(args: argparse.Namespace) -> AnalysisOptions:
     )
 
 
-def _jobs(args: argparse.Namespace) -> list[dict]:
+@dataclass(frozen=True)
+class AnalysisJob:
+    """One analysis: its dumps and parameters, where its results go, and its label in the printed lines."""
+
+    atoms: Path
+    contacts: Path | None
+    params: dict | None
+    out: Path
+    label: str
+    run_dir: Path | None = None  # the run folder, when the job is one
+
+    @property
+    def source(self) -> Path:
+        """What error messages name: the run folder, else the atoms dump."""
+        return self.run_dir or self.atoms
+
+
+def _jobs(args: argparse.Namespace) -> list[AnalysisJob]:
     """Resolve the inputs of every analysis, checking that they exist, before anything runs."""
     if args.atoms and args.run_dirs:
         raise InputError("give either RUN_DIR ... or --atoms DUMP, not both")
@@ -140,9 +158,7 @@ def _jobs(args: argparse.Namespace) -> list[dict]:
             raise InputError(f"--contacts: file not found: {contacts}")
         params = _read_params(Path(args.params)) if args.params else None
         out = Path(args.out) if args.out else atoms.parent
-        return [
-            {"atoms": atoms, "contacts": contacts, "params": params, "out": out, "label": atoms.stem, "run_dir": None}
-        ]
+        return [AnalysisJob(atoms, contacts, params, out, atoms.stem)]
     if args.contacts or args.params:
         raise InputError("--contacts and --params go with --atoms; a run folder provides its own")
     jobs = []
@@ -159,47 +175,28 @@ def _jobs(args: argparse.Namespace) -> list[dict]:
         if atoms is None:
             raise InputError(f"{run_dir}: no final_atoms.dump (nor any *atoms*.dump) in the run folder")
         out = Path(args.out) if (args.out and len(args.run_dirs) == 1) else run_dir
-        jobs.append(
-            {
-                "atoms": atoms,
-                "contacts": contacts,
-                "params": params,
-                "out": out,
-                "label": run_dir.name,
-                "run_dir": run_dir,
-            }
-        )
+        jobs.append(AnalysisJob(atoms, contacts, params, out, run_dir.name, run_dir))
     return jobs
 
 
-def _analyse_and_write(job: dict, options: AnalysisOptions, figures: bool) -> dict:
-    run = analyse_run(job["atoms"], job["contacts"], job["params"], options)
-    if job["run_dir"] is not None:
-        run.summary["run_dir"] = str(job["run_dir"])
-    if job["contacts"] is None:
-        run.summary["inputs"]["contacts_note"] = (
-            "no contact dump: Z_network and the force distributions are not computed"
-        )
-    written = []
-    if figures:
-        from .plotting import FIGURE_NAMES, run_figures, save_figures
-
-        built = run_figures(run)  # everything rendered in memory first: a failure writes nothing
-        written = save_figures(built, job["out"])
-        run.summary["figures"] = {key: FIGURE_NAMES[key] for key in built}
-    write_json_atomic(Path(job["out"]) / ANALYSIS_FILE, run.summary)
-    return {"summary": run.summary, "figures": written}
-
-
-def _write_collection(results: list[dict], labels: list[str], out_dir: Path, figures: bool) -> None:
-    rows = [run_summary_row(r["summary"]) for r in results]
-    header = list(rows[0])
-    write_csv_atomic(out_dir / SUMMARY_FILE, header, [[row[k] for k in header] for row in rows])
+def _write_collection(summaries: list[dict], labels: list[str], out_dir: Path, figures: bool) -> None:
+    rows = [RunRow.from_summary(summary) for summary in summaries]
+    header = [f.name for f in fields(RunRow)]
+    write_csv_atomic(out_dir / SUMMARY_FILE, header, [astuple(row) for row in rows])
     if figures:
         from .plotting import adhesion_figure, save_png_atomic
 
-        points = [dict(row, label=label) for row, label in zip(rows, labels)]
+        points = [dict(asdict(row), label=label) for row, label in zip(rows, labels)]
         save_png_atomic(adhesion_figure(points, title=f"{len(points)} runs"), out_dir / SUMMARY_FIGURE)
+
+
+def _collection_folder(args: argparse.Namespace, jobs: list[AnalysisJob]) -> Path:
+    """``--out``, else the run folders' common parent; the parent of a run folder rather than that folder."""
+    folders = {Path(job.run_dir).resolve() for job in jobs}
+    out_dir = Path(args.out) if args.out else Path(os.path.commonpath([str(folder) for folder in folders]))
+    if out_dir in folders and len({job.run_dir for job in jobs}) > 1:
+        out_dir = out_dir.parent
+    return out_dir
 
 
 def main(args: argparse.Namespace) -> int:
@@ -209,37 +206,24 @@ def main(args: argparse.Namespace) -> int:
     except InputError as exc:
         print(f"adpack analyze: {exc}", file=sys.stderr)
         return 2
-    results, labels, failures = [], [], 0
+    summaries, labels, failures = [], [], 0
     for job in jobs:
         try:
-            outcome = _analyse_and_write(job, options, not args.no_figures)
+            run = analyse_run(job.atoms, job.contacts, job.params, options)
+            write_analysis(run, job.out, run_dir=job.run_dir, figures=not args.no_figures)
         except (DumpFormatError, FileNotFoundError, ValueError, KeyError, OSError) as exc:
             message = str(exc).strip("'\"")
-            print(f"adpack analyze: {job['run_dir'] or job['atoms']}: {message}", file=sys.stderr)
+            print(f"adpack analyze: {job.source}: {message}", file=sys.stderr)
             failures += 1
             continue
-        summary = outcome["summary"]
-        results.append(outcome)
-        labels.append(job["label"])
-        parts = [f"phi_slab={summary['phi_slab']:.4f}", f"Z_geometric={summary['Z_geometric_mean']:.3f}"]
-        if summary.get("Z_network_mean") is not None:
-            parts.append(f"Z_network={summary['Z_network_mean']:.3f}")
-        if summary.get("Ad") is not None:
-            parts.append(f"Ad={summary['Ad']:.4g} ({summary['regime']})")
-        print(f"{job['label']}: {', '.join(parts)} -> {Path(job['out']) / ANALYSIS_FILE}")
-    if len(jobs) > 1 and results:
-        out_dir = (
-            Path(args.out) if args.out else Path(os.path.commonpath([str(Path(j["run_dir"]).resolve()) for j in jobs]))
-        )
-        if (
-            len(jobs) > 1
-            and out_dir in {Path(j["run_dir"]).resolve() for j in jobs}
-            and len({j["run_dir"] for j in jobs}) > 1
-        ):
-            out_dir = out_dir.parent
+        summaries.append(run.summary)
+        labels.append(job.label)
+        print(summary_line(job.label, run.summary, job.out))
+    if len(jobs) > 1 and summaries:
+        out_dir = _collection_folder(args, jobs)
         try:
-            _write_collection(results, labels, out_dir, not args.no_figures)
-            print(f"{len(results)} runs: {out_dir / SUMMARY_FILE}")
+            _write_collection(summaries, labels, out_dir, not args.no_figures)
+            print(f"{len(summaries)} runs: {out_dir / SUMMARY_FILE}")
         except OSError as exc:
             print(f"adpack analyze: cannot write the summary into {out_dir}: {exc}", file=sys.stderr)
             failures += 1

@@ -1,22 +1,21 @@
-"""Every observable of one packing, from its dumps to the ``analysis.json`` dictionary.
+"""Every observable of one packing, computed from its dumps (no files written).
 
-:func:`analyse_run` reads the atoms dump (all frames lazily; the last one is
-the packing, the earlier ones give the history of h and φ during deposition)
-and optionally the contact dump (the frame with the same timestep, else the
-last), runs the analyses of :mod:`adpack.analysis` and collects the numbers
-with their units.  Plotting and the command line build on the returned
-:class:`RunAnalysis`.
+:func:`analyse_run` reads the atoms dump (all frames lazily; the last one is the packing, the earlier ones
+give the history of h and φ during deposition) and optionally the contact dump (the frame with the same
+timestep, else the last), and runs the analyses of :mod:`adpack.analysis`.  It returns a
+:class:`RunAnalysis`; :mod:`adpack.report` turns that into ``analysis.json``, figures and printed lines
+(``RunAnalysis.summary`` is the ``analysis.json`` dictionary, built on first use).
 """
 
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
 
-from . import __version__
 from .analysis.adhesion import adhesion_summary
 from .analysis.coordination import (
     CoordinationStatistics,
@@ -30,23 +29,6 @@ from .analysis.packing import PackingResult, analyse_packing
 from .analysis.rdf import RDFResult, radial_distribution
 from .readers.atoms import AtomFrame, iter_atom_frames
 from .readers.contacts import ContactColumns, ContactFrame, iter_contact_frames
-
-#: units of the reported quantities; the adpack decks run in LAMMPS "si" units
-UNITS = {
-    "length": "length unit of the dump (m for the adpack decks, LAMMPS units si)",
-    "force": "force unit of the dump (N for the adpack decks)",
-    "h": "length",
-    "floor": "length",
-    "slab": "length",
-    "phi_slab": "1",
-    "Z": "contacts per sphere",
-    "gr.r": "length",
-    "gr.g": "1",
-    "fn, ft (normalised)": "1 (force / mean force)",
-    "theta, beta": "1 (exponents of P(f) ~ f^theta exp(-beta f) in normalised force)",
-    "Ad": "1",
-    "params": "as written by the run (SI)",
-}
 
 
 @dataclass
@@ -63,39 +45,93 @@ class AnalysisOptions:
 
 
 @dataclass
-class RunAnalysis:
-    """Results of one packing: the JSON dictionary plus the arrays the figures need."""
+class PackingHistory:
+    """Packing height and slab volume fraction of each frame of a dump (e.g. during a deposition)."""
 
-    summary: dict
+    timestep: list[int] = field(default_factory=list)
+    n_atoms: list[int] = field(default_factory=list)
+    h: list[float] = field(default_factory=list)
+    phi_slab: list[float] = field(default_factory=list)
+
+    def add(self, frame: AtomFrame, packing: PackingResult) -> None:
+        self.timestep.append(frame.timestep)
+        self.n_atoms.append(frame.n_atoms)
+        self.h.append(packing.h)
+        self.phi_slab.append(packing.phi_slab)
+
+    def as_dict(self) -> dict[str, list]:
+        return asdict(self)
+
+
+@dataclass
+class RunAnalysis:
+    """Results of one packing: every number of ``analysis.json`` and the arrays the figures need.
+
+    Attributes
+    ----------
+    atoms_path, contacts_path : str, str or None
+        The dumps analysed.
+    params : dict
+        The run's parameters as given (SI).
+    options : AnalysisOptions
+    frame : AtomFrame
+        The packing (the dump's last frame).
+    history : PackingHistory
+        h and φ of every non-empty frame, the packing last.
+    packing, packing_max : PackingResult
+        The slab analysis with h from the exposed spheres, and with h = the highest sphere top.
+    z_geometric, in_slab : ndarray
+        Geometric Z of every sphere; whether its centre lies in the slab.
+    geometric : CoordinationStatistics
+    rdf : RDFResult or None
+        None where g(r) cannot be computed; ``rdf_note`` says why.
+    adhesion : dict
+        Ad, its regime and the seed's reference φ, Z (:func:`adpack.analysis.adhesion.adhesion_summary`),
+        or ``Ad = None`` with ``Ad_note``; empty without params.
+    contacts, contacts_same_step, z_network, network, forces
+        From the contact dump (None without one): its frame, whether it has the packing's timestep,
+        Z of the live contacts, their statistics and the force distributions.
+    """
+
+    atoms_path: str
+    contacts_path: str | None
+    params: dict
+    options: AnalysisOptions
     frame: AtomFrame
+    history: PackingHistory
     packing: PackingResult
+    packing_max: PackingResult
     z_geometric: np.ndarray
     in_slab: np.ndarray
     geometric: CoordinationStatistics
     rdf: RDFResult | None
+    rdf_note: str = ""
+    adhesion: dict = field(default_factory=dict)
+    contacts: ContactFrame | None = None
+    contacts_same_step: bool = True
     z_network: np.ndarray | None = None
     network: CoordinationStatistics | None = None
-    contacts: ContactFrame | None = None
     forces: ForceAnalysis | None = None
 
+    @cached_property
+    def summary(self) -> dict:
+        """The ``analysis.json`` dictionary (:func:`adpack.report.analysis_summary`), built once."""
+        from .report import analysis_summary
 
-def _z_keys(prefix: str, stats: CoordinationStatistics) -> dict:
-    return {
-        f"{prefix}_mean": stats.mean,
-        f"{prefix}_mean_all": stats.mean_all,
-        f"{prefix}_variance": stats.variance,
-        f"{prefix}_hist": {"Z": stats.values, "count": stats.counts, "fraction": stats.fractions},
-        f"{prefix}_fit": {
-            "mean": stats.fit_mean,
-            "variance": stats.fit_variance,
-            "mean_error": stats.fit_mean_error,
-            "variance_error": stats.fit_variance_error,
-            "method": stats.fit_method,
-        },
-        f"{prefix}_rattlers": {"count": stats.rattlers, "fraction": stats.rattler_fraction},
-        f"{prefix}_chain_ends": {"count": stats.chain_ends, "fraction": stats.chain_end_fraction},
-        f"{prefix}_n_spheres": stats.n_spheres,
-    }
+        return analysis_summary(self)
+
+
+def _last_frame_and_history(atoms_path: str | os.PathLike) -> tuple[AtomFrame, PackingHistory]:
+    """The dump's last frame, and the packing history of the non-empty frames before it that are followed by a
+    non-empty one (one frame in memory at a time)."""
+    history = PackingHistory()
+    last: AtomFrame | None = None
+    for frame in iter_atom_frames(atoms_path):
+        if last is not None and last.n_atoms and frame.n_atoms:
+            history.add(last, analyse_packing(last))
+        last = frame
+    assert last is not None
+    return last, history
 
 
 def _contact_frame_for(path: str | os.PathLike, timestep: int, columns: ContactColumns) -> tuple[ContactFrame, bool]:
@@ -108,13 +144,22 @@ def _contact_frame_for(path: str | os.PathLike, timestep: int, columns: ContactC
     return chosen, False
 
 
+def _adhesion(params: dict) -> dict:
+    if not params:
+        return {}
+    try:
+        return adhesion_summary(params)
+    except (KeyError, ValueError) as exc:
+        return {"Ad": None, "regime": None, "Ad_note": str(exc).strip("'\"")}
+
+
 def analyse_run(
     atoms_path: str | os.PathLike,
     contacts_path: str | os.PathLike | None = None,
     params: dict | None = None,
     options: AnalysisOptions | None = None,
 ) -> RunAnalysis:
-    """Analyse one packing.
+    """Analyse one packing (writes nothing; :func:`adpack.report.write_analysis` does).
 
     Parameters
     ----------
@@ -132,19 +177,7 @@ def analyse_run(
         Missing or malformed input, naming the file.
     """
     options = options or AnalysisOptions()
-    history = {"timestep": [], "n_atoms": [], "h": [], "phi_slab": []}
-    last: AtomFrame | None = None
-    for frame in iter_atom_frames(atoms_path):
-        if last is not None and frame.n_atoms:
-            previous = analyse_packing(last) if last.n_atoms else None
-            if previous is not None:
-                history["timestep"].append(last.timestep)
-                history["n_atoms"].append(last.n_atoms)
-                history["h"].append(previous.h)
-                history["phi_slab"].append(previous.phi_slab)
-        last = frame
-    assert last is not None
-    frame = last
+    frame, history = _last_frame_and_history(atoms_path)
     if frame.n_atoms < 2:
         raise ValueError(
             f"{atoms_path}: the last frame (timestep {frame.timestep}) has {frame.n_atoms} atoms; nothing to analyse"
@@ -153,18 +186,13 @@ def analyse_run(
     packing_max = analyse_packing(
         frame, floor=packing.floor, h=float(np.max(frame.positions[:, 2] + frame.radii) - packing.floor)
     )
-    history["timestep"].append(frame.timestep)
-    history["n_atoms"].append(frame.n_atoms)
-    history["h"].append(packing.h)
-    history["phi_slab"].append(packing.phi_slab)
-    diameter = 2.0 * float(np.mean(frame.radii))
+    history.add(frame, packing)
     z_geometric = geometric_coordination(frame, options.contact_tolerance)
     in_slab = slab_selection(frame, packing.slab_lower, packing.slab_upper)
     if not in_slab.any():
         raise ValueError(
             f"{atoms_path}: no sphere centre lies in the slab {packing.slab_lower:g} .. {packing.slab_upper:g}"
         )
-    geometric = coordination_statistics(z_geometric, in_slab)
     try:
         rdf = radial_distribution(
             frame, r_max=options.rdf_r_max, floor=packing.floor, h=packing.h, phi=packing.phi_slab
@@ -172,130 +200,32 @@ def analyse_run(
         rdf_note = ""
     except ValueError as exc:
         rdf, rdf_note = None, str(exc)
-    summary: dict = {
-        "adpack_version": __version__,
-        "inputs": {
-            "atoms": str(atoms_path),
-            "contacts": None if contacts_path is None else str(contacts_path),
-            "timestep": frame.timestep,
-            "n_frames": len(history["timestep"]),
-        },
-        "params": dict(params or {}),
-        "units": UNITS,
-        "definitions": {
-            "h": "mean top (z + r) of the exposed spheres (no higher sphere within horizontal distance r_i + r_j) "
-            "above the floor",
-            "floor": "lowest sphere bottom min(z - r)",
-            "h_max, phi_slab_hmax": "the same with h = the highest sphere top above the floor",
-            "phi_slab": "exact sphere volume (caps) in floor + [0.3 h, 0.8 h] over Lx Ly times slab thickness",
-            "Z_geometric": f"centre distance < (r_i + r_j)(1 + {options.contact_tolerance:g}); "
-            "mean over centres in the slab",
-            "Z_network": "contacts with state 1 (compressed) or 2 (necked) in the contact dump; "
-            "mean over centres in the slab",
-            "gr": "references: centres in the slab; neighbours: all spheres; normalised by the ideal gas with the same "
-            "height profile (spheres keep their z, uniform in the periodic x, y)",
-            "forces": "f = |F| / mean |F| of live contacts; theta from MLE in the small range, "
-            "beta in the large range, of P(f) ~ f^theta exp(-beta f); signed normal force positive = repulsive",
-            "Ad": "w / (2 rho U0^2 R), R = rp / 2",
-        },
-        "n_atoms": frame.n_atoms,
-        "diameter_mean": diameter,
-        "box": {"lo": frame.box.lo, "hi": frame.box.hi, "boundary": list(frame.box.boundary)},
-        "floor": packing.floor,
-        "h": packing.h,
-        "h_over_d": packing.h / diameter,
-        "slab": [packing.slab_lower, packing.slab_upper],
-        "phi_slab": packing.phi_slab,
-        "n_exposed": packing.n_exposed,
-        # the seed's "h as packing height" read as the highest sphere top (an alternative reading)
-        "h_max": packing_max.h,
-        "phi_slab_hmax": packing_max.phi_slab,
-        **_z_keys("Z_geometric", geometric),
-        "gr": rdf.as_dict() if rdf is not None else {"r": [], "g": [], "note": rdf_note},
-        "dump_column_means": {
-            name: float(np.mean(values))
-            for name, values in frame.columns.items()
-            if name.startswith(("c_", "v_", "f_", "d_", "i_"))
-        },
-    }
-    if len(history["timestep"]) > 1:
-        summary["history"] = history
-    if not (frame.box.periodic[0] and frame.box.periodic[1]):
-        summary["warning"] = (
-            f"box boundary {' '.join(frame.box.boundary)} is not periodic in x and y: phi_slab uses the box area "
-            "Lx Ly and the neighbour search has no images in the non-periodic directions"
-        )
-    if params:
-        try:
-            summary.update(adhesion_summary(params))
-        except (KeyError, ValueError) as exc:
-            summary["Ad"] = None
-            summary["regime"] = None
-            summary["Ad_note"] = str(exc).strip("'\"")
-    result = RunAnalysis(summary, frame, packing, z_geometric, in_slab, geometric, rdf)
+    run = RunAnalysis(
+        atoms_path=str(atoms_path),
+        contacts_path=None if contacts_path is None else str(contacts_path),
+        params=dict(params or {}),
+        options=options,
+        frame=frame,
+        history=history,
+        packing=packing,
+        packing_max=packing_max,
+        geometric=coordination_statistics(z_geometric, in_slab),
+        z_geometric=z_geometric,
+        in_slab=in_slab,
+        adhesion=_adhesion(dict(params or {})),
+        rdf=rdf,
+        rdf_note=rdf_note,
+    )
     if contacts_path is not None:
-        contacts, same_step = _contact_frame_for(contacts_path, frame.timestep, options.contact_columns)
-        summary["inputs"]["contacts_timestep"] = contacts.timestep
-        if not same_step:
-            summary["inputs"]["contacts_note"] = (
-                f"no contact frame at timestep {frame.timestep}; used the last one ({contacts.timestep})"
-            )
-        z_network = network_coordination(frame, contacts)
-        network = coordination_statistics(z_network, in_slab)
-        summary.update(_z_keys("Z_network", network))
-        forces = analyse_contact_forces(
-            contacts, options.small_force_range, options.large_force_range, options.n_bootstrap, options.seed
+        run.contacts, run.contacts_same_step = _contact_frame_for(
+            contacts_path, frame.timestep, options.contact_columns
         )
-        summary.update(_force_keys(forces))
-        result.z_network, result.network, result.contacts, result.forces = z_network, network, contacts, forces
-    return result
-
-
-def _best_error(bootstrap: float | None, fisher: float | None) -> float | None:
-    """The bootstrap error when there is one (it includes the theta-beta coupling), else the conditional Fisher one."""
-    return bootstrap if bootstrap is not None else fisher
-
-
-def _force_keys(forces: ForceAnalysis) -> dict:
-    out = {
-        "n_contacts": forces.n_contacts,
-        "n_attractive": forces.n_attractive,
-        "n_repulsive": forces.n_repulsive,
-        "mean_normal_force": forces.mean_normal_force,
-        "mean_tangential_force": forces.mean_tangential_force,
-        "force_error_method": "bootstrap over contacts if computed, "
-        "else inverse Fisher information with the other exponent fixed",
-    }
-    for prefix, fit in (("fn", forces.normal), ("ft", forces.tangential)):
-        out[f"{prefix}_theta"] = fit.theta if fit else None
-        out[f"{prefix}_theta_error"] = _best_error(fit.theta_error_bootstrap, fit.theta_error) if fit else None
-        out[f"{prefix}_beta"] = fit.beta if fit else None
-        out[f"{prefix}_beta_error"] = _best_error(fit.beta_error_bootstrap, fit.beta_error) if fit else None
-        out[f"{prefix}_fit_ranges"] = (
-            {"theta": fit.as_dict()["small_range"], "beta": fit.as_dict()["large_range"]} if fit else None
+        run.z_network = network_coordination(frame, run.contacts)
+        run.network = coordination_statistics(run.z_network, in_slab)
+        run.forces = analyse_contact_forces(
+            run.contacts, options.small_force_range, options.large_force_range, options.n_bootstrap, options.seed
         )
-    out["force_fits"] = {
-        "normal": forces.normal.as_dict(),
-        "tangential": forces.tangential.as_dict() if forces.tangential else None,
-        "attractive": forces.attractive.as_dict(),
-        "repulsive": forces.repulsive.as_dict(),
-    }
-    out["force_distributions"] = {**forces.histograms, "signed_normal": forces.signed_normal}
-    return out
-
-
-def run_summary_row(summary: dict) -> dict:
-    """The headline numbers of one run (for the multi-run table and plots)."""
-    return {
-        "run": summary.get("run_dir") or summary["inputs"]["atoms"],
-        "Ad": summary.get("Ad"),
-        "regime": summary.get("regime"),
-        "phi_slab": summary.get("phi_slab"),
-        "Z_geometric_mean": summary.get("Z_geometric_mean"),
-        "Z_network_mean": summary.get("Z_network_mean"),
-        "h": summary.get("h"),
-        "n_atoms": summary.get("n_atoms"),
-    }
+    return run
 
 
 def find_dump(run_dir: Path, preferred: str, pattern: str) -> Path | None:

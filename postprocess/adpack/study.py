@@ -11,7 +11,8 @@ pass-through deck parameters for every run.  Every (case, seed) pair is a :class
    a non-zero ``returncode``, or parameters of another study) are moved aside into
    ``DIR/failed/<label>-seed-<seed>-<n>`` and run again;
 3. runs the pending jobs, ``jobs`` at a time, each one LAMMPS rank (the launcher is injectable);
-4. analyses each finished run (:func:`adpack.pipeline.analyse_run` -> ``analysis.json``);
+4. analyses each finished run (:func:`adpack.pipeline.analyse_run`, :func:`adpack.report.write_analysis`
+   -> ``analysis.json``);
 5. writes ``study_runs.csv`` (one row per run), ``study.csv`` (one row per case: mean and standard error over
    the seeds) and the figure ``study_phi_Z_vs_Ad.png``, all atomically.
 
@@ -42,6 +43,7 @@ import numpy as np
 
 from . import __version__, formulas, scenes
 from .pipeline import AnalysisOptions, analyse_run, find_dump
+from .report import ANALYSIS_FILE, write_analysis
 from .results_io import write_csv_atomic, write_json_atomic
 
 SCENE = "deposition"
@@ -49,7 +51,6 @@ STUDY_FILE = "study.json"
 RUNS_CSV = "study_runs.csv"
 CASES_CSV = "study.csv"
 FIGURE_FILE = "study_phi_Z_vs_Ad.png"
-ANALYSIS_FILE = "analysis.json"
 COLLECT_FILE = "collected.json"
 
 #: the seed paper's density (Table II), used to turn the presets' Ad into (rp, U0, w)
@@ -739,10 +740,9 @@ def analyse_folder(folder: Path, options: AnalysisOptions | None = None) -> dict
     contacts = find_dump(folder, "final_contacts.dump", "*contacts*.dump")
     if atoms is None:
         raise FileNotFoundError(f"{folder}: no final_atoms.dump")
-    result = analyse_run(atoms, contacts, params, options)
-    result.summary["run_dir"] = str(folder)
-    write_json_atomic(folder / ANALYSIS_FILE, result.summary)
-    return result.summary
+    run = analyse_run(atoms, contacts, params, options)
+    write_analysis(run, folder, run_dir=folder, figures=False)
+    return run.summary
 
 
 def write_outputs(out: Path, records: Sequence[RunRecord], title: str, figure: bool = True) -> list[CaseSummary]:

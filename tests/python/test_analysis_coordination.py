@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from adpack.analysis.coordination import (
-    CoordinationNumber,
     coordination_statistics,
     fit_normal_distribution,
     geometric_coordination,
@@ -13,7 +12,7 @@ from adpack.analysis.coordination import (
     slab_selection,
 )
 from adpack.analysis.packing import analyse_packing
-from adpack.readers import iter_atom_frames, iter_contact_frames, read_last_atom_frame
+from adpack.readers import iter_contact_frames, read_last_atom_frame
 from dump_text_writer import local_frame_text, synthetic_contacts, write_packing_dump
 from packings import lattice_dump, random_sequential_addition
 
@@ -101,17 +100,6 @@ def test_network_coordination_rejects_unknown_atoms(tmp_path):
     contacts_path.write_text(local_frame_text(0, [0, 0, 0], [1e-5, 1e-5, 1e-5], table))
     with pytest.raises(ValueError, match="atom id 5"):
         network_coordination(read_last_atom_frame(atoms_path), next(iter_contact_frames(contacts_path)))
-
-
-def test_coordination_over_frames(tmp_path):
-    frame, positions = lattice_dump(tmp_path, "sc", n_side=4, n_layers=4)
-    text = (tmp_path / "sc.dump").read_text()
-    (tmp_path / "two.dump").write_text(text + text.replace("ITEM: TIMESTEP\n0", "ITEM: TIMESTEP\n5"))
-    analysis = CoordinationNumber(iter_atom_frames(tmp_path / "two.dump"), slab=(2.5e-6, 5.5e-6)).run()
-    # a 4-layer cubic stack: inner layers Z = 6, floor and top layers Z = 5
-    np.testing.assert_allclose(analysis.results.mean_all, [5.5, 5.5])
-    np.testing.assert_allclose(analysis.results.mean_slab, [6.0, 6.0])
-    assert analysis.timesteps == [0, 5]
 
 
 def test_neighbour_backends_agree(tmp_path):

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from adpack.analysis.packing import PackingFraction, analyse_packing, exposed_mask, sphere_volume_between
-from adpack.readers import iter_atom_frames, read_last_atom_frame
-from dump_text_writer import atoms_frame_text, sphere_columns, write_packing_dump
+from adpack.analysis.packing import analyse_packing, exposed_mask, sphere_volume_between
+from adpack.readers import read_last_atom_frame
+from dump_text_writer import write_packing_dump
 from packings import lattice_dump, random_sequential_addition
 
 PHI_SC = np.pi / 6.0
@@ -74,22 +74,3 @@ def test_height_ignores_a_single_sphere_on_top(tmp_path):
     h = analyse_packing(frame).h
     expected = (35 * 10 * diameter + (14 * diameter + 0.5e-6)) / 36
     assert h == pytest.approx(expected, rel=1e-9)
-
-
-def test_packing_fraction_over_deposition_frames(tmp_path):
-    # layers arrive one by one: h grows by d per frame, phi of the slab stays pi/6 for even layer counts
-    diameter = 2e-6
-    from packings import simple_cubic
-
-    text = ""
-    for layers in (2, 4, 6):
-        positions, lo, hi = simple_cubic(4, layers, diameter)
-        text += atoms_frame_text(
-            layers * 100, lo, hi, sphere_columns(positions, np.full(len(positions), 1e-6 * (1 + 1e-6)))
-        )
-    path = tmp_path / "growing.dump"
-    path.write_text(text)
-    analysis = PackingFraction(iter_atom_frames(path)).run()
-    np.testing.assert_allclose(analysis.results.h, [2 * diameter, 4 * diameter, 6 * diameter], rtol=1e-5)
-    np.testing.assert_allclose(analysis.results.phi_slab, PHI_SC, atol=1e-5)
-    np.testing.assert_array_equal(analysis.results.n_atoms, [32, 64, 96])

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from adpack.analysis.rdf import RadialDistribution, radial_distribution, seed_bin_width
-from adpack.readers import iter_atom_frames, read_last_atom_frame
+from adpack.analysis.rdf import radial_distribution, seed_bin_width
+from adpack.readers import read_last_atom_frame
 from dump_text_writer import write_packing_dump
 from packings import lattice_dump, random_sequential_addition
 
@@ -55,17 +55,6 @@ def test_random_packing_tends_to_one(tmp_path):
     assert rdf.g[np.argmin(np.abs(rdf.r - 1.025))] > 1.5  # contact peak
     far = rdf.r > 2.5
     assert np.mean(rdf.g[far]) == pytest.approx(1.0, abs=0.03)
-
-
-def test_rdf_over_frames(tmp_path):
-    frame, _ = lattice_dump(tmp_path, "sc", n_side=8, n_layers=14)
-    text = (tmp_path / "sc.dump").read_text()
-    (tmp_path / "two.dump").write_text(text + text)
-    d = 2e-6
-    analysis = RadialDistribution(iter_atom_frames(tmp_path / "two.dump"), bin_width=0.02 * d, r_max=2.5 * d).run()
-    window = np.abs(analysis.results.r - d) < 0.05 * d
-    assert analysis.results.counts[window].sum() == pytest.approx(6.0)
-    assert analysis.n_frames == 2
 
 
 def test_ideal_counts_of_a_homogeneous_gas():

@@ -2,7 +2,6 @@
 
 from .adhesion import adhesion_number, adhesion_summary, phi_reference, regime, z_reference
 from .coordination import (
-    CoordinationNumber,
     coordination_statistics,
     fit_normal_distribution,
     geometric_contacts,
@@ -11,14 +10,11 @@ from .coordination import (
     slab_selection,
 )
 from .forces import ExponentFit, analyse_contact_forces, fit_exponents
-from .packing import PackingFraction, analyse_packing, packing_height, slab_volume_fraction
-from .rdf import RadialDistribution, radial_distribution, seed_bin_width
+from .packing import analyse_packing, packing_height, slab_volume_fraction
+from .rdf import radial_distribution, seed_bin_width
 
 __all__ = [
-    "CoordinationNumber",
     "ExponentFit",
-    "PackingFraction",
-    "RadialDistribution",
     "adhesion_number",
     "adhesion_summary",
     "analyse_contact_forces",

@@ -31,7 +31,6 @@ Distribution and normal fit (seed Table III)
 
 from __future__ import annotations
 
-from collections.abc import Iterable
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
@@ -39,7 +38,6 @@ from scipy.optimize import curve_fit
 
 from ..readers.atoms import AtomFrame
 from ..readers.contacts import ContactFrame
-from .base import FrameAnalysis
 from .neighbours import self_pairs_within
 
 
@@ -187,40 +185,3 @@ def slab_selection(frame: AtomFrame, z_lower: float, z_upper: float) -> np.ndarr
     """Spheres whose centres lie in z_lower <= z <= z_upper."""
     z = frame.positions[:, 2]
     return (z >= z_lower) & (z <= z_upper)
-
-
-class CoordinationNumber(FrameAnalysis):
-    """Mean geometric coordination number per frame (all spheres, and in a slab if given).
-
-    Results
-    -------
-    results.mean_all : ndarray, one per frame
-    results.mean_slab : ndarray, one per frame (NaN without slab bounds)
-    results.z : list of ndarray, Z per sphere of each frame
-    """
-
-    def __init__(
-        self, frames: Iterable[AtomFrame], tolerance: float = 0.0, slab: tuple[float, float] | None = None
-    ) -> None:
-        super().__init__(frames)
-        self._tolerance = tolerance
-        self._slab = slab
-
-    def _prepare(self) -> None:
-        self.results.z = []
-        self._mean_all: list[float] = []
-        self._mean_slab: list[float] = []
-
-    def _single_frame(self, frame: AtomFrame) -> None:
-        z = geometric_coordination(frame, self._tolerance)
-        self.results.z.append(z)
-        self._mean_all.append(float(z.mean()) if z.size else float("nan"))
-        if self._slab is None:
-            self._mean_slab.append(float("nan"))
-        else:
-            inside = slab_selection(frame, *self._slab)
-            self._mean_slab.append(float(z[inside].mean()) if inside.any() else float("nan"))
-
-    def _conclude(self) -> None:
-        self.results.mean_all = np.array(self._mean_all)
-        self.results.mean_slab = np.array(self._mean_slab)

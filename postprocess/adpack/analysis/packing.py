@@ -35,13 +35,11 @@ Slab volume fraction
 
 from __future__ import annotations
 
-from collections.abc import Iterable
 from dataclasses import asdict, dataclass
 
 import numpy as np
 
 from ..readers.atoms import AtomFrame
-from .base import FrameAnalysis
 from .neighbours import self_pairs_within
 
 #: slab bounds as fractions of the packing height (seed §3.1)
@@ -154,28 +152,3 @@ def analyse_packing(
         n_atoms=frame.n_atoms,
         area=float(frame.box.lengths[0] * frame.box.lengths[1]),
     )
-
-
-class PackingFraction(FrameAnalysis):
-    """Packing height and slab volume fraction per frame (e.g. during a deposition).
-
-    Results
-    -------
-    results.h, results.phi_slab, results.n_atoms : ndarray, one entry per frame
-    """
-
-    def __init__(self, frames: Iterable[AtomFrame], floor: float | None = None) -> None:
-        super().__init__(frames)
-        self._floor = floor
-
-    def _prepare(self) -> None:
-        self._per_frame: list[PackingResult] = []
-
-    def _single_frame(self, frame: AtomFrame) -> None:
-        self._per_frame.append(analyse_packing(frame, floor=self._floor))
-
-    def _conclude(self) -> None:
-        self.results.h = np.array([r.h for r in self._per_frame])
-        self.results.phi_slab = np.array([r.phi_slab for r in self._per_frame])
-        self.results.n_atoms = np.array([r.n_atoms for r in self._per_frame])
-        self.results.timesteps = np.array(self.timesteps)

@@ -37,14 +37,12 @@ Normalisation for a finite slab
 
 from __future__ import annotations
 
-from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.signal import fftconvolve
 
 from ..readers.atoms import AtomFrame
-from .base import FrameAnalysis
 from .neighbours import pairs_within
 from .packing import analyse_packing
 
@@ -190,39 +188,3 @@ def radial_distribution(
         r_max=float(edges[-1]),
         diameter=diameter,
     )
-
-
-class RadialDistribution(FrameAnalysis):
-    """g(r) averaged over frames on fixed bins (e.g. the last frames of a settled packing).
-
-    Parameters
-    ----------
-    frames : iterable of AtomFrame
-    bin_width, r_max : float
-        Fixed for all frames (required, so that the bins agree).
-
-    Results
-    -------
-    results.r, results.g, results.counts : ndarray
-    """
-
-    def __init__(self, frames: Iterable[AtomFrame], bin_width: float, r_max: float) -> None:
-        super().__init__(frames)
-        self._bin_width = bin_width
-        self._r_max = r_max
-
-    def _prepare(self) -> None:
-        self._g: list[np.ndarray] = []
-        self._counts: list[np.ndarray] = []
-        self._r: np.ndarray | None = None
-
-    def _single_frame(self, frame: AtomFrame) -> None:
-        result = radial_distribution(frame, bin_width=self._bin_width, r_max=self._r_max)
-        self._r = result.r
-        self._g.append(result.g)
-        self._counts.append(result.counts)
-
-    def _conclude(self) -> None:
-        self.results.r = self._r
-        self.results.g = np.mean(self._g, axis=0)
-        self.results.counts = np.mean(self._counts, axis=0)

@@ -14,33 +14,27 @@ import argparse
 import json
 import os
 import shlex
-import shutil
 import subprocess
 import sys
 import time
+from dataclasses import asdict, dataclass
 from datetime import datetime
 from pathlib import Path
 
 from adpack import scenes
+from adpack.engine import LAMMPS, Engine, EngineError, engine_named
 from adpack.progress import ProgressDisplay, RunProgress
 
 #: cli.py hands the unparsed ``--name value`` pairs to this module in ``args.extra``
 ACCEPTS_EXTRA = True
-
-_SUMMARY_PREFIXES = (
-    "adpack deposition: settled",
-    "adpack deposition: all",
-    "adpack collision: result",
-    "adpack model: stiffness_scale auto",
-    "adpack pulloff: result",
-    "WARNING: adpack",
-)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``adpack run``; scene parameters (``--NAME VALUE``) are taken from the leftovers."""
     parser.allow_abbrev = False  # --N must never be read as an abbreviation of --np
     parser.add_argument("scene", help=f"one of: {', '.join(scenes.SCENE_DECKS)}")
+    parser.add_argument("--engine", default=LAMMPS.name, metavar="NAME",
+                        help="the DEM program: lammps (default; liggghts is not built yet)")  # fmt: skip
     parser.add_argument("--np", type=int, default=1, metavar="N", help="MPI ranks (runs under mpirun if > 1)")
     parser.add_argument(
         "--out",
@@ -136,11 +130,11 @@ def resolve_parameters(scene: str, values: dict[str, str], Ad: float | None) -> 
     return resolved
 
 
-def _executable(given: Path | None, env_name: str, default: Path, what: str) -> Path:
-    path = given if given is not None else Path(os.environ.get(env_name, default))
-    if not path.exists():
+def _tools(engine: Engine, lmp: Path | None, plugin: Path | None) -> tuple[Path, Path]:
+    """The engine's program and plugin (given, else from the environment or the checkout); RunError if missing."""
+    for what, path in engine.missing(lmp, plugin):
         raise RunError(f"{what} not found at {path}: run `bash scripts/setup.sh` (or pass its path)")
-    return path.absolute()
+    return engine.executable(lmp).absolute(), engine.plugin(plugin).absolute()
 
 
 def timestamped_folder(parent: str, name: str) -> Path:
@@ -159,35 +153,29 @@ def default_run_folder(scene: str) -> Path:
     return timestamped_folder("runs", scene)
 
 
-def build_command(scene: str, assignments: dict[str, str], lmp: Path, plugin: Path, np: int) -> list[str]:
-    """The command line that runs ``scene`` with ``assignments`` (run it in the run folder)."""
-    command = [
-        str(lmp),
-        "-in",
-        str(scenes.deck_path(scene)),
-        "-var",
-        "inputs",
-        str(scenes.inputs_dir()),
-        "-var",
-        "plugin",
-        str(plugin),
-    ]
-    for name, value in assignments.items():
-        command += ["-var", name, value]
-    if np > 1:
-        mpirun = shutil.which("mpirun")
-        if mpirun is None:
-            raise RunError("--np > 1 needs mpirun (install openmpi-bin; scripts/setup.sh does)")
-        launcher = [mpirun, "-np", str(np)]
-        if hasattr(os, "geteuid") and os.geteuid() == 0:
-            launcher.append("--allow-run-as-root")
-        command = launcher + command
-    return command
+@dataclass
+class RunReport:
+    """What ``run.json`` records of a run: the request, the command, the exit status and its cost."""
+
+    scene: str
+    assignments: dict[str, str]
+    Ad_requested: float | None
+    np: int
+    command: list[str]
+    returncode: int
+    wall_time_s: float
+    final_step: int | None
+    final_time_s: float | None
+    particle_steps: float
+    particle_steps_per_s: float | None
+
+    def write(self, folder: Path) -> None:
+        (folder / "run.json").write_text(json.dumps(asdict(self), indent=2) + "\n")
 
 
-def _stream(command: list[str], folder: Path, scene: str) -> tuple[int, RunProgress, list[str]]:
+def _stream(engine: Engine, command: list[str], folder: Path, scene: str) -> tuple[int, RunProgress, list[str]]:
     """Run ``command`` in ``folder``, teeing its output to screen.txt and following the progress."""
-    progress = RunProgress()
+    progress = engine.output_parser()
     display = ProgressDisplay(scene)
     summaries: list[str] = []
     env = dict(os.environ)
@@ -205,7 +193,7 @@ def _stream(command: list[str], folder: Path, scene: str) -> tuple[int, RunProgr
                 if progress.feed(line):
                     display.update(progress)
                 text = line.strip()
-                if text.startswith(_SUMMARY_PREFIXES):
+                if text.startswith(engine.summary_prefixes):
                     summaries.append(text)
         except KeyboardInterrupt:
             process.terminate()
@@ -218,7 +206,8 @@ def _stream(command: list[str], folder: Path, scene: str) -> tuple[int, RunProgr
 
 def run(args: argparse.Namespace) -> int:
     """Check everything, create the run folder, run LAMMPS; return the exit code."""
-    scenes.deck_path(args.scene)  # unknown scene -> ParameterError
+    engine = engine_named(getattr(args, "engine", LAMMPS.name))
+    engine.deck(args.scene)  # unknown scene -> ParameterError
     values = parse_scene_parameters(list(getattr(args, "extra", []) or []))
     if args.list_params:
         notes = scenes.deck_variable_notes(args.scene)
@@ -234,11 +223,8 @@ def run(args: argparse.Namespace) -> int:
         assignments["stiffness_scale"] = "1"
     if args.np < 1:
         raise RunError(f"--np {args.np}: must be >= 1")
-    lmp = _executable(args.lmp, "ADPACK_LMP", scenes.REPO_ROOT / "build" / "lmp", "LAMMPS (lmp)")
-    plugin = _executable(
-        args.plugin, "ADPACK_PLUGIN", scenes.REPO_ROOT / "build" / "adpackplugin.so", "the adpack plugin"
-    )
-    command = build_command(args.scene, assignments, lmp, plugin, args.np)
+    lmp, plugin = _tools(engine, args.lmp, args.plugin)
+    command = engine.command(args.scene, assignments, lmp, plugin, args.np)
     folder = args.out if args.out is not None else default_run_folder(args.scene)
     if folder.exists() and (not folder.is_dir() or any(folder.iterdir())):
         raise RunError(f"run folder {folder} exists and is not empty: choose another --out")
@@ -260,22 +246,12 @@ def run(args: argparse.Namespace) -> int:
         "(the value used is in params.json and the log)"
     )
     started = time.monotonic()
-    returncode, progress, summaries = _stream(command, folder, args.scene)
+    returncode, progress, summaries = _stream(engine, command, folder, args.scene)
     wall = time.monotonic() - started
-    record = {
-        "scene": args.scene,
-        "assignments": assignments,
-        "Ad_requested": args.Ad,
-        "np": args.np,
-        "command": command,
-        "returncode": returncode,
-        "wall_time_s": wall,
-        "final_step": progress.step,
-        "final_time_s": progress.sim_time,
-        "particle_steps": progress.particle_steps,
-        "particle_steps_per_s": progress.particle_steps / wall if wall > 0 else None,
-    }
-    (folder / "run.json").write_text(json.dumps(record, indent=2) + "\n")
+    RunReport(
+        args.scene, assignments, args.Ad, args.np, command, returncode, wall, progress.step, progress.sim_time,
+        progress.particle_steps, progress.particle_steps / wall if wall > 0 else None,
+    ).write(folder)  # fmt: skip
     for line in summaries:
         print(line)
     if returncode != 0:
@@ -292,6 +268,6 @@ def main(args: argparse.Namespace) -> int:
     """Entry point of ``adpack run``: returns 0 on success, 2 on bad arguments, LAMMPS's code on failure."""
     try:
         return run(args)
-    except (RunError, scenes.ParameterError) as exc:
+    except (RunError, EngineError, scenes.ParameterError) as exc:
         print(f"adpack run: {exc}", file=sys.stderr)
         return 2

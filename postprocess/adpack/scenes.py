@@ -187,10 +187,11 @@ def _is_number(text: str) -> bool:
 
 
 def deck_path(scene: str) -> Path:
-    """Path of the deck of ``scene``; :class:`ParameterError` for an unknown scene."""
-    if scene not in SCENE_DECKS:
-        raise ParameterError(f"unknown scene '{scene}' (choose one of: {', '.join(SCENE_DECKS)})")
-    return inputs_dir() / SCENE_DECKS[scene]
+    """Path of the deck of ``scene`` (LAMMPS's, the decks this module reads); :class:`ParameterError` for an
+    unknown scene."""
+    from .engine import LAMMPS  # engine builds on this module
+
+    return LAMMPS.deck(scene)
 
 
 def deck_variables(scene: str) -> dict[str, str]:

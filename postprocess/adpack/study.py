@@ -42,6 +42,7 @@ from typing import TextIO
 import numpy as np
 
 from . import __version__, formulas, scenes
+from .engine import LAMMPS
 from .pipeline import AnalysisOptions, analyse_run, find_dump
 from .report import ANALYSIS_FILE, write_analysis
 from .results_io import write_csv_atomic, write_json_atomic
@@ -553,13 +554,8 @@ def plan_commands(jobs: Iterable[Job], lmp: Path | None = None, plugin: Path | N
 
 def check_tools(lmp: Path | None, plugin: Path | None) -> None:
     """Raise :class:`StudyError` unless LAMMPS and the plugin exist (as ``adpack run`` would look them up)."""
-    for given, env_name, default, what in (
-        (lmp, "ADPACK_LMP", scenes.REPO_ROOT / "build" / "lmp", "LAMMPS (lmp)"),
-        (plugin, "ADPACK_PLUGIN", scenes.REPO_ROOT / "build" / "adpackplugin.so", "the adpack plugin"),
-    ):
-        path = Path(given) if given is not None else Path(os.environ.get(env_name, default))
-        if not path.exists():
-            raise StudyError(f"{what} not found at {path}: run `bash scripts/setup.sh` (or pass --lmp/--plugin)")
+    for what, path in LAMMPS.missing(lmp, plugin):
+        raise StudyError(f"{what} not found at {path}: run `bash scripts/setup.sh` (or pass --lmp/--plugin)")
 
 
 # --- records and statistics -------------------------------------------------------------------------------------------

@@ -96,7 +96,7 @@ def test_small_deposition_params_are_the_decks_derived_values(small_deposition):
     assert p["g"] > 9.81 and p["dU"] == pytest.approx(0.01, rel=1e-6) and p["pg_pi"] < 0.01
     assert p["Ad"] == pytest.approx(p["w"] / (2 * p["rho"] * p["U0"] ** 2 * 0.5 * p["rp"]), rel=1e-9)
     # time step: 0.02 min(t_c, T0, 10 T_R); in flight: fall time / interval particles of volume 4/3 pi rp^3
-    assert p["dt"] == pytest.approx(0.02 * min(p["t_hertz"], p["T_jkr"], 10 * p["T_rayleigh"]), rel=1e-8)
+    assert p["dt"] == pytest.approx(0.02 * min(p["t_hertz"], p["T_jkr"], 10 * p["T_rayleigh"]), rel=1e-8, abs=0)
     assert p["dt_insert"] == pytest.approx(2 * p["rp"] / p["U0"], rel=1e-3)
     assert p["n_flight"] == pytest.approx(p["t_fall"] / p["dt_insert"], rel=1e-8)
     volume = 4 / 3 * math.pi * p["rp"] ** 3

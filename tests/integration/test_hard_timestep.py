@@ -60,10 +60,10 @@ def test_timestep_advice_and_warning(lammps, tmp_path, dt_factor, warns):
     assert (warning is not None) == warns
     assert (params["dt"] > oracle.advised_timestep() * (1 + ROUNDING)) == warns
     # the deck's rule at dt_factor 0.02 is the advice itself
-    assert params["dt"] == pytest.approx(oracle.advised_timestep() * dt_factor / 0.02, rel=1e-4)
+    assert params["dt"] == pytest.approx(oracle.advised_timestep() * dt_factor / 0.02, rel=1e-4, abs=0)
     if warns:
-        assert float(warning.group(1)) == pytest.approx(params["dt"], rel=1e-5)
-        assert float(warning.group(2)) == pytest.approx(oracle.advised_timestep(), rel=1e-4)
+        assert float(warning.group(1)) == pytest.approx(params["dt"], rel=1e-5, abs=0)
+        assert float(warning.group(2)) == pytest.approx(oracle.advised_timestep(), rel=1e-4, abs=0)
 
 
 LATTICE = 4  # cells per side of the packing that is made to diverge
@@ -125,7 +125,7 @@ def test_divergence_stops_with_the_atoms_named(lammps, tmp_path, factor, diverge
     assert float(match.group(3)) > float(match.group(4)) == pytest.approx(RADIUS)
     assert int(match.group(5)) <= 10, "the divergence should be caught within a few steps"
     advice = re.search(r"advised timestep <= (\S+) s", result.output)
-    assert advice and float(advice.group(1)) == pytest.approx(ADVISED, rel=1e-4)
+    assert advice and float(advice.group(1)) == pytest.approx(ADVISED, rel=1e-4, abs=0)
 
 
 def test_coincident_spheres_stop_at_step_zero(lammps, tmp_path):

@@ -44,22 +44,8 @@ N_SMALL = 100
 @pytest.fixture(scope="module")
 def small_deposition(lammps, tmp_path_factory):
     out = tmp_path_factory.mktemp("deposition") / "run"
-    code = cli.main(
-        [
-            "run",
-            "deposition",
-            "--N",
-            str(N_SMALL),
-            "--H_L",
-            "1",
-            "--out",
-            str(out),
-            "--lmp",
-            str(lammps.lmp),
-            "--plugin",
-            str(lammps.plugin),
-        ]
-    )
+    tools = ["--lmp", str(lammps.lmp), "--plugin", str(lammps.plugin)]
+    code = cli.main(["run", "deposition", "--N", str(N_SMALL), "--H_L", "1", "--out", str(out), *tools])
     return code, out
 
 

@@ -171,24 +171,8 @@ def test_deposition_auto_scale_follows_the_sticking_speed(lammps, tmp_path, caps
     critical sticking speed, V_cr = 3.3628 v* at e = 0.7 (physics.md 9.3; v* is the same in the model), else
     1. Ad = 48: U = 0.505 m/s < V_cr = 0.530 m/s; Ad = 1: U = 3.50 m/s. Only the set-up is run."""
     out = tmp_path / "run"
-    code = cli.main(
-        [
-            "run",
-            "deposition",
-            "--out",
-            str(out),
-            "--lmp",
-            str(lammps.lmp),
-            "--plugin",
-            str(lammps.plugin),
-            "--N",
-            "3",
-            "--Ad",
-            repr(Ad),
-            "--max_steps",
-            "10",
-        ]
-    )
+    tools = ["--lmp", str(lammps.lmp), "--plugin", str(lammps.plugin)]
+    code = cli.main(["run", "deposition", "--out", str(out), *tools, "--N", "3", "--Ad", repr(Ad), "--max_steps", "10"])
     capsys.readouterr()
     assert code == 3  # the step limit, by design: params.json is what is tested
     p = json.loads((out / "params.json").read_text())

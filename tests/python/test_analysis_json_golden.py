@@ -31,13 +31,12 @@ SCALE = 1e-6
 
 
 def _make_run(folder: Path, U0: float, seed: int) -> None:
-    folder.mkdir(parents=True)
-    rng = np.random.default_rng(seed)
     positions = random_sequential_addition(0.35, 6.0, 8.0, 0.5, seed=seed)
     radii = np.full(len(positions), 0.5 * 1.03)
-    columns, _ = synthetic_contacts(positions, radii, 6.0, rng, neck_gap=0.01)
-    columns["c_pf[5]"] = columns["c_pf[5]"] * SCALE
-    columns["c_pf[6]"] = columns["c_pf[6]"] * SCALE
+    columns, _ = synthetic_contacts(positions, radii, 6.0, np.random.default_rng(seed), neck_gap=0.01)
+    for length in ("c_pf[5]", "c_pf[6]"):  # the contact radius and the overlap, in metres
+        columns[length] = columns[length] * SCALE
+    folder.mkdir(parents=True)
     lo, hi = [0, 0, -SCALE], [6 * SCALE, 6 * SCALE, 12 * SCALE]
     lower = positions[:, 2] < 4.0  # an earlier frame: the lower half had landed
     text = atoms_frame_text(2000, lo, hi, sphere_columns(positions[lower] * SCALE, radii[lower] * SCALE))

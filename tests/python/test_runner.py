@@ -205,43 +205,16 @@ def test_progress_collects_lammps_errors():
 
 def test_fidelity_physical_runs_the_unscaled_material(capsys, tmp_path):
     out = tmp_path / "run"
-    assert (
-        run_cli(
-            "deposition",
-            "--fidelity",
-            "physical",
-            "--dry-run",
-            "--out",
-            str(out),
-            "--lmp",
-            "/bin/true",
-            "--plugin",
-            "/bin/true",
-        )
-        == 0
-    )
+    tools = ("--lmp", "/bin/true", "--plugin", "/bin/true")
+    assert run_cli("deposition", "--fidelity", "physical", "--dry-run", "--out", str(out), *tools) == 0
     command = shlex.split(capsys.readouterr().out.splitlines()[0])
     assert command[command.index("stiffness_scale") + 1] == "1"
-    assert run_cli("deposition", "--dry-run", "--out", str(out), "--lmp", "/bin/true", "--plugin", "/bin/true") == 0
+    assert run_cli("deposition", "--dry-run", "--out", str(out), *tools) == 0
     assert "stiffness_scale" not in capsys.readouterr().out  # fast: the deck's own default (auto)
     assert scenes.deck_variables("deposition")["stiffness_scale"] == scenes.AUTO_VALUE
     # --g auto and --stiffness_scale auto reach the deck as its spelling of auto
     assert (
-        run_cli(
-            "deposition",
-            "--g",
-            "auto",
-            "--stiffness_scale",
-            "auto",
-            "--dry-run",
-            "--out",
-            str(out),
-            "--lmp",
-            "/bin/true",
-            "--plugin",
-            "/bin/true",
-        )
-        == 0
+        run_cli("deposition", "--g", "auto", "--stiffness_scale", "auto", "--dry-run", "--out", str(out), *tools) == 0
     )
     command = shlex.split(capsys.readouterr().out.splitlines()[0])
     assert command[command.index("g") + 1] == command[command.index("stiffness_scale") + 1] == "-1"

@@ -122,28 +122,12 @@ def study_figure(cases: Sequence, table: Sequence[dict] | None = None, title: st
         order = np.argsort(ad)
         ad = ad[order]
         ordered = [known[i] for i in order]
-        phi_axes.errorbar(
-            ad,
-            [c.means["phi_slab"] for c in ordered],
-            yerr=[error(c, "phi_slab") for c in ordered],
-            fmt="o-",
-            ms=5,
-            lw=0.8,
-            capsize=3,
-            color="C0",
-            label="this study (mean ± s.e.)",
-        )
-        z_axes.errorbar(
-            ad,
-            [c.means.get("Z_geometric_mean", np.nan) for c in ordered],
-            yerr=[error(c, "Z_geometric_mean") for c in ordered],
-            fmt="o-",
-            ms=5,
-            lw=0.8,
-            capsize=3,
-            color="C0",
-            label="this study, geometric",
-        )
+        style = {"fmt": "o-", "ms": 5, "lw": 0.8, "capsize": 3, "color": "C0"}
+        phi = [c.means["phi_slab"] for c in ordered]
+        phi_axes.errorbar(ad, phi, [error(c, "phi_slab") for c in ordered], label="this study (mean ± s.e.)", **style)
+        z = [c.means.get("Z_geometric_mean", np.nan) for c in ordered]
+        z_errors = [error(c, "Z_geometric_mean") for c in ordered]
+        z_axes.errorbar(ad, z, z_errors, label="this study, geometric", **style)
         network = [c.means.get("Z_network_mean", np.nan) for c in ordered]
         if np.isfinite(network).any():
             z_axes.errorbar(

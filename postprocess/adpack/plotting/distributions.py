@@ -78,22 +78,10 @@ def _draw_fit(axes, fit: ExponentFit | None, colour: str, name: str) -> None:
     f_small = np.geomspace(max(lo_s, 1e-3), hi_s, 50)
     upper = hi_l if np.isfinite(hi_l) else max(lo_l * 4, lo_l + 6.0)
     f_large = np.linspace(lo_l, upper, 50)
-    axes.plot(
-        f_small,
-        fitted_density(fit, f_small, "small"),
-        color=colour,
-        lw=2.0,
-        ls="--",
-        label=f"{name}: θ = {fit.theta:.3f} ± {fit.theta_error or 0:.3f} ({lo_s:g} < f ≤ {hi_s:g})",
-    )
-    axes.plot(
-        f_large,
-        fitted_density(fit, f_large, "large"),
-        color=colour,
-        lw=2.0,
-        ls=":",
-        label=f"{name}: β = {fit.beta:.3f} ± {fit.beta_error or 0:.3f} (f ≥ {lo_l:g})",
-    )
+    theta = f"{name}: θ = {fit.theta:.3f} ± {fit.theta_error or 0:.3f} ({lo_s:g} < f ≤ {hi_s:g})"
+    axes.plot(f_small, fitted_density(fit, f_small, "small"), color=colour, lw=2.0, ls="--", label=theta)
+    beta = f"{name}: β = {fit.beta:.3f} ± {fit.beta_error or 0:.3f} (f ≥ {lo_l:g})"
+    axes.plot(f_large, fitted_density(fit, f_large, "large"), color=colour, lw=2.0, ls=":", label=beta)
 
 
 def force_figure(forces: ForceAnalysis) -> Figure:

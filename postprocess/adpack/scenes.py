@@ -3,8 +3,8 @@
 The decks in ``inputs/`` are the single source of truth: a scene's parameters and their defaults are read
 from the ``variable NAME index VALUE`` lines of its deck and of the shared snippet ``inputs/model.lmp``
 (the deck's own lines first, as LAMMPS sees them). This module adds what a deck cannot say: which values
-are admissible, so that bad input stops before LAMMPS starts, and the adhesion-number relation
-Ad = w / (2 rho_p U0^2 R), R = rp / 2 (design.md; seed section 3), used to derive U0 from a requested Ad.
+are admissible, so that bad input stops before LAMMPS starts, and the U0 of a requested adhesion number
+Ad = w / (2 rho_p U0^2 R), R = rp / 2 (design.md; seed section 3; the formula is :mod:`adpack.formulas`).
 """
 
 from __future__ import annotations
@@ -14,6 +14,9 @@ import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
+
+from . import formulas
+from .formulas import adhesion_number as adhesion_number  # re-exported for the scenes' users
 
 #: repository root (postprocess/adpack/scenes.py -> ../..)
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -108,31 +111,64 @@ def deck_value(text: str) -> str:
     """The text a deck gets for a user value: ``auto`` becomes :data:`AUTO_VALUE`."""
     return AUTO_VALUE if text == "auto" else text
 
+
+#: admissible values of the material keywords (model.lmp; physics.md §1). The pair style checks the same
+#: ranges (its table in plugin/; tests/python/test_rules_material_ranges.py compares the two).
+MATERIAL_RULES: dict[str, Rule] = {
+    "E": _positive(),
+    "nu": Rule("float", low=-1.0, high=0.5, low_open=True, high_open=True),
+    "w": _nonnegative(),
+    "e": Rule("float", low=0.0, high=1.0, low_open=True),
+    "mu": _nonnegative(),
+    "theta": _nonnegative(),
+}
+
 #: admissible values of the deck variables (physics.md §1, design.md "Bad input"); a variable missing here
 #: is checked only as a number if its default is one.
 RULES: dict[str, Rule] = {
-    # material (model.lmp)
-    "E": _positive(), "nu": Rule("float", low=-1.0, high=0.5, low_open=True, high_open=True),
-    "w": _nonnegative(), "e": Rule("float", low=0.0, high=1.0, low_open=True),
-    "mu": _nonnegative(), "theta": _nonnegative(), "twist_limit": _nonnegative(),
-    "adhesion": _ON_OFF, "sliding": _ON_OFF, "rolling": _ON_OFF, "twisting": _ON_OFF,
+    **MATERIAL_RULES,
+    # model rules and numerics (model.lmp)
+    "twist_limit": _nonnegative(),
+    "adhesion": _ON_OFF,
+    "sliding": _ON_OFF,
+    "rolling": _ON_OFF,
+    "twisting": _ON_OFF,
     "damping": Rule("choice", choices=("on", "off", "marshall")),
     "break": Rule("choice", choices=("neck", "pulloff")),
-    "dt_factor": _positive(), "skin_factor": _positive(),
+    "dt_factor": _positive(),
+    "skin_factor": _positive(),
     "stiffness_scale": Rule("float", low=0.0, high=1.0, low_open=True, words=("auto", AUTO_VALUE)),
     # deposition
-    "N": Rule("int", low=1), "rp": _positive(), "rho": _positive(), "U0": _positive(),
+    "N": Rule("int", low=1),
+    "rp": _positive(),
+    "rho": _positive(),
+    "U0": _positive(),
     "g": Rule("float", low=0.0, words=("auto", AUTO_VALUE)),
-    "L_rp": Rule("float", low=2.0, low_open=True), "H_L": _positive(), "seed": Rule("int", low=1),
-    "insert_clearance": _positive(), "settle_speed": _positive(), "settle_periods": _positive(),
-    "settle_disp": _positive(), "max_steps": _nonnegative("int"), "thermo_every": _nonnegative("int"),
-    "dump_every": _nonnegative("int"), "restart_every": _nonnegative("int"),
+    "L_rp": Rule("float", low=2.0, low_open=True),
+    "H_L": _positive(),
+    "seed": Rule("int", low=1),
+    "insert_clearance": _positive(),
+    "settle_speed": _positive(),
+    "settle_periods": _positive(),
+    "settle_disp": _positive(),
+    "max_steps": _nonnegative("int"),
+    "thermo_every": _nonnegative("int"),
+    "dump_every": _nonnegative("int"),
+    "restart_every": _nonnegative("int"),
     # collision
-    "r1": _positive(), "r2": _positive(), "V": _positive(), "b": Rule("float", low=0.0, high=1.0, high_open=True),
-    "gap": _positive(), "t_max_factor": _positive(), "print_every": _nonnegative("int"),
+    "r1": _positive(),
+    "r2": _positive(),
+    "V": _positive(),
+    "b": Rule("float", low=0.0, high=1.0, high_open=True),
+    "gap": _positive(),
+    "t_max_factor": _positive(),
+    "print_every": _nonnegative("int"),
     # pulloff
-    "delta0_ratio": Rule("float", low=-1.0, low_open=True), "v_pull": _nonnegative(), "pull_ratio": _positive(),
-    "end_ratio": _positive(), "samples": Rule("int", low=1),
+    "delta0_ratio": Rule("float", low=-1.0, low_open=True),
+    "v_pull": _nonnegative(),
+    "pull_ratio": _positive(),
+    "end_ratio": _positive(),
+    "samples": Rule("int", low=1),
 }
 
 
@@ -151,10 +187,11 @@ def _is_number(text: str) -> bool:
 
 
 def deck_path(scene: str) -> Path:
-    """Path of the deck of ``scene``; :class:`ParameterError` for an unknown scene."""
-    if scene not in SCENE_DECKS:
-        raise ParameterError(f"unknown scene '{scene}' (choose one of: {', '.join(SCENE_DECKS)})")
-    return inputs_dir() / SCENE_DECKS[scene]
+    """Path of the deck of ``scene`` (LAMMPS's, the decks this module reads); :class:`ParameterError` for an
+    unknown scene."""
+    from .engine import LAMMPS  # engine builds on this module
+
+    return LAMMPS.deck(scene)
 
 
 def deck_variables(scene: str) -> dict[str, str]:
@@ -189,17 +226,13 @@ def validate(scene: str, values: dict[str, str]) -> None:
     for name, text in values.items():
         if name not in known:
             raise ParameterError(
-                f"unknown parameter --{name} for scene {scene} (its parameters: {', '.join(sorted(known))})")
+                f"unknown parameter --{name} for scene {scene} (its parameters: {', '.join(sorted(known))})"
+            )
         rule = SCENE_RULES.get(scene, {}).get(name, RULES.get(name))
         if rule is not None:
             rule.check(name, text)
         elif _is_number(known[name]) and not _is_number(text):
             raise ParameterError(f"--{name} {text}: must be a number")
-
-
-def adhesion_number(w: float, rho: float, U0: float, rp: float) -> float:
-    """Ad = w / (2 rho_p U0^2 R) with R = rp / 2 (design.md; seed section 3)."""
-    return w / (2.0 * rho * U0 ** 2 * (0.5 * rp))
 
 
 def injection_speed_for(Ad: float, w: float, rho: float, rp: float) -> float:
@@ -213,4 +246,4 @@ def injection_speed_for(Ad: float, w: float, rho: float, rp: float) -> float:
         raise ParameterError(f"--Ad {Ad:g} needs w > 0 (w = {w:g}: without adhesion Ad = 0 for every U0)")
     if not (rho > 0 and rp > 0):
         raise ParameterError(f"--Ad {Ad:g} needs rho > 0 and rp > 0 (rho = {rho:g}, rp = {rp:g})")
-    return math.sqrt(w / (2.0 * rho * Ad * 0.5 * rp))
+    return formulas.injection_speed(Ad, w, rho, rp)

@@ -1,12 +1,12 @@
 """The golden forces file (tests/golden/golden_forces.txt, format in tests/core/golden.hpp) as Python data,
 and the LAMMPS input that runs one of its cases with pair_style jkr/marshall (and fix wall/jkr/marshall)."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-
 from scene import header
 
 GOLDEN_FILE = Path(__file__).resolve().parents[1] / "golden" / "golden_forces.txt"
@@ -74,8 +74,10 @@ def case_setup(case: GoldenCase, newton: str = "on") -> list[str]:
         lines.append(f"create_atoms {int(atom[1])} single {atom[4]!r} {atom[5]!r} {atom[6]!r}")
     for atom in case.atoms:
         k = int(atom[0])
-        lines.append(f"set atom {k} diameter {2 * atom[2]!r} mass {atom[3]!r} vx {atom[7]!r} vy {atom[8]!r} "
-                     f"vz {atom[9]!r} omega {atom[10]!r} {atom[11]!r} {atom[12]!r}")
+        lines.append(
+            f"set atom {k} diameter {2 * atom[2]!r} mass {atom[3]!r} vx {atom[7]!r} vy {atom[8]!r} "
+            f"vz {atom[9]!r} omega {atom[10]!r} {atom[11]!r} {atom[12]!r}"
+        )
     lines.append(f"pair_style jkr/marshall {case.settings}")
     lines += [f"pair_coeff {coeff}" for coeff in case.coeffs]
     return lines
@@ -137,7 +139,7 @@ def read_contacts(workdir: Path) -> dict[tuple[int, int], np.ndarray]:
     lines = (workdir / "contacts.dump").read_text().splitlines()
     starts = [k for k, line in enumerate(lines) if line.startswith("ITEM: ENTRIES")]
     contacts: dict[tuple[int, int], np.ndarray] = {}
-    for line in lines[starts[-1] + 1:]:
+    for line in lines[starts[-1] + 1 :]:
         values = [float(v) for v in line.split()]
         if not values or values[8] == 0:
             continue

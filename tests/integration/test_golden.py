@@ -9,17 +9,22 @@ same core functions in the same order, and on one rank they agree to the last bi
 for a host that sums the same contacts in another order (a rank boundary, a LIGGGHTS adapter) and is still
 ten orders of magnitude below any change of the law (changing the damping rule moves forces by 10-30 %).
 """
+
 from __future__ import annotations
 
+import golden
 import numpy as np
 import pytest
 
-import golden
-
 TOLERANCE = 1e-10
 CASES = golden.read_golden()
-QUANTITIES = {"position": slice(1, 4), "velocity": slice(4, 7), "angular velocity": slice(7, 10),
-              "force": slice(10, 13), "torque": slice(13, 16)}
+QUANTITIES = {
+    "position": slice(1, 4),
+    "velocity": slice(4, 7),
+    "angular velocity": slice(7, 10),
+    "force": slice(10, 13),
+    "torque": slice(13, 16),
+}
 
 
 def assert_matches(case: golden.GoldenCase, workdir) -> None:

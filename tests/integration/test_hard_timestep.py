@@ -11,28 +11,26 @@
   became infinite upstream (fix addforce with an infinite force) stops the run with the atom and the quantity
   ("non-finite position") before any dump is written with it.
 """
-import math
+
 import re
+from dataclasses import asdict
 
 import numpy as np
 import pytest
-
 from hard_decks import read_json, run_deck
-from scene import DENSITY, POISSON, RADIUS, YOUNG, equal_spheres, header, material_words
+from hard_oracle import time_scales
+from scene import DENSITY, POISSON, RADIUS, WORK_OF_ADHESION, YOUNG, equal_spheres, header, material_words
 
-CONTACT_FRACTION, RAYLEIGH_FRACTION = 1 / 50, 1 / 5  # physics.md 12.5: dt <= min(t_c/50, T0/50, T_R/5)
 ROUNDING = 1e-3  # the warning's allowance for the decks' own arithmetic
-
-
-def advised(times: dict[str, float]) -> float:
-    return min(CONTACT_FRACTION * times["hertz"], CONTACT_FRACTION * times["jkr"], RAYLEIGH_FRACTION * times["rayleigh"])
 
 
 def reported_times(log: str) -> dict[str, float]:
     times = {}
-    for key, pattern in (("hertz", r"Hertz contact time at impact speed \S+ m/s \(types 1 1\): (\S+) s"),
-                         ("jkr", r"JKR oscillation period 6.313 t\* \(types 1 1\):\s+(\S+) s"),
-                         ("rayleigh", r"Rayleigh time \(type 1\):\s+(\S+) s")):
+    for key, pattern in (
+        ("hertz", r"Hertz contact time at impact speed \S+ m/s \(types 1 1\): (\S+) s"),
+        ("jkr", r"JKR oscillation period 6.313 t\* \(types 1 1\):\s+(\S+) s"),
+        ("rayleigh", r"Rayleigh time \(type 1\):\s+(\S+) s"),
+    ):
         match = re.search(pattern, log)
         assert match, f"no '{key}' line in the pair style's report"
         times[key] = float(match.group(1))
@@ -45,35 +43,39 @@ def test_timestep_advice_and_warning(lammps, tmp_path, dt_factor, warns):
     result = run_deck(lammps, "collision.lmp", tmp_path, {"V": speed, "dt_factor": dt_factor})
     params = read_json(tmp_path / "params.json")
     scales = equal_spheres()
-    G = YOUNG / (2 * (1 + POISSON))
-    expected = {
-        "hertz": 2.86827 * (scales.m_eff**2 / (scales.R * scales.E_eff**2 * speed)) ** 0.2,
-        "jkr": 6.31300 * scales.t_star,
-        "rayleigh": math.pi * RADIUS * math.sqrt(DENSITY / G) / (0.1631 * POISSON + 0.8766),
-    }
+    oracle = time_scales(scales.m_eff, scales.R, YOUNG, POISSON, WORK_OF_ADHESION, speed, RADIUS, DENSITY)
+    expected = asdict(oracle)
     times = reported_times(result.output)
-    print(f"dt_factor {dt_factor}: dt = {params['dt']:.4g} s; reported {times}; expected "
-          f"{ {k: float(f'{v:.6g}') for k, v in expected.items()} }")
+    print(
+        f"dt_factor {dt_factor}: dt = {params['dt']:.4g} s; reported {times}; expected "
+        f"{ {k: float(f'{v:.6g}') for k, v in expected.items()} }"
+    )
     for key in expected:
         assert times[key] == pytest.approx(expected[key], rel=1e-4)
-    warning = re.search(r"WARNING: jkr/marshall: timestep (\S+) s exceeds the advised min\(t_c/50, T0/50, T_R/5\) "
-                        r"\(physics.md 12.5\); use timestep <= (\S+)", result.output)
+    warning = re.search(
+        r"WARNING: jkr/marshall: timestep (\S+) s exceeds the advised min\(t_c/50, T0/50, T_R/5\) "
+        r"\(physics.md 12.5\); use timestep <= (\S+)",
+        result.output,
+    )
     assert (warning is not None) == warns
-    assert (params["dt"] > advised(expected) * (1 + ROUNDING)) == warns
+    assert (params["dt"] > oracle.advised_timestep() * (1 + ROUNDING)) == warns
     # the deck's rule at dt_factor 0.02 is the advice itself
-    assert params["dt"] == pytest.approx(advised(expected) * dt_factor / 0.02, rel=1e-4)
+    assert params["dt"] == pytest.approx(oracle.advised_timestep() * dt_factor / 0.02, rel=1e-4, abs=0)
     if warns:
-        assert float(warning.group(1)) == pytest.approx(params["dt"], rel=1e-5)
-        assert float(warning.group(2)) == pytest.approx(advised(expected), rel=1e-4)
+        assert float(warning.group(1)) == pytest.approx(params["dt"], rel=1e-5, abs=0)
+        assert float(warning.group(2)) == pytest.approx(oracle.advised_timestep(), rel=1e-4, abs=0)
 
 
 LATTICE = 4  # cells per side of the packing that is made to diverge
 DT_UNIT = 8.65398e-10  # s: T_R/10 of r = 1 um, the unit of the time steps tried below
 # the pair style's advice for this packing (impact_speed 1 m/s): t_c(1 m/s)/50 (physics.md (9.5), 12.5)
-ADVISED = CONTACT_FRACTION * 2.86827 * (equal_spheres().m_eff ** 2
-                                        / (equal_spheres().R * equal_spheres().E_eff ** 2 * 1.0)) ** 0.2
-OVERLAP_ERROR = re.compile(r"ERROR.*jkr/marshall: atoms (\d+) and (\d+) overlap by (\S+) m, more than the smaller "
-                           r"radius (\S+) m, at step (\d+)")
+ADVISED = time_scales(
+    equal_spheres().m_eff, equal_spheres().R, YOUNG, POISSON, WORK_OF_ADHESION, 1.0, RADIUS, DENSITY
+).advised_timestep()
+OVERLAP_ERROR = re.compile(
+    r"ERROR.*jkr/marshall: atoms (\d+) and (\d+) overlap by (\S+) m, more than the smaller "
+    r"radius (\S+) m, at step (\d+)"
+)
 
 
 def packing_script(dt: float) -> str:
@@ -113,8 +115,7 @@ def test_divergence_stops_with_the_atoms_named(lammps, tmp_path, factor, diverge
     values = dumped_values(tmp_path / "positions.dump")
     assert values.size and np.isfinite(values).all(), "NaN or inf written to the dump"
     match = OVERLAP_ERROR.search(result.output)
-    print(f"dt = {dt / ADVISED:.3g} x advised: exit {result.returncode}; "
-          + (match.group(0) if match else "no error"))
+    print(f"dt = {dt / ADVISED:.3g} x advised: exit {result.returncode}; " + (match.group(0) if match else "no error"))
     if not diverges:
         assert result.returncode == 0 and match is None
         return
@@ -124,13 +125,15 @@ def test_divergence_stops_with_the_atoms_named(lammps, tmp_path, factor, diverge
     assert float(match.group(3)) > float(match.group(4)) == pytest.approx(RADIUS)
     assert int(match.group(5)) <= 10, "the divergence should be caught within a few steps"
     advice = re.search(r"advised timestep <= (\S+) s", result.output)
-    assert advice and float(advice.group(1)) == pytest.approx(ADVISED, rel=1e-4)
+    assert advice and float(advice.group(1)) == pytest.approx(ADVISED, rel=1e-4, abs=0)
     # the error names the cause: here the timestep, tens to thousands of times the advice
     assert re.search(r"cause: the timestep \S+ s is \S+ times the advised", result.output), result.output[-1500:]
 
 
 def test_coincident_spheres_stop_at_step_zero(lammps, tmp_path):
-    script = header((-1e-5, 1e-5, -1e-5, 1e-5, -1e-5, 1e-5)) + f"""create_atoms 1 single 0 0 0
+    script = (
+        header((-1e-5, 1e-5, -1e-5, 1e-5, -1e-5, 1e-5))
+        + f"""create_atoms 1 single 0 0 0
 create_atoms 1 single 3e-6 0 0
 create_atoms 1 single 0 0 0
 set type 1 diameter {2 * RADIUS!r} density {DENSITY!r}
@@ -141,6 +144,7 @@ timestep 1e-10
 fix integrate all nve/sphere
 run 10
 """
+    )
     result = lammps.run(script, tmp_path, check=False)
     match = OVERLAP_ERROR.search(result.output)
     assert result.returncode != 0 and match, result.output[-1500:]
@@ -150,7 +154,9 @@ run 10
 
 
 def test_infinite_position_upstream_is_named(lammps, tmp_path):
-    script = header((-1e-5, 1e-5, -1e-5, 1e-5, -1e-5, 1e-5)) + f"""create_atoms 1 single 0 0 0
+    script = (
+        header((-1e-5, 1e-5, -1e-5, 1e-5, -1e-5, 1e-5))
+        + f"""create_atoms 1 single 0 0 0
 create_atoms 1 single 1.999e-6 0 0
 set type 1 diameter {2 * RADIUS!r} density {DENSITY!r}
 pair_style jkr/marshall
@@ -165,6 +171,7 @@ fix integrate all nve/sphere
 dump positions all custom 1 positions.dump id x y z vx vy vz
 run 3
 """
+    )
     result = lammps.run(script, tmp_path, check=False)
     match = re.search(r"ERROR.*jkr/marshall: atom (\d+) has a non-finite (position|velocity) \((\S+), ", result.output)
     assert result.returncode != 0 and match, result.output[-1500:]

@@ -9,13 +9,13 @@ overlap error that names its cause.
   the Hertz estimate of the largest overlap 0.87 sigma against a radius of 0.5 sigma) stop with an error
   that says the material is too soft and by how much to raise E.
 """
+
 from __future__ import annotations
 
 import math
 import re
 
 import pytest
-
 from hard_oracle import deck_timestep, hertz_max_overlap
 
 LJ_MATERIAL = "E 1e5 nu 0.3 w 0.5 e 0.7 mu 0.3 theta 0.01"
@@ -34,7 +34,9 @@ plugin load ${plugin}
 
 
 def test_advice_follows_particles_that_arrive_later(lammps, tmp_path):
-    script = lj_header() + f"""pair_style jkr/marshall
+    script = (
+        lj_header()
+        + f"""pair_style jkr/marshall
 pair_coeff * * {LJ_MATERIAL}
 region inner block 2 8 2 8 2 8
 fix add all deposit 3 1 40 12347 region inner near 1.5 attempt 50
@@ -43,14 +45,16 @@ timestep 0.0001
 fix integrate all nve/sphere
 run 150
 """
+    )
     result = lammps.run(script, tmp_path)
     out = result.output
     assert "jkr/marshall: no particles yet, characteristic times not reported" in out
     match = re.search(r"jkr/marshall: at step (\d+), 1 particles:\n(.*?)timestep \S+ tau = ", out, re.S)
     assert match, out[-2000:]
     report = match.group(2)
-    advised = float(re.search(r"advised timestep min\(t_c/50, T0/50, T_R/5\) \(physics.md 12.5\): (\S+) tau",
-                              report).group(1))
+    advised = float(
+        re.search(r"advised timestep min\(t_c/50, T0/50, T_R/5\) \(physics.md 12.5\): (\S+) tau", report).group(1)
+    )
     # fix deposit makes LJ spheres of diameter 1 and density 1
     r, density = 0.5, 1.0
     m = 4.0 / 3.0 * math.pi * r**3 * density
@@ -64,7 +68,9 @@ run 150
 
 def test_soft_material_overlap_names_the_cause_in_lj_units(lammps, tmp_path):
     E, nu, speed = 1000.0, 0.3, 28.0
-    script = lj_header() + f"""create_atoms 1 single 4.4 5 5
+    script = (
+        lj_header()
+        + f"""create_atoms 1 single 4.4 5 5
 create_atoms 1 single 5.6 5 5
 set type 1 diameter 1.0 density 1.0
 velocity all set 0 0 0
@@ -77,6 +83,7 @@ timestep 0.001
 fix integrate all nve/sphere
 run 200
 """
+    )
     result = lammps.run(script, tmp_path, check=False)
     error = next((line for line in result.output.splitlines() if "ERROR" in line), "")
     print(error)

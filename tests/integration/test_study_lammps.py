@@ -8,10 +8,8 @@ the test checks the study machinery, not the physics of the packings. About 20 s
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import pytest
-
 from adpack import cli, study
 
 SMALL = ["--N", "40", "--L_rp", "10", "--H_L", "2", "--settle_periods", "100", "--e", "0.3", "--settle_speed", "0.2"]
@@ -33,8 +31,24 @@ def count_launches(monkeypatch):
 
 def test_tiny_study_runs_resumes_and_redoes_a_killed_run(lammps, tmp_path, capsys, count_launches):
     out = tmp_path / "study"
-    argv = ["study", "--Ad", "48,2.4", "--seeds", "2", "--jobs", "2", "--out", str(out), "--bootstrap", "10",
-            "--lmp", str(lammps.lmp), "--plugin", str(lammps.plugin), *SMALL]
+    argv = [
+        "study",
+        "--Ad",
+        "48,2.4",
+        "--seeds",
+        "2",
+        "--jobs",
+        "2",
+        "--out",
+        str(out),
+        "--bootstrap",
+        "10",
+        "--lmp",
+        str(lammps.lmp),
+        "--plugin",
+        str(lammps.plugin),
+        *SMALL,
+    ]
     assert cli.main(argv) == 0, capsys.readouterr()
     text = capsys.readouterr().out
     assert len(count_launches) == 4 and text.count("start ") == 4 and text.count("end   ") == 4

@@ -38,13 +38,11 @@ Normalisation for a finite slab
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Iterable
 
 import numpy as np
 from scipy.signal import fftconvolve
 
 from ..readers.atoms import AtomFrame
-from .base import FrameAnalysis
 from .neighbours import pairs_within
 from .packing import analyse_packing
 
@@ -111,7 +109,7 @@ def ideal_counts(z_reference: np.ndarray, z_all: np.ndarray, edges: np.ndarray, 
     # pairs(j) = number of (reference, sphere) pairs whose heights differ by j bins
     correlation = fftconvolve(all_hist.astype(float), reference_hist[::-1].astype(float))
     centre = reference_hist.size - 1
-    pairs = np.clip(np.rint(correlation[centre - lag_max:centre + lag_max + 1]), 0, None)
+    pairs = np.clip(np.rint(correlation[centre - lag_max : centre + lag_max + 1]), 0, None)
     pairs[lag_max] -= z_reference.size  # a reference is not its own neighbour
     height_difference = np.abs(np.arange(-lag_max, lag_max + 1)) * resolution
     u2 = height_difference[:, None] ** 2
@@ -119,9 +117,7 @@ def ideal_counts(z_reference: np.ndarray, z_all: np.ndarray, edges: np.ndarray, 
     return np.pi / area * (pairs @ annulus)
 
 
-def neighbour_counts(
-    frame: AtomFrame, reference: np.ndarray, edges: np.ndarray
-) -> np.ndarray:
+def neighbour_counts(frame: AtomFrame, reference: np.ndarray, edges: np.ndarray) -> np.ndarray:
     """Histogram (summed over references) of centre distances from each reference sphere."""
     r_max = float(edges[-1])
     pairs, distances = pairs_within(frame.positions[reference], frame.positions, r_max, frame.box)
@@ -166,7 +162,9 @@ def radial_distribution(
     z = frame.positions[:, 2]
     reference = np.flatnonzero((z >= floor + 0.3 * h) & (z <= floor + 0.8 * h))
     if reference.size == 0:
-        raise ValueError(f"{frame.source}: no sphere centre lies in the slab {floor + 0.3 * h:g} .. {floor + 0.8 * h:g}")
+        raise ValueError(
+            f"{frame.source}: no sphere centre lies in the slab {floor + 0.3 * h:g} .. {floor + 0.8 * h:g}"
+        )
     observed = neighbour_counts(frame, reference, edges)
     area = float(frame.box.lengths[0] * frame.box.lengths[1])
     ideal = ideal_counts(z[reference], z, edges, area)
@@ -190,39 +188,3 @@ def radial_distribution(
         r_max=float(edges[-1]),
         diameter=diameter,
     )
-
-
-class RadialDistribution(FrameAnalysis):
-    """g(r) averaged over frames on fixed bins (e.g. the last frames of a settled packing).
-
-    Parameters
-    ----------
-    frames : iterable of AtomFrame
-    bin_width, r_max : float
-        Fixed for all frames (required, so that the bins agree).
-
-    Results
-    -------
-    results.r, results.g, results.counts : ndarray
-    """
-
-    def __init__(self, frames: Iterable[AtomFrame], bin_width: float, r_max: float) -> None:
-        super().__init__(frames)
-        self._bin_width = bin_width
-        self._r_max = r_max
-
-    def _prepare(self) -> None:
-        self._g: list[np.ndarray] = []
-        self._counts: list[np.ndarray] = []
-        self._r: np.ndarray | None = None
-
-    def _single_frame(self, frame: AtomFrame) -> None:
-        result = radial_distribution(frame, bin_width=self._bin_width, r_max=self._r_max)
-        self._r = result.r
-        self._g.append(result.g)
-        self._counts.append(result.counts)
-
-    def _conclude(self) -> None:
-        self.results.r = self._r
-        self.results.g = np.mean(self._g, axis=0)
-        self.results.counts = np.mean(self._counts, axis=0)

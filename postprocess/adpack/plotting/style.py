@@ -10,12 +10,11 @@ import matplotlib
 
 matplotlib.use("Agg")  # files only, no display (must precede any pyplot import elsewhere)
 
+import matplotlib.cm as cm  # noqa: E402
 from matplotlib.colors import BoundaryNorm, ListedColormap  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 from ..results_io import default_file_mode  # noqa: E402
-
-import matplotlib.cm as cm  # noqa: E402
 
 #: figures are written at this resolution
 DPI = 130
@@ -24,7 +23,9 @@ DPI = 130
 def z_colours(z_max: int) -> tuple[ListedColormap, BoundaryNorm]:
     """A discrete colour map with one colour per integer Z in 0..z_max."""
     n = max(int(z_max), 1) + 1
-    base = matplotlib.colormaps["viridis"].resampled(n) if hasattr(matplotlib, "colormaps") else cm.get_cmap("viridis", n)
+    base = (
+        matplotlib.colormaps["viridis"].resampled(n) if hasattr(matplotlib, "colormaps") else cm.get_cmap("viridis", n)
+    )
     colours = base(range(n))
     return ListedColormap(colours), BoundaryNorm([k - 0.5 for k in range(n + 1)], n)
 

@@ -30,5 +30,17 @@ void require_valid_material(LAMMPS_NS::LAMMPS *lmp, const std::string &command, 
 
 [[noreturn]] void stop_unknown_keyword(LAMMPS_NS::LAMMPS *lmp, const std::string &command, const char *word);
 
+// Offers arg[first], arg[first + 1], ... to parse(keyword, value), which returns a core::KeywordResult, and
+// stops with error->all on a rejected value or on a word that parse does not take.
+template <class Parse>
+void read_keywords(LAMMPS_NS::LAMMPS *lmp, const std::string &command, int narg, char **arg, int first, Parse parse)
+{
+  for (int iarg = first; iarg < narg;) {
+    const int used = accept(lmp, command, parse(arg[iarg], value_of(narg, arg, iarg)));
+    if (!used) stop_unknown_keyword(lmp, command, arg[iarg]);
+    iarg += used;
+  }
+}
+
 }    // namespace lammps_adapter
 }    // namespace adpack

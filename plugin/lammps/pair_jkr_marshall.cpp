@@ -110,12 +110,9 @@ void PairJkrMarshall::settings(int narg, char **arg)
 {
   const std::string command = "pair_style jkr/marshall";
   core::PairStyleSettings parsed;
-  for (int iarg = 0; iarg < narg;) {
-    const int used = keywords::accept(
-        lmp, command, core::parse_pair_style_keyword(arg[iarg], keywords::value_of(narg, arg, iarg), parsed));
-    if (!used) keywords::stop_unknown_keyword(lmp, command, arg[iarg]);
-    iarg += used;
-  }
+  keywords::read_keywords(lmp, command, narg, arg, 0, [&](const char *keyword, const char *value) {
+    return core::parse_pair_style_keyword(keyword, value, parsed);
+  });
   if (fix_history && std::max(1, core::history_size(parsed.model.effects)) != size_history)
     error->all(FLERR,
                "{}: the effects cannot change once contacts have history; "
@@ -138,12 +135,9 @@ void PairJkrMarshall::coeff(int narg, char **arg)
   if (ilo > jhi) std::swap(ilo, jlo), std::swap(ihi, jhi);    // pair_coeff 2 1 means the pair 1 2
 
   core::MaterialInput input;
-  for (int iarg = 2; iarg < narg;) {
-    const int used = keywords::accept(
-        lmp, command, core::parse_material_keyword(arg[iarg], keywords::value_of(narg, arg, iarg), input));
-    if (!used) keywords::stop_unknown_keyword(lmp, command, arg[iarg]);
-    iarg += used;
-  }
+  keywords::read_keywords(lmp, command, narg, arg, 2, [&](const char *keyword, const char *value) {
+    return core::parse_material_keyword(keyword, value, input);
+  });
   keywords::require_valid_material(lmp, command, input);
 
   int count = 0;

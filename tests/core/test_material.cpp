@@ -33,40 +33,19 @@ TEST(Validate, AcceptsTheSeedDefaultsAndTheBoundaries) {
 
 TEST(Validate, NamesTheOffendingKeyword) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  Material m;
-  m = good();
-  m.E = 0.0;
-  EXPECT_EQ(bad_keyword(m), "E");
-  m = good();
-  m.E = -1e9;
-  EXPECT_EQ(bad_keyword(m), "E");
-  m = good();
-  m.E = nan;
-  EXPECT_EQ(bad_keyword(m), "E");
-  m = good();
-  m.nu = 0.5;
-  EXPECT_EQ(bad_keyword(m), "nu");
-  m = good();
-  m.nu = -1.0;
-  EXPECT_EQ(bad_keyword(m), "nu");
-  m = good();
-  m.nu = nan;
-  EXPECT_EQ(bad_keyword(m), "nu");
-  m = good();
-  m.w = -1e-6;
-  EXPECT_EQ(bad_keyword(m), "w");
-  m = good();
-  m.e = 0.0;
-  EXPECT_EQ(bad_keyword(m), "e");
-  m = good();
-  m.e = 1.0001;
-  EXPECT_EQ(bad_keyword(m), "e");
-  m = good();
-  m.mu = -0.1;
-  EXPECT_EQ(bad_keyword(m), "mu");
-  m = good();
-  m.theta = -0.01;
-  EXPECT_EQ(bad_keyword(m), "theta");
+  const struct {
+    double Material::*member;
+    double value;
+    const char* keyword;
+  } cases[] = {{&Material::E, 0.0, "E"},    {&Material::E, -1e9, "E"},         {&Material::E, nan, "E"},
+               {&Material::nu, 0.5, "nu"},  {&Material::nu, -1.0, "nu"},       {&Material::nu, nan, "nu"},
+               {&Material::w, -1e-6, "w"},  {&Material::e, 0.0, "e"},          {&Material::e, 1.0001, "e"},
+               {&Material::mu, -0.1, "mu"}, {&Material::theta, -0.01, "theta"}};
+  for (const auto& c : cases) {
+    Material m = good();
+    m.*c.member = c.value;
+    EXPECT_EQ(bad_keyword(m), c.keyword) << c.keyword << " = " << c.value;
+  }
 }
 
 TEST(Mix, IdenticalMaterialsGiveTheHalvedPlaneStrainModulus) {

@@ -44,12 +44,7 @@ void expect_same(const PairStyleSettings& a, const PairStyleSettings& b, const s
 }
 
 void expect_same(const Material& a, const Material& b, const std::string& what) {
-  EXPECT_EQ(a.E, b.E) << what;
-  EXPECT_EQ(a.nu, b.nu) << what;
-  EXPECT_EQ(a.w, b.w) << what;
-  EXPECT_EQ(a.e, b.e) << what;
-  EXPECT_EQ(a.mu, b.mu) << what;
-  EXPECT_EQ(a.theta, b.theta) << what;
+  EXPECT_EQ(encode(a), encode(b)) << what;  // the six values in Material's order
 }
 
 // Offers one keyword to the model parser and expects it accepted (2 words, no message).
@@ -223,12 +218,14 @@ TEST(ModelKeywords, StiffnessScaleDrivesTheModelRulesAndMaterial) {
   EXPECT_NE(s.model_material(physical).E, physical.E);
 }
 
+// A keyword with a value it must reject, and the message that must say so.
+struct Bad {
+  const char* keyword;
+  const char* value;
+  const char* message;
+};
+
 TEST(ModelKeywords, RejectsBadValuesNamingTheKeywordAndEchoingTheValue) {
-  struct Bad {
-    const char* keyword;
-    const char* value;
-    const char* message;
-  };
   const Bad bad[] = {
       {"adhesion", "maybe", "keyword adhesion expects on or off, not 'maybe'"},
       {"sliding", "ON", "keyword sliding expects on or off, not 'ON'"},
@@ -449,11 +446,6 @@ TEST(MaterialKeywords, MissingKeywordsAreNamedInTableOrder) {
 }
 
 TEST(MaterialKeywords, OutOfRangeEchoesTheValueAsTypedAndTheRange) {
-  struct Bad {
-    const char* keyword;
-    const char* value;
-    const char* message;
-  };
   const Bad bad[] = {
       {"E", "0", "E = 0 is out of range (needs E > 0)"},
       {"E", "-1e9", "E = -1e9 is out of range (needs E > 0)"},

@@ -143,7 +143,7 @@ RULES: dict[str, Rule] = {
     "rp": _positive(),
     "rho": _positive(),
     "U0": _positive(),
-    "g": Rule("float", low=0.0, words=("auto", AUTO_VALUE)),
+    "g": Rule("float", low=0.0, low_open=True, words=("auto", AUTO_VALUE)),  # g = 0 cannot settle a packing
     "L_rp": Rule("float", low=2.0, low_open=True),
     "H_L": _positive(),
     "seed": Rule("int", low=1),

@@ -107,7 +107,8 @@ def test_Ad_flag_derives_U0_from_the_runs_own_rp_w_rho(capsys, tmp_path):
         (["deposition", "--np", "0"], "--np 0: must be >= 1"),
         (["deposition", "stray"], "unexpected argument 'stray'"),
         (["deposition", "--g", "strong"], "--g strong: must be a number or auto"),
-        (["deposition", "--g", "-2"], "--g -2: must be >= 0"),
+        (["deposition", "--g", "-2"], "--g -2: must be > 0"),
+        (["deposition", "--g", "0"], "--g 0: must be > 0"),  # the deck divides by g (the Froude number)
         (["deposition", "--stiffness_scale", "0"], "--stiffness_scale 0: must be in (0, 1]"),
         (["collision", "--stiffness_scale", "2"], "--stiffness_scale 2: must be in (0, 1]"),
         (

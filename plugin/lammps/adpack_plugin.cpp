@@ -5,6 +5,7 @@
 
 #include "fix_restart_forces.h"
 #include "fix_wall_jkr_marshall.h"
+#include "fix_wall_jkr_marshall_region.h"
 #include "pair_jkr_marshall.h"
 
 using namespace LAMMPS_NS;
@@ -17,6 +18,11 @@ static Pair *create_pair_jkr_marshall(LAMMPS *lmp)
 static Fix *create_fix_wall_jkr_marshall(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixWallJkrMarshall(lmp, argc, argv);
+}
+
+static Fix *create_fix_wall_jkr_marshall_region(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixWallJkrMarshallRegion(lmp, argc, argv);
 }
 
 static Fix *create_fix_restart_forces(LAMMPS *lmp, int argc, char **argv)
@@ -40,8 +46,14 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 
   plugin.style = "fix";
   plugin.name = "wall/jkr/marshall";
-  plugin.info = "adpack flat z walls with the Marshall-Li adhesive DEM contact";
+  plugin.info = "adpack flat x/y/z walls and z cylinders with the Marshall-Li adhesive DEM contact";
   plugin.creator.v2 = (lammpsplugin_factory2 *)&create_fix_wall_jkr_marshall;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "wall/jkr/marshall/region";
+  plugin.info = "adpack region walls (any LAMMPS region, moving or rotating) with the Marshall-Li contact";
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&create_fix_wall_jkr_marshall_region;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";

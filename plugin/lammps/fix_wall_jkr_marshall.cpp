@@ -10,7 +10,7 @@
 #include "core/contact_inputs.hpp"
 #include "core/guards.hpp"
 #include "core/units.hpp"
-#include "jkr_marshall_keywords.h"
+#include "core/walls.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -18,41 +18,61 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 namespace core = adpack::core;
-namespace keywords = adpack::lammps_adapter;
+namespace adapter = adpack::lammps_adapter;
+
+static const char *const command = "fix wall/jkr/marshall";
 
 /* ---------------------------------------------------------------------- */
 
 FixWallJkrMarshall::FixWallJkrMarshall(LAMMPS *lmp, int narg, char **arg) :
-    FixPerAtomRecord(lmp, narg, arg, "wall/jkr/marshall:history"), has_lo(false), has_hi(false), lo(0.0), hi(0.0)
+    FixPerAtomRecord(lmp, narg, arg, "wall/jkr/marshall:history"), shape(Shape::plane), axis(2), has_lo(false),
+    has_hi(false), lo(0.0), hi(0.0), cylinder_radius(0.0), curvature_radius(0.0)
 {
-  const std::string command = "fix wall/jkr/marshall";
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR,
                "{} requires atom_style sphere (per-atom radius, rmass, omega, torque); "
                "atom_style {} lacks them",
                command, atom->atom_style);
-  if (narg < 6 || strcmp(arg[3], "zplane") != 0)
-    error->all(FLERR, "{}: expected 'zplane <lo|NULL> <hi|NULL>' after the style, found '{}'", command,
-               narg > 3 ? arg[3] : "");
-  if (strcmp(arg[4], "NULL") != 0) has_lo = true, lo = utils::numeric(FLERR, arg[4], false, lmp);
-  if (strcmp(arg[5], "NULL") != 0) has_hi = true, hi = utils::numeric(FLERR, arg[5], false, lmp);
-  if (!has_lo && !has_hi) error->all(FLERR, "{}: zplane needs lo or hi (both are NULL)", command);
-  if (has_lo && has_hi && !(lo < hi)) error->all(FLERR, "{}: zplane lo = {} must be below hi = {}", command, lo, hi);
-  if (domain->zperiodic) error->all(FLERR, "{}: the box is periodic in z, a zplane wall needs z non-periodic", command);
-
-  core::MaterialInput input;
-  for (int iarg = 6; iarg < narg;) {
-    const char *value = keywords::value_of(narg, arg, iarg);
-    int used = keywords::accept(lmp, command, core::parse_model_keyword(arg[iarg], value, model));
-    if (!used) used = keywords::accept(lmp, command, core::parse_material_keyword(arg[iarg], value, input));
-    if (!used) keywords::stop_unknown_keyword(lmp, command, arg[iarg]);
-    iarg += used;
+  const char *style = narg > 3 ? arg[3] : "";
+  int first_keyword = 0;
+  if (strcmp(style, "xplane") == 0 || strcmp(style, "yplane") == 0 || strcmp(style, "zplane") == 0) {
+    axis = style[0] - 'x';
+    if (narg < 6) error->all(FLERR, "{}: expected '{} <lo|NULL> <hi|NULL>' after the style", command, style);
+    if (strcmp(arg[4], "NULL") != 0) has_lo = true, lo = utils::numeric(FLERR, arg[4], false, lmp);
+    if (strcmp(arg[5], "NULL") != 0) has_hi = true, hi = utils::numeric(FLERR, arg[5], false, lmp);
+    if (!has_lo && !has_hi) error->all(FLERR, "{}: {} needs lo or hi (both are NULL)", command, style);
+    if (has_lo && has_hi && !(lo < hi))
+      error->all(FLERR, "{}: {} lo = {} must be below hi = {}", command, style, lo, hi);
+    if (domain->periodicity[axis])
+      error->all(FLERR, "{}: the box is periodic in {}, a {} wall needs {} non-periodic", command, style[0], style,
+                 style[0]);
+    first_keyword = 6;
+  } else if (strcmp(style, "zcylinder") == 0) {
+    shape = Shape::zcylinder;
+    if (narg < 5) error->all(FLERR, "{}: expected 'zcylinder <radius>' after the style", command);
+    cylinder_radius = utils::numeric(FLERR, arg[4], false, lmp);
+    if (!(cylinder_radius > 0.0) || !std::isfinite(cylinder_radius))
+      error->all(FLERR, "{}: zcylinder radius = {} must be > 0", command, arg[4]);
+    if (domain->xperiodic || domain->yperiodic)
+      error->all(FLERR, "{}: the box is periodic in x or y, a zcylinder wall needs both non-periodic", command);
+    first_keyword = 5;
+  } else {
+    error->all(FLERR,
+               "{}: expected 'xplane|yplane|zplane <lo|NULL> <hi|NULL>' or 'zcylinder <radius>' after the style, "
+               "found '{}'",
+               command, style);
   }
-  keywords::require_valid_material(lmp, command, input);
-  wall_parameters = core::same_material(model.model_material(input.material()), model.damping_rule);
-  contact_rules = model.contact_rules();
 
-  allocate_records(history_slot + core::history_size(model.effects));
+  law = adapter::read_wall_law(lmp, command, narg, arg, first_keyword);
+  // the inside of a cylinder: concave, the region convention (core/walls.hpp)
+  if (shape == Shape::zcylinder && law.geometry.curvature) curvature_radius = -2.0 * cylinder_radius;
+
+  vector_flag = 1;
+  size_vector = adapter::WallTally::size;
+  global_freq = 1;
+  extvector = 1;
+
+  allocate_records(history_slot + core::history_size(law.model.effects));
 }
 
 FixWallJkrMarshall::~FixWallJkrMarshall() = default;
@@ -73,12 +93,18 @@ void FixWallJkrMarshall::setup(int vflag)
   post_force(vflag);
 }
 
+double FixWallJkrMarshall::compute_vector(int n)
+{
+  return tally.value(n, world);
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixWallJkrMarshall::post_force(int /*vflag*/)
 {
+  tally.clear();
   // one instantiation per effect combination, chosen once per force computation
-  core::dispatch_effects(model.effects, [this](auto effects) { this->apply_walls<decltype(effects)>(); });
+  core::dispatch_effects(law.model.effects, [this](auto effects) { this->apply_walls<decltype(effects)>(); });
 }
 
 template <class Fx> void FixWallJkrMarshall::apply_walls()
@@ -95,30 +121,51 @@ template <class Fx> void FixWallJkrMarshall::apply_walls()
   // stored springs as they are), so that split and restarted runs follow one trajectory
   const bool update_history = update->setupflag == 0;
   const double dt = update->dt;
+  const core::Vec3 zero{0.0, 0.0, 0.0};
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    // the nearer wall is the partner; the normal points from the sphere into the wall (1.1)
-    const double gap_lo = has_lo ? x[i][2] - lo : HUGE_VAL;
-    const double gap_hi = has_hi ? hi - x[i][2] : HUGE_VAL;
-    const bool lower = gap_lo <= gap_hi;
     double *touch = &record[i][touch_slot];
     const bool was_touching = *touch != 0.0;
-
-    const double overlap = radius[i] - (lower ? gap_lo : gap_hi);    // (1.2) with r_j = 0 at the wall plane
-    if (!was_touching && overlap < 0.0) continue;                    // not touching (3.1): nothing to do
+    // the partner: the nearer plane, or the cylinder; the normal points from the sphere into the wall (1.1)
+    bool lower = true;
+    double overlap;
+    core::Vec3 normal{0.0, 0.0, 0.0};
+    if (shape == Shape::plane) {
+      const double gap_lo = has_lo ? x[i][axis] - lo : HUGE_VAL;
+      const double gap_hi = has_hi ? hi - x[i][axis] : HUGE_VAL;
+      lower = gap_lo <= gap_hi;
+      overlap = radius[i] - (lower ? gap_lo : gap_hi);    // (1.2) with r_j = 0 at the wall plane
+      if (!was_touching && overlap < 0.0) continue;       // not touching (3.1): nothing to do
+      (axis == 0 ? normal.x : axis == 1 ? normal.y : normal.z) = lower ? -1.0 : 1.0;
+    } else {
+      const double distance = std::sqrt(x[i][0] * x[i][0] + x[i][1] * x[i][1]);    // from the axis
+      overlap = radius[i] - (cylinder_radius - distance);
+      if (!was_touching && overlap < 0.0) continue;
+      if (distance > 0.0)
+        normal = core::Vec3{x[i][0] / distance, x[i][1] / distance, 0.0};
+      else
+        overlap = HUGE_VAL;    // on the axis and touching: only a sphere as wide as the cylinder
+    }
     // a branch that is never taken in a sound run (core/guards.hpp)
     if (core::wall_overlap_diverged(overlap, radius[i])) stop_beyond_wall(i, overlap, lower);
 
     const core::SphereState sphere{core::Vec3{x[i][0], x[i][1], x[i][2]}, core::Vec3{v[i][0], v[i][1], v[i][2]},
                                    core::Vec3{omega[i][0], omega[i][1], omega[i][2]}, radius[i], rmass[i]};
-    const core::ContactInput in = core::wall_input(sphere, core::Vec3{0.0, 0.0, lower ? -1.0 : 1.0}, overlap,
-                                                   core::Vec3{0.0, 0.0, 0.0}, was_touching, dt);
+    core::ContactInput in;
+    if (shape == Shape::plane) {
+      in = core::wall_input(sphere, normal, overlap, zero, was_touching, dt);
+    } else {
+      const double R = core::curved_wall_radius(radius[i], curvature_radius);
+      if (!core::wall_radius_supported(R, radius[i])) stop_bad_curvature(i);
+      in = core::moving_wall_input(sphere, normal, overlap, zero, zero, R, was_touching, dt);
+    }
     const core::ContactOutput out =
-        core::compute_contact<Fx>(in, wall_parameters, contact_rules, &record[i][history_slot], update_history);
+        core::compute_contact<Fx>(in, law.parameters, law.rules, &record[i][history_slot], update_history);
     if (update_history) *touch = out.touching ? 1.0 : 0.0;
     if (!out.touching) continue;
-    if (!core::finite(out.force_i) || !core::finite(out.torque_i)) stop_non_finite_result(i, lower);
+    if (!core::finite(out.force_i) || !core::finite(out.torque_i)) stop_non_finite_result(i, overlap, lower);
+    tally.add(out);
     f[i][0] += out.force_i.x;
     f[i][1] += out.force_i.y;
     f[i][2] += out.force_i.z;
@@ -129,29 +176,50 @@ template <class Fx> void FixWallJkrMarshall::apply_walls()
 }
 
 /* ----------------------------------------------------------------------
-   Divergence guards (physics.md 12.5), as in the pair style: the sphere's centre beyond the wall plane
+   Divergence guards (physics.md 12.5), as in the pair style: the sphere's centre beyond the wall
    (an overlap larger than its radius, or a non-finite position), or a contact that gives a non-finite
    force or torque, stops the run naming the atom, the quantity and the time step.
 ------------------------------------------------------------------------- */
+
+const char *FixWallJkrMarshall::wall_name(bool lower) const
+{
+  if (shape == Shape::zcylinder) return "zcylinder";
+  static const char *const names[3][2] = {{"lower x", "upper x"}, {"lower y", "upper y"}, {"lower", "upper"}};
+  return names[axis][lower ? 0 : 1];
+}
 
 void FixWallJkrMarshall::stop_beyond_wall(int i, double overlap, bool lower) const
 {
   const core::Vec3 x{atom->x[i][0], atom->x[i][1], atom->x[i][2]};
   const core::Vec3 v{atom->v[i][0], atom->v[i][1], atom->v[i][2]};
-  const char *style = "fix wall/jkr/marshall";
   const core::UnitNames units = core::unit_names(update->unit_style);
   if (!core::finite(x) || !core::finite(v))
     error->one(FLERR,
-               core::wall_non_finite_state_message(style, atom->tag[i], x, v, update->ntimestep, update->dt, units));
-  const std::string where = fmt::format("z = {:.6g} {}, v_z = {:.6g} {}", x.z, units.length, v.z, units.speed);
-  error->one(FLERR, core::wall_overlap_message(style, atom->tag[i], lower ? "lower" : "upper", overlap, atom->radius[i],
+               core::wall_non_finite_state_message(command, atom->tag[i], x, v, update->ntimestep, update->dt, units));
+  std::string where;
+  if (shape == Shape::plane) {
+    const char name = static_cast<char>('x' + axis);
+    where = fmt::format("{} = {:.6g} {}, v_{} = {:.6g} {}", name, atom->x[i][axis], units.length, name,
+                        atom->v[i][axis], units.speed);
+  } else {
+    const double distance = std::sqrt(x.x * x.x + x.y * x.y);
+    where = fmt::format("distance from the axis {:.6g} {}, cylinder radius {:.6g} {}", distance, units.length,
+                        cylinder_radius, units.length);
+  }
+  if (overlap == HUGE_VAL) overlap = atom->radius[i];
+  error->one(FLERR, core::wall_overlap_message(command, atom->tag[i], wall_name(lower), overlap, atom->radius[i],
                                                where.c_str(), update->ntimestep, update->dt, units));
 }
 
-void FixWallJkrMarshall::stop_non_finite_result(int i, bool lower) const
+void FixWallJkrMarshall::stop_non_finite_result(int i, double overlap, bool lower) const
 {
-  const double overlap = atom->radius[i] - (lower ? atom->x[i][2] - lo : hi - atom->x[i][2]);
-  error->one(FLERR, core::wall_non_finite_result_message(
-                        "fix wall/jkr/marshall", atom->tag[i], lower ? "lower" : "upper", overlap, atom->radius[i],
-                        update->ntimestep, update->dt, core::unit_names(update->unit_style)));
+  error->one(FLERR,
+             core::wall_non_finite_result_message(command, atom->tag[i], wall_name(lower), overlap, atom->radius[i],
+                                                  update->ntimestep, update->dt, core::unit_names(update->unit_style)));
+}
+
+void FixWallJkrMarshall::stop_bad_curvature(int i) const
+{
+  error->one(FLERR, core::wall_curvature_message(command, atom->tag[i], "the zcylinder wall", curvature_radius,
+                                                 atom->radius[i], core::unit_names(update->unit_style)));
 }

@@ -1,19 +1,23 @@
-/* adpack LAMMPS adapter: fix wall/jkr/marshall, flat walls normal to z with the Marshall–Li contact law
-   of plugin/core. A sphere i meets the wall as a pair with R = r_i and m* = m_i (the limit r_j, m_j -> inf),
-   the wall's material paired with itself (core::same_material of the fix's keywords).
+/* adpack LAMMPS adapter: fix wall/jkr/marshall, fixed flat walls normal to x, y or z, or the inside of a
+   cylinder about the z axis, with the Marshall–Li contact law of plugin/core. A sphere i meets the wall as
+   a pair with R = r_i and m* = m_i (the limit r_j, m_j -> inf; inside the cylinder R also has the
+   cylinder's curvature, core/walls.hpp), the wall's material paired with itself (core::same_material of
+   the fix's keywords).
 
-   fix ID group wall/jkr/marshall zplane <lo|NULL> <hi|NULL> E <Pa> nu <-> w <J/m^2> e <-> mu <-> theta <rad>
-       [adhesion on|off] [damping on|off|marshall] [sliding on|off] [rolling on|off] [twisting on|off]
-       [break neck|pulloff] [twist_limit c_t]
+   fix ID group wall/jkr/marshall xplane|yplane|zplane <lo|NULL> <hi|NULL> <material> [keywords]
+   fix ID group wall/jkr/marshall zcylinder <radius> <material> [keywords]
+       material: E <Pa> nu <-> w <J/m^2> e <-> mu <-> theta <rad>
+       keywords: [adhesion on|off] [damping on|off|marshall] [sliding on|off] [rolling on|off]
+                 [twisting on|off] [break neck|pulloff] [twist_limit c_t] [stiffness_scale lambda]
+                 [curvature on|off]
 
-   Each atom carries its touch flag and the history of its one wall contact; it migrates with the atom and is written to
-   restart files (restart_peratom). */
+   Each atom carries its touch flag and the history of its one wall contact (with the nearer plane); it
+   migrates with the atom and is written to restart files (restart_peratom). Global vector: live contacts,
+   necked contacts, total force of the wall on the atoms (x, y, z). */
 #pragma once
 
 #include "fix_per_atom_record.h"
-
-#include "core/contact.hpp"
-#include "core/settings.hpp"
+#include "wall_common.h"
 
 namespace LAMMPS_NS {
 
@@ -25,22 +29,29 @@ class FixWallJkrMarshall : public FixPerAtomRecord {
   void init() override;
   void setup(int) override;
   void post_force(int) override;
+  double compute_vector(int) override;
 
  private:
-  adpack::core::ModelSettings model;
-  adpack::core::ContactRules contact_rules;    // the model's rules (model.contact_rules())
-  adpack::core::PairParameters wall_parameters;
+  enum class Shape { plane, zcylinder };
+  adpack::lammps_adapter::WallLaw law;
+  adpack::lammps_adapter::WallTally tally;
+  Shape shape;
+  int axis;    // plane: 0, 1, 2 for x, y, z
   bool has_lo, has_hi;
-  double lo, hi;    // wall positions along z
+  double lo, hi;              // plane positions along the axis
+  double cylinder_radius;     // zcylinder: about the z axis through x = y = 0
+  double curvature_radius;    // zcylinder: the surface's r_c (core/walls.hpp): -2 radius, or 0 with curvature off
   // The per-atom record: the touch flag of the atom's wall contact (this host's one copy of it), then the
   // core's history of that contact.
   static constexpr int touch_slot = 0;
   static constexpr int history_slot = 1;
 
   template <class Fx> void apply_walls();
+  const char *wall_name(bool lower) const;
   // divergence guards (physics.md 12.5), cold paths: each stops with error->one naming the atom
   [[noreturn]] void stop_beyond_wall(int i, double overlap, bool lower) const;
-  [[noreturn]] void stop_non_finite_result(int i, bool lower) const;
+  [[noreturn]] void stop_non_finite_result(int i, double overlap, bool lower) const;
+  [[noreturn]] void stop_bad_curvature(int i) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -83,12 +83,15 @@ void FixWallJkrMarshallRegion::init()
                  "define the fix again too",
                  command, region_id, current->tmax, slots);
     region = current;
-    delete[] slot_of_contact;
-    contact_capacity = region->cmax;
-    slot_of_contact = new int[contact_capacity > 0 ? contact_capacity : 1];
     if (comm->me == 0)
       error->warning(FLERR, "{}: region {} changed between runs, its motion is reset", command, region_id);
     region->reset_vel();
+  }
+  // the contact list's size, also for a region defined again at the address of the deleted one
+  if (region->cmax != contact_capacity) {
+    delete[] slot_of_contact;
+    contact_capacity = region->cmax;
+    slot_of_contact = new int[contact_capacity > 0 ? contact_capacity : 1];
   }
   if (motion_reset) {
     if (comm->me == 0)

@@ -1,0 +1,115 @@
+"""Smoke tests of the converted LAMMPS examples in examples/ (pour.flatwall, pour.drum, funnel): each input runs
+as committed, from a copy in a scratch folder, with fewer particles and shorter stages (its `index`
+variables), and its end state must be sound: no atom lost, every atom where its walls keep it, contacts
+with the walls and necked (delta < 0) contacts between particles, and what the stage does (the drum
+drags its bed round, the funnel's particles run out once the plug is gone). Each run takes seconds.
+"""
+from __future__ import annotations
+
+import re
+import shutil
+from pathlib import Path
+
+import numpy as np
+
+from scene import read_dump_local_frames, read_last_dump
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+# appended to each input: the contact states of all pairs at the end, for the necked-contact check
+CONTACT_STATES = """
+compute         states all pair/local p7
+dump            states all local 1 states.dump c_states
+run             0
+"""
+
+
+def run_example(lammps, tmp_path: Path, name: str, input_name: str, variables: dict[str, object]):
+    workdir = tmp_path / name
+    workdir.mkdir(parents=True)
+    script = (EXAMPLES / name / input_name).read_text() + CONTACT_STATES
+    result = lammps.run(script, workdir, variables=variables)
+    assert "ERROR" not in result.output
+    states = read_dump_local_frames(workdir / "states.dump")[-1][1]
+    necked = int((states[:, 0] == 2).sum()) if states.size else 0
+    return result, workdir, necked
+
+
+def thermo_rows(log: str, columns: int) -> list[list[float]]:
+    """The rows of `columns` numbers (thermo output) in a log."""
+    rows = []
+    for line in log.splitlines():
+        words = line.split()
+        if len(words) != columns or not re.fullmatch(r"\d+", words[0]):
+            continue
+        try:
+            rows.append([float(v) for v in words])
+        except ValueError:
+            pass
+    return rows
+
+
+def test_pour_flatwall(lammps, tmp_path):
+    result, workdir, necked = run_example(lammps, tmp_path, "pour.flatwall", "in.pour.flatwall",
+                                          {"per_cylinder": 150, "pour_steps": 22000, "settle_steps": 12000})
+    atoms = read_last_dump(workdir / "pour.flatwall.final.dump")  # id type radius x y z vx vy vz
+    rows = thermo_rows(result.log(), 5)  # step atoms ke f_floor[1] c_neck
+    floor_contacts = rows[-1][3]
+    deepest_neck = min(row[4] for row in rows)
+    print(f"{len(atoms)} atoms, {floor_contacts:.0f} on the floor, {necked} necked pair contacts at the end, "
+          f"deepest neck during the run {deepest_neck:.3g}, "
+          f"lowest centre - radius {np.min(atoms[:, 5] - atoms[:, 2]):.4f}")
+    assert len(atoms) == 300, "every poured particle must still be there"
+    # on or above the floor: no centre below its radius by more than a few percent (the overlap)
+    assert np.all(atoms[:, 5] > 0.9 * atoms[:, 2])
+    assert floor_contacts >= 30, "the particles must have landed"
+    assert deepest_neck < 0, "cohesive (type 1) pairs must neck"
+
+
+def test_pour_drum(lammps, tmp_path):
+    result, workdir, necked = run_example(lammps, tmp_path, "pour.drum", "in.pour.drum",
+                                          {"per_type": 100, "pour_steps": 24000, "turn_steps": 12000})
+    atoms = read_last_dump(workdir / "pour.drum.final.dump")
+    rows = thermo_rows(result.log(), 8)  # step atoms ke f_side[1] f_bottom[1] f_bottom[2] v_theta c_neck
+    side_contacts, theta = rows[-1][3], rows[-1][6]
+    deepest_neck = min(row[7] for row in rows)
+    centre, radius, depth = 7.0, 6.0, 4.0
+    rho = np.hypot(atoms[:, 3] - centre, atoms[:, 4] - centre)
+    mass = atoms[:, 2] ** 3
+    dx, dy = atoms[:, 3] - centre, atoms[:, 4] - centre
+    spin = np.sum(mass * (dx * atoms[:, 7] - dy * atoms[:, 6])) / np.sum(mass * rho**2)
+    print(f"{len(atoms)} atoms, drum turned {theta:.4f} rad, {side_contacts:.0f} on its side, {necked} necked "
+          f"pair contacts at the end, deepest neck {deepest_neck:.3g}; largest rho + r - R = {np.max(rho + atoms[:, 2] - radius):.4f}; "
+          f"bed angular velocity {spin:.4f} (drum {2 * np.pi / 20:.4f})")
+    assert 50 <= len(atoms) <= 200
+    assert theta > 0.18
+    # inside the drum: within its radius and between bottom and lid, up to the overlap
+    assert np.all(rho + 0.9 * atoms[:, 2] < radius)
+    assert np.all(atoms[:, 5] > 0.9 * atoms[:, 2]) and np.all(atoms[:, 5] + 0.9 * atoms[:, 2] < depth)
+    assert side_contacts >= 5, "the bed must reach the drum's side"
+    assert deepest_neck < 0, "cohesive (type 2) pairs must neck"
+    # the turning walls drag the bed round in their own sense: 0.148 here, 0.024 with the drum held still
+    assert spin > 0.08, "the turning drum must drag its bed round"
+
+
+def test_funnel(lammps, tmp_path):
+    result, workdir, necked = run_example(lammps, tmp_path, "funnel", "in.funnel",
+                                          {"particles": 150, "pour_steps": 36000, "settle_steps": 4000,
+                                           "flow_steps": 10000})
+    atoms = read_last_dump(workdir / "funnel.final.dump")
+    rows = thermo_rows(result.log(), 7)  # step atoms ke f_hopper[1] f_hopper[2] f_floor[1] c_neck
+    plugged = [row for row in rows if row[0] == 40000][0]
+    rho = np.hypot(atoms[:, 3] - 10.0, atoms[:, 4] - 10.0)
+    z, r = atoms[:, 5], atoms[:, 2]
+    inside = np.where(z > 4.0, 2.5 + (z - 4.0) * 0.55, 2.5)  # the funnel's radius at the centre's height
+    in_funnel = z > 0.0
+    out = int((z < 0.0).sum())
+    print(f"{len(atoms)} atoms; when plugged {plugged[3]:.0f} funnel contacts; after the plug: {out} below the "
+          f"outlet, {necked} necked pair contacts; largest rho + r - funnel radius "
+          f"{np.max(rho[in_funnel] + r[in_funnel] - inside[in_funnel]):.4f}")
+    assert len(atoms) == 150
+    assert plugged[3] >= 20, "the plugged funnel must hold the particles"
+    # inside the funnel (its wall leans outwards, so the radius at the centre's height is an upper bound)
+    assert np.all(rho[in_funnel] + 0.9 * r[in_funnel] < inside[in_funnel] + 0.05)
+    assert np.all(z > -6.0 + 0.9 * r), "nothing below the floor"
+    assert out >= 1, "with the plug removed particles must run out"
+    assert necked >= 1, "necked contacts must hold particles together at the end"

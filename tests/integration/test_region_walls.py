@@ -9,14 +9,17 @@ Oracles:
   the flat wall's (which `curvature off` restores). The region cylinder and the primitive zcylinder must
   agree.
 - moving plane (Galilean invariance): a plane moving at V onto a resting sphere sticks below the same
-  speed as a sphere at V on a resting plane, and an oblique, spinning, damped impact traces the same
-  relative motion in both frames.
+  speed as a sphere at V on a resting plane, an oblique, spinning, damped impact traces the same
+  relative motion in both frames, and a plane receding from a held sphere pulls it off at -F_C, breaking
+  at -delta_C.
 - rotating drum: a sphere stuck to the wall of a drum turning at Omega and co-rotating with it (centre
   and spin at Omega) stays so — no spring loads in a rigid co-rotation, which fails if either the wall's
   surface velocity or its angular velocity were left out of the relative motion; a sphere at rest is spun
   up by the drum into rolling without slip on the moving wall.
 - restart continuity and 2 ranks in a drum with many spheres.
 - xplane/yplane: the zplane impact turned by a cyclic permutation of the axes gives the same trajectory.
+- every region style (block, cylinder, cone, sphere, prism, union, intersect, outside a sphere) holds
+  spheres thrown at its faces.
 """
 from __future__ import annotations
 
@@ -272,6 +275,43 @@ def test_moving_plane_gives_the_relative_motion_of_a_resting_one(lammps, tmp_pat
     assert position_error < 1e-6
     assert velocity_error < 1e-6
     assert spin_error < 1e-6
+
+
+def test_pulloff_from_a_receding_plane(lammps, tmp_path):
+    """The pull-off with the wall doing the moving: a sphere held in place (fix move) at the equilibrium
+    overlap on a plane that recedes at PULL_SPEED (and slides sideways at twice that, which an undamped
+    normal force must not feel). The force on the sphere follows the JKR curve of R = r down to -F_C and
+    the contact breaks at -delta_C, as when the sphere is pulled off a resting wall."""
+    s = wall_scales(RADIUS)
+    dt = STEP_OVERLAP_RATIO * s.delta_C / PULL_SPEED
+    steps = int((EQUILIBRIUM_OVERLAP_RATIO + 1.3) / STEP_OVERLAP_RATIO)
+    z0 = RADIUS - EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
+    lines = [scene_header((-3 * RADIUS, 3 * RADIUS, -3 * RADIUS, 3 * RADIUS, -2 * RADIUS, 3 * RADIUS)),
+             f"variable sink equal {-PULL_SPEED!r}*step*dt",
+             f"variable slide equal {2 * PULL_SPEED!r}*step*dt",
+             "region floor plane 0 0 0 0 0 1 side in move v_slide NULL v_sink"]
+    lines += sphere_lines([[0.0, 0.0, z0]])
+    lines += [f"fix wall all wall/jkr/marshall/region floor {material_words(e=1.0)} damping off sliding off "
+              "rolling off twisting off",
+              f"timestep {dt!r}", "fix hold all move linear 0 0 0",
+              "variable f equal f_wall[5]", "variable n equal f_wall[2]", "variable fx equal f_wall[3]",
+              "variable s equal step",
+              "fix out all print 1 \"${s} ${f} ${n} ${fx}\" file pull.txt screen no", f"run {steps}"]
+    lammps.run("\n".join(lines) + "\n", tmp_path)
+    table = read_table(tmp_path / "pull.txt")
+    step, force, necked, sideways = table[:, 0], table[:, 1], table[:, 2], table[:, 3]
+    overlap = RADIUS - (z0 + PULL_SPEED * dt * step)  # the plane is at -PULL_SPEED * step * dt
+    alive = force != 0.0
+    first_dead = int(np.argmin(alive))
+    print(f"receding plane: min F / F_C = {force.min() / s.F_C:.7f}, breaks between delta/delta_C = "
+          f"{overlap[first_dead - 1] / s.delta_C:.4f} and {overlap[first_dead] / s.delta_C:.4f}")
+    assert alive[0] and not alive[-1] and alive[:first_dead].all() and not alive[first_dead:].any()
+    assert force.min() / s.F_C == pytest.approx(-1.0, rel=1e-3)
+    assert overlap[first_dead] / s.delta_C <= -1.0 < overlap[first_dead - 1] / s.delta_C
+    x = np.array([contact_radius_ratio(ov) for ov in overlap[alive] / s.delta_C])
+    assert np.max(np.abs(force[alive] - s.F_C * (4 * x**3 - 4 * x**1.5))) < 1e-6 * s.F_C
+    assert np.array_equal(necked[alive] == 1, overlap[alive] < 0)
+    assert np.all(sideways == 0.0)
 
 
 # --- rotating drum ---------------------------------------------------------------------------------------

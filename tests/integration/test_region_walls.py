@@ -468,6 +468,37 @@ def test_region_wall_restart_and_two_ranks_give_one_trajectory(lammps, tmp_path)
         assert deviation < 1e-10
 
 
+def test_region_wall_history_migrates_with_atoms(lammps, tmp_path):
+    """Spheres stuck to a plane that slides along x at 1 m/s are carried over 3 r, across the boundary between the
+    2 ranks (the box splits at x = 0): their contact slots (touch flag, face, springs) go with them, and the
+    2-rank run retraces the serial one."""
+    s = wall_scales(RADIUS)
+    z0 = RADIUS - EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
+    positions = [[-2.5 * RADIUS, y * 3 * RADIUS, z0] for y in (-1, 0, 1)]
+    spins = [[0.0, 0.0, 0.0], [1e5, 0.0, 0.0], [0.0, 0.0, 1e5]]
+    lines = [scene_header((-8 * RADIUS, 8 * RADIUS, -5 * RADIUS, 5 * RADIUS, -2 * RADIUS, 3 * RADIUS)),
+             "variable slide equal 1.0*step*dt", "region floor plane 0 0 0 0 0 1 side in move v_slide NULL NULL"]
+    lines += sphere_lines(positions, None, spins)
+    lines += [f"fix wall all wall/jkr/marshall/region floor {material_words(e=0.5)}", "timestep 1e-10",
+              "fix integrate all nve/sphere", "variable n equal f_wall[1]", "thermo_style custom step v_n",
+              "thermo 10000", "run 40000",
+              "write_dump all custom final.dump id x y z vx vy vz omegax omegay omegaz modify format float %.17g"]
+    script = "\n".join(lines) + "\n"
+    for ranks in (1, 2):
+        lammps.run(script, tmp_path / f"np{ranks}", np=ranks)
+    a = read_last_dump(tmp_path / "np1" / "final.dump")
+    b = read_last_dump(tmp_path / "np2" / "final.dump")
+    travelled = a[:, 1] + 2.5 * RADIUS
+    deviation = np.abs(a[:, 1:] - b[:, 1:]).max(axis=0)
+    print(f"carried {travelled.min() / RADIUS:.3f} .. {travelled.max() / RADIUS:.3f} r; 2 ranks vs 1: max |dx| "
+          f"{deviation[:3].max() / RADIUS:.3e} r, |dv| {deviation[3:6].max():.3e} m/s, |d omega| "
+          f"{deviation[6:].max():.3e} rad/s")
+    assert travelled.min() > 3.0 * RADIUS and np.all(a[:, 1] > 0.5 * RADIUS), "every sphere must cross x = 0"
+    assert np.all(np.abs(a[:, 3] - z0) < 0.01 * RADIUS), "and stay on the plane"
+    assert deviation[:3].max() < 1e-10 * RADIUS
+    assert deviation[3:6].max() < 1e-8 and deviation[6:].max() < 1e-8 * 1e5
+
+
 # --- primitive walls: xplane, yplane (against zplane), zcylinder (against the region) -----------------
 
 

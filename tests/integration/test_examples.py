@@ -4,14 +4,13 @@ variables), and its end state must be sound: no atom lost, every atom where its 
 with the walls and necked (delta < 0) contacts between particles, and what the stage does (the drum
 drags its bed round, the funnel's particles run out once the plug is gone). Each run takes seconds.
 """
+
 from __future__ import annotations
 
 import re
-import shutil
 from pathlib import Path
 
 import numpy as np
-
 from scene import read_dump_local_frames, read_last_dump
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
@@ -49,15 +48,22 @@ def thermo_rows(log: str, columns: int) -> list[list[float]]:
 
 
 def test_pour_flatwall(lammps, tmp_path):
-    result, workdir, necked = run_example(lammps, tmp_path, "pour.flatwall", "in.pour.flatwall",
-                                          {"per_cylinder": 150, "pour_steps": 22000, "settle_steps": 12000})
+    result, workdir, necked = run_example(
+        lammps,
+        tmp_path,
+        "pour.flatwall",
+        "in.pour.flatwall",
+        {"per_cylinder": 150, "pour_steps": 22000, "settle_steps": 12000},
+    )
     atoms = read_last_dump(workdir / "pour.flatwall.final.dump")  # id type radius x y z vx vy vz
     rows = thermo_rows(result.log(), 5)  # step atoms ke f_floor[1] c_neck
     floor_contacts = rows[-1][3]
     deepest_neck = min(row[4] for row in rows)
-    print(f"{len(atoms)} atoms, {floor_contacts:.0f} on the floor, {necked} necked pair contacts at the end, "
-          f"deepest neck during the run {deepest_neck:.3g}, "
-          f"lowest centre - radius {np.min(atoms[:, 5] - atoms[:, 2]):.4f}")
+    print(
+        f"{len(atoms)} atoms, {floor_contacts:.0f} on the floor, {necked} necked pair contacts at the end, "
+        f"deepest neck during the run {deepest_neck:.3g}, "
+        f"lowest centre - radius {np.min(atoms[:, 5] - atoms[:, 2]):.4f}"
+    )
     assert len(atoms) == 300, "every poured particle must still be there"
     # on or above the floor: no centre below its radius by more than a few percent (the overlap)
     assert np.all(atoms[:, 5] > 0.9 * atoms[:, 2])
@@ -66,8 +72,9 @@ def test_pour_flatwall(lammps, tmp_path):
 
 
 def test_pour_drum(lammps, tmp_path):
-    result, workdir, necked = run_example(lammps, tmp_path, "pour.drum", "in.pour.drum",
-                                          {"per_type": 100, "pour_steps": 24000, "turn_steps": 12000})
+    result, workdir, necked = run_example(
+        lammps, tmp_path, "pour.drum", "in.pour.drum", {"per_type": 100, "pour_steps": 24000, "turn_steps": 12000}
+    )
     atoms = read_last_dump(workdir / "pour.drum.final.dump")
     rows = thermo_rows(result.log(), 8)  # step atoms ke f_side[1] f_bottom[1] f_bottom[2] v_theta c_neck
     side_contacts, theta = rows[-1][3], rows[-1][6]
@@ -77,9 +84,12 @@ def test_pour_drum(lammps, tmp_path):
     mass = atoms[:, 2] ** 3
     dx, dy = atoms[:, 3] - centre, atoms[:, 4] - centre
     spin = np.sum(mass * (dx * atoms[:, 7] - dy * atoms[:, 6])) / np.sum(mass * rho**2)
-    print(f"{len(atoms)} atoms, drum turned {theta:.4f} rad, {side_contacts:.0f} on its side, {necked} necked "
-          f"pair contacts at the end, deepest neck {deepest_neck:.3g}; largest rho + r - R = {np.max(rho + atoms[:, 2] - radius):.4f}; "
-          f"bed angular velocity {spin:.4f} (drum {2 * np.pi / 20:.4f})")
+    print(
+        f"{len(atoms)} atoms, drum turned {theta:.4f} rad, {side_contacts:.0f} on its side, {necked} necked "
+        f"pair contacts at the end, deepest neck {deepest_neck:.3g}; "
+        f"largest rho + r - R = {np.max(rho + atoms[:, 2] - radius):.4f}; "
+        f"bed angular velocity {spin:.4f} (drum {2 * np.pi / 20:.4f})"
+    )
     assert 50 <= len(atoms) <= 200
     assert theta > 0.18
     # inside the drum: within its radius and between bottom and lid, up to the overlap
@@ -92,9 +102,13 @@ def test_pour_drum(lammps, tmp_path):
 
 
 def test_funnel(lammps, tmp_path):
-    result, workdir, necked = run_example(lammps, tmp_path, "funnel", "in.funnel",
-                                          {"particles": 150, "pour_steps": 36000, "settle_steps": 4000,
-                                           "flow_steps": 10000})
+    result, workdir, necked = run_example(
+        lammps,
+        tmp_path,
+        "funnel",
+        "in.funnel",
+        {"particles": 150, "pour_steps": 36000, "settle_steps": 4000, "flow_steps": 10000},
+    )
     atoms = read_last_dump(workdir / "funnel.final.dump")
     rows = thermo_rows(result.log(), 7)  # step atoms ke f_hopper[1] f_hopper[2] f_floor[1] c_neck
     plugged = [row for row in rows if row[0] == 40000][0]
@@ -103,9 +117,11 @@ def test_funnel(lammps, tmp_path):
     inside = np.where(z > 4.0, 2.5 + (z - 4.0) * 0.55, 2.5)  # the funnel's radius at the centre's height
     in_funnel = z > 0.0
     out = int((z < 0.0).sum())
-    print(f"{len(atoms)} atoms; when plugged {plugged[3]:.0f} funnel contacts; after the plug: {out} below the "
-          f"outlet, {necked} necked pair contacts; largest rho + r - funnel radius "
-          f"{np.max(rho[in_funnel] + r[in_funnel] - inside[in_funnel]):.4f}")
+    print(
+        f"{len(atoms)} atoms; when plugged {plugged[3]:.0f} funnel contacts; after the plug: {out} below the "
+        f"outlet, {necked} necked pair contacts; largest rho + r - funnel radius "
+        f"{np.max(rho[in_funnel] + r[in_funnel] - inside[in_funnel]):.4f}"
+    )
     assert len(atoms) == 150
     assert plugged[3] >= 20, "the plugged funnel must hold the particles"
     # inside the funnel (its wall leans outwards, so the radius at the centre's height is an upper bound)

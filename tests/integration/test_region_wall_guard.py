@@ -3,10 +3,10 @@ an atom that was touching a face and whose centre is then outside the region (it
 within one step), a concave face tighter than the law describes, a restart file whose per-atom wall
 history has another layout, and a region that does not exist. (An atom outside the region that never
 touched it feels no wall, as with fix wall/gran/region.)"""
+
 import re
 
 import pytest
-
 from scene import RADIUS, header, material_words
 
 MATERIAL = material_words(e=0.7)
@@ -19,7 +19,9 @@ def error_line(output: str) -> str:
 
 
 def block_scene(vz: float, dt: float, steps: int, extra: str = "") -> str:
-    return header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, -20 * RADIUS, 20 * RADIUS)) + f"""
+    return (
+        header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, -20 * RADIUS, 20 * RADIUS))
+        + f"""
 region vessel block {-3 * RADIUS!r} {3 * RADIUS!r} {-3 * RADIUS!r} {3 * RADIUS!r} 0 {10 * RADIUS!r}
 create_atoms 1 single 0 0 {0.999 * RADIUS!r}
 set type 1 diameter {2 * RADIUS!r} density 2500
@@ -32,6 +34,7 @@ velocity all set 0 0 {vz!r} units box
 timestep {dt!r}
 run {steps}
 """
+    )
 
 
 def test_atom_driven_through_a_face_stops(lammps, tmp_path):
@@ -40,8 +43,9 @@ def test_atom_driven_through_a_face_stops(lammps, tmp_path):
     result = lammps.run(block_scene(vz=-100.0, dt=1e-7, steps=5, extra="damping off"), tmp_path, check=False)
     assert result.returncode != 0
     line = error_line(result.output)
-    match = re.search(r"atom 1 was in contact with region vessel and its centre is now outside it .* at step (\d+)",
-                      line)
+    match = re.search(
+        r"atom 1 was in contact with region vessel and its centre is now outside it .* at step (\d+)", line
+    )
     assert match, line
     assert int(match.group(1)) <= 12
 
@@ -52,7 +56,9 @@ def test_sound_contact_with_a_block_runs(lammps, tmp_path):
 
 
 def test_tight_spherical_cavity_stops(lammps, tmp_path):
-    script = header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS)) + f"""
+    script = (
+        header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS))
+        + f"""
 region cavity sphere 0 0 0 {1.2 * RADIUS!r} side in
 create_atoms 1 single 0 0 {0.2005 * RADIUS!r}
 set type 1 diameter {2 * RADIUS!r} density 2500
@@ -62,6 +68,7 @@ fix integrate all nve/sphere
 timestep 1e-10
 run 10
 """
+    )
     result = lammps.run(script, tmp_path, check=False)
     assert result.returncode != 0
     line = error_line(result.output)
@@ -92,37 +99,60 @@ run 10
 
 
 def test_unknown_region_stops(lammps, tmp_path):
-    script = header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS)) + f"""
+    script = (
+        header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS))
+        + f"""
 fix wall all wall/jkr/marshall/region nowhere {MATERIAL}
 """
+    )
     result = lammps.run(script, tmp_path, check=False)
     assert result.returncode != 0
     assert "region nowhere does not exist" in error_line(result.output)
 
 
 BAD_WALLS = {
-    "unknown wall style": ("f f f", f"fix wall all wall/jkr/marshall wplane 0 NULL {MATERIAL}",
-                           ["xplane|yplane|zplane", "zcylinder", "'wplane'"]),
+    "unknown wall style": (
+        "f f f",
+        f"fix wall all wall/jkr/marshall wplane 0 NULL {MATERIAL}",
+        ["xplane|yplane|zplane", "zcylinder", "'wplane'"],
+    ),
     "xplane in periodic x": ("p f f", f"fix wall all wall/jkr/marshall xplane 0 NULL {MATERIAL}", ["periodic in x"]),
-    "yplane lo above hi": ("f f f", f"fix wall all wall/jkr/marshall yplane 1e-6 0 {MATERIAL}",
-                           ["yplane lo = 1e-06 must be below hi = 0"]),
-    "zcylinder radius": ("f f f", f"fix wall all wall/jkr/marshall zcylinder -1e-6 {MATERIAL}",
-                         ["zcylinder radius = -1e-6 must be > 0"]),
-    "zcylinder in periodic y": ("f p f", f"fix wall all wall/jkr/marshall zcylinder 3e-6 {MATERIAL}",
-                                ["periodic in x or y"]),
-    "curvature value": ("f f f", f"fix wall all wall/jkr/marshall zcylinder 3e-6 {MATERIAL} curvature sideways",
-                        ["curvature expects on or off, not 'sideways'"]),
-    "region wall keyword": ("f f f", f"region r block -3e-6 3e-6 -3e-6 3e-6 -3e-6 3e-6\n"
-                                     f"fix wall all wall/jkr/marshall/region r {MATERIAL} wiggle 1",
-                            ["fix wall/jkr/marshall/region", "unknown keyword 'wiggle'"]),
+    "yplane lo above hi": (
+        "f f f",
+        f"fix wall all wall/jkr/marshall yplane 1e-6 0 {MATERIAL}",
+        ["yplane lo = 1e-06 must be below hi = 0"],
+    ),
+    "zcylinder radius": (
+        "f f f",
+        f"fix wall all wall/jkr/marshall zcylinder -1e-6 {MATERIAL}",
+        ["zcylinder radius = -1e-6 must be > 0"],
+    ),
+    "zcylinder in periodic y": (
+        "f p f",
+        f"fix wall all wall/jkr/marshall zcylinder 3e-6 {MATERIAL}",
+        ["periodic in x or y"],
+    ),
+    "curvature value": (
+        "f f f",
+        f"fix wall all wall/jkr/marshall zcylinder 3e-6 {MATERIAL} curvature sideways",
+        ["curvature expects on or off, not 'sideways'"],
+    ),
+    "region wall keyword": (
+        "f f f",
+        f"region r block -3e-6 3e-6 -3e-6 3e-6 -3e-6 3e-6\nfix wall all wall/jkr/marshall/region r {MATERIAL} wiggle 1",
+        ["fix wall/jkr/marshall/region", "unknown keyword 'wiggle'"],
+    ),
 }
 
 
 @pytest.mark.parametrize("case", list(BAD_WALLS))
 def test_bad_wall_input_is_reported(lammps, tmp_path, case):
     boundary, line, expected = BAD_WALLS[case]
-    script = header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS),
-                    boundary=boundary) + line + "\n"
+    script = (
+        header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS), boundary=boundary)
+        + line
+        + "\n"
+    )
     result = lammps.run(script, tmp_path, check=False)
     assert result.returncode != 0
     text = error_line(result.output)
@@ -133,7 +163,9 @@ def test_bad_wall_input_is_reported(lammps, tmp_path, case):
 def test_zcylinder_contact_runs(lammps, tmp_path):
     """A sphere thrown against the inside of a zcylinder wall sticks to it (its centre stays within r of
     the wall) without any guard stopping the run."""
-    script = header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS)) + f"""
+    script = (
+        header((-4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 4 * RADIUS))
+        + f"""
 create_atoms 1 single {1.99 * RADIUS!r} 0 0
 set type 1 diameter {2 * RADIUS!r} density 2500
 velocity all set 0.1 0.05 0 units box
@@ -146,6 +178,7 @@ thermo_style custom step v_rho f_wall[1]
 thermo 1000
 run 5000
 """
+    )
     result = lammps.run(script, tmp_path)
     rows = [line.split() for line in result.log().splitlines() if re.match(r"^\s+5000\s", line)]
     assert rows, result.log()[-1000:]

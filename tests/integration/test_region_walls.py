@@ -21,6 +21,7 @@ Oracles:
 - every region style (block, cylinder, cone, sphere, prism, union, intersect, outside a sphere) holds
   spheres thrown at its faces.
 """
+
 from __future__ import annotations
 
 import math
@@ -28,11 +29,21 @@ import re
 
 import numpy as np
 import pytest
-
 from impacts import bisect_critical_speeds
-from scene import (EQUILIBRIUM_OVERLAP_RATIO, RADIUS, WORK_OF_ADHESION, JkrScales, contact_radius_ratio,
-                   effective_modulus, header, material_words, read_dump_frames, read_last_dump, read_table,
-                   sphere_mass)
+from scene import (
+    EQUILIBRIUM_OVERLAP_RATIO,
+    RADIUS,
+    WORK_OF_ADHESION,
+    JkrScales,
+    contact_radius_ratio,
+    effective_modulus,
+    header,
+    material_words,
+    read_dump_frames,
+    read_last_dump,
+    read_table,
+    sphere_mass,
+)
 
 CYLINDER = 5 * RADIUS  # R_c
 R_CYLINDER = RADIUS * 2 * CYLINDER / (2 * CYLINDER - RADIUS)  # R = r r_c / (r + r_c), r_c = -2 R_c
@@ -65,8 +76,7 @@ def sphere_lines(positions, velocities=None, spins=None) -> list[str]:
 CYLINDER_KINDS = [  # (name, wall fix, effective radius)
     ("region cylinder", f"wall/jkr/marshall/region cyl {material_words(e=1.0)}", R_CYLINDER),
     ("zcylinder", f"wall/jkr/marshall zcylinder {CYLINDER!r} {material_words(e=1.0)}", R_CYLINDER),
-    ("region cylinder, curvature off", f"wall/jkr/marshall/region cyl {material_words(e=1.0)} curvature off",
-     RADIUS),
+    ("region cylinder, curvature off", f"wall/jkr/marshall/region cyl {material_words(e=1.0)} curvature off", RADIUS),
 ]
 Z_SPACING = 3 * RADIUS
 
@@ -77,8 +87,10 @@ def cylinder_impacts_script(speed_lists, steps: int) -> str:
     count = sum(len(s) for s in speed_lists)
     height = (count + 2) * Z_SPACING
     half = CYLINDER + 2 * RADIUS
-    lines = [scene_header((-half, half, -half, half, 0.0, height)),
-             f"region cyl cylinder z 0 0 {CYLINDER!r} 0 {height!r}"]
+    lines = [
+        scene_header((-half, half, -half, half, 0.0, height)),
+        f"region cyl cylinder z 0 0 {CYLINDER!r} 0 {height!r}",
+    ]
     positions, velocities, groups = [], [], []
     start = CYLINDER - RADIUS - START_GAP
     atom = 0
@@ -94,8 +106,13 @@ def cylinder_impacts_script(speed_lists, steps: int) -> str:
     lines += sphere_lines(positions, velocities)
     for k, ((first, last), (_, fix, _)) in enumerate(zip(groups, CYLINDER_KINDS)):
         lines += [f"group kind{k} id {first}:{last}", f"fix wall{k} kind{k} {fix}"]
-    lines += [f"timestep {DT!r}", "fix integrate all nve/sphere", "thermo 0", f"run {steps}",
-              "write_dump all custom final.dump id type x y z modify format float %.17g"]
+    lines += [
+        f"timestep {DT!r}",
+        "fix integrate all nve/sphere",
+        "thermo 0",
+        f"run {steps}",
+        "write_dump all custom final.dump id type x y z modify format float %.17g",
+    ]
     return "\n".join(lines) + "\n"
 
 
@@ -111,7 +128,7 @@ def test_sticking_velocity_on_a_cylinder(lammps, tmp_path):
         gaps = CYLINDER - np.hypot(atoms[:, 2], atoms[:, 3]) - RADIUS
         flags, k = [], 0
         for speeds, s in zip(speed_lists, scales):
-            flags.append([bool(g < s.delta_C) for g in gaps[k:k + len(speeds)]])
+            flags.append([bool(g < s.delta_C) for g in gaps[k : k + len(speeds)]])
             k += len(speeds)
         return flags
 
@@ -119,8 +136,10 @@ def test_sticking_velocity_on_a_cylinder(lammps, tmp_path):
     ratios = []
     for (name, _, R), (lo, hi), s in zip(CYLINDER_KINDS, brackets, scales):
         ratios.append(0.5 * (lo + hi) / s.v_star)
-        print(f"{name}: R = {R / RADIUS:.4f} r, V_cr = {ratios[-1]:.5f} v*(R) = {0.5 * (lo + hi):.6g} m/s "
-              f"(bracket {lo:.6g} .. {hi:.6g})")
+        print(
+            f"{name}: R = {R / RADIUS:.4f} r, V_cr = {ratios[-1]:.5f} v*(R) = {0.5 * (lo + hi):.6g} m/s "
+            f"(bracket {lo:.6g} .. {hi:.6g})"
+        )
     for ratio in ratios:
         assert ratio == pytest.approx(1.3678, rel=0.01)
     # curvature enters as v* ~ R^(2/3): the cylinder holds 7.3 % faster impacts than the flat wall
@@ -145,8 +164,10 @@ def cylinder_pulloff(lammps, workdir):
     steps = int((EQUILIBRIUM_OVERLAP_RATIO + 1.3) * s.delta_C / (PULL_SPEED * dt))
     half = CYLINDER + 2 * RADIUS
     y0 = -(CYLINDER - RADIUS + start_overlap)
-    lines = [scene_header((-half, half, -half, half, -3 * RADIUS, 3 * RADIUS)),
-             f"region cyl cylinder z 0 0 {CYLINDER!r} {-3 * RADIUS!r} {3 * RADIUS!r}"]
+    lines = [
+        scene_header((-half, half, -half, half, -3 * RADIUS, 3 * RADIUS)),
+        f"region cyl cylinder z 0 0 {CYLINDER!r} {-3 * RADIUS!r} {3 * RADIUS!r}",
+    ]
     lines += sphere_lines([[0.0, y0, 0.0]] * 3)
     keywords = "damping off sliding off rolling off twisting off"
     prints = []
@@ -154,8 +175,13 @@ def cylinder_pulloff(lammps, workdir):
         lines += [f"group kind{k} id {k + 1}", f"fix wall{k} kind{k} {fix} {keywords}"]
         prints += [f"${{f{k}}}", f"${{n{k}}}"]
         lines += [f"variable f{k} equal f_wall{k}[4]", f"variable n{k} equal f_wall{k}[2]"]
-    lines += [f"timestep {dt!r}", f"fix pull all move linear 0 {PULL_SPEED!r} 0", "variable y equal y[1]",
-              f"fix out all print 1 \"${{y}} {' '.join(prints)}\" file pull.txt screen no", f"run {steps}"]
+    lines += [
+        f"timestep {dt!r}",
+        f"fix pull all move linear 0 {PULL_SPEED!r} 0",
+        "variable y equal y[1]",
+        f'fix out all print 1 "${{y}} {" ".join(prints)}" file pull.txt screen no',
+        f"run {steps}",
+    ]
     lammps.run("\n".join(lines) + "\n", workdir)
     return read_table(workdir / "pull.txt")
 
@@ -170,8 +196,10 @@ def test_pulloff_on_a_cylinder(lammps, tmp_path):
         alive = force != 0.0
         first_dead = int(np.argmin(alive))
         assert alive[0] and not alive[-1] and alive[:first_dead].all() and not alive[first_dead:].any()
-        print(f"{name}: min F / F_C(R) = {force.min() / s.F_C:.7f}, breaks between delta/delta_C(R) = "
-              f"{overlap[first_dead - 1] / s.delta_C:.4f} and {overlap[first_dead] / s.delta_C:.4f}")
+        print(
+            f"{name}: min F / F_C(R) = {force.min() / s.F_C:.7f}, breaks between delta/delta_C(R) = "
+            f"{overlap[first_dead - 1] / s.delta_C:.4f} and {overlap[first_dead] / s.delta_C:.4f}"
+        )
         # the force along +y is F_N (positive repulsive): its most tensile value is -F_C(R)
         assert force.min() / s.F_C == pytest.approx(-1.0, rel=1e-3)
         assert overlap[first_dead] / s.delta_C <= -1.0 < overlap[first_dead - 1] / s.delta_C
@@ -193,20 +221,29 @@ def moving_plane_impacts_script(moving_speeds, resting_speeds, steps: int) -> st
     """Spheres at rest, each hit by its own plane z = V t moving up at V (one region and fix per sphere),
     and spheres falling at V onto one resting plane z = 0; no pair style."""
     count = len(moving_speeds) + len(resting_speeds)
-    lines = [scene_header((-2 * RADIUS, count * 4 * RADIUS, -2 * RADIUS, 2 * RADIUS, -RADIUS, 8 * RADIUS)),
-             "region rest plane 0 0 0 0 0 1 side in"]
+    lines = [
+        scene_header((-2 * RADIUS, count * 4 * RADIUS, -2 * RADIUS, 2 * RADIUS, -RADIUS, 8 * RADIUS)),
+        "region rest plane 0 0 0 0 0 1 side in",
+    ]
     positions = [[k * 4 * RADIUS, 0.0, RADIUS + START_GAP] for k in range(count)]
     velocities = [[0.0, 0.0, 0.0]] * len(moving_speeds) + [[0.0, 0.0, -v] for v in resting_speeds]
     lines += sphere_lines(positions, velocities)
     for k, v in enumerate(moving_speeds, start=1):
-        lines += [f"variable lift{k} equal {v!r}*step*dt",
-                  f"region plane{k} plane 0 0 0 0 0 1 side in move NULL NULL v_lift{k}",
-                  f"group moved{k} id {k}", f"fix wall{k} moved{k} wall/jkr/marshall/region plane{k} "
-                  f"{material_words(e=1.0)}"]
-    lines += [f"group falling id {len(moving_speeds) + 1}:{count}",
-              f"fix rest falling wall/jkr/marshall/region rest {material_words(e=1.0)}",
-              f"timestep {DT!r}", "fix integrate all nve/sphere", "thermo 0", f"run {steps}",
-              "write_dump all custom final.dump id type x y z modify format float %.17g"]
+        lines += [
+            f"variable lift{k} equal {v!r}*step*dt",
+            f"region plane{k} plane 0 0 0 0 0 1 side in move NULL NULL v_lift{k}",
+            f"group moved{k} id {k}",
+            f"fix wall{k} moved{k} wall/jkr/marshall/region plane{k} {material_words(e=1.0)}",
+        ]
+    lines += [
+        f"group falling id {len(moving_speeds) + 1}:{count}",
+        f"fix rest falling wall/jkr/marshall/region rest {material_words(e=1.0)}",
+        f"timestep {DT!r}",
+        "fix integrate all nve/sphere",
+        "thermo 0",
+        f"run {steps}",
+        "write_dump all custom final.dump id type x y z modify format float %.17g",
+    ]
     return "\n".join(lines) + "\n"
 
 
@@ -221,8 +258,7 @@ def test_sticking_velocity_on_a_moving_plane(lammps, tmp_path):
         lammps.run(moving_plane_impacts_script(moving, resting, steps), workdir)
         z = read_last_dump(workdir / "final.dump")[:, 4]
         gaps = z - RADIUS - np.array(list(moving) + [0.0] * len(resting)) * steps * DT
-        return [[bool(g < s.delta_C) for g in gaps[:len(moving)]],
-                [bool(g < s.delta_C) for g in gaps[len(moving):]]]
+        return [[bool(g < s.delta_C) for g in gaps[: len(moving)]], [bool(g < s.delta_C) for g in gaps[len(moving) :]]]
 
     brackets = bisect_critical_speeds(run_round, [(0.3 * s.v_star, 12 * s.v_star)] * 2, 16, 3)
     for name, (lo, hi) in zip(("plane moving onto a resting sphere", "sphere onto a resting plane"), brackets):
@@ -241,20 +277,29 @@ def test_moving_plane_gives_the_relative_motion_of_a_resting_one(lammps, tmp_pat
     wall_velocity = np.array([1.5 * s.v_star, 0.0, 0.8 * s.v_star]).astype(float)  # sticks, then slides and rolls
     spin = [2e4, -3e4, 1e4]
     steps, every = 20000, 200
-    lines = [scene_header((-20 * RADIUS, 20 * RADIUS, -4 * RADIUS, 4 * RADIUS, -RADIUS, 8 * RADIUS)),
-             f"variable shift equal {float(wall_velocity[0])!r}*step*dt",
-             f"variable lift equal {float(wall_velocity[2])!r}*step*dt",
-             "region moving plane 0 0 0 0 0 1 side in move v_shift NULL v_lift",
-             "region resting plane 0 0 0 0 0 1 side in"]
-    lines += sphere_lines([[0.0, 0.0, RADIUS + START_GAP]] * 2, [[0.0, 0.0, 0.0], (-wall_velocity).tolist()],
-                          [spin, spin])
+    lines = [
+        scene_header((-20 * RADIUS, 20 * RADIUS, -4 * RADIUS, 4 * RADIUS, -RADIUS, 8 * RADIUS)),
+        f"variable shift equal {float(wall_velocity[0])!r}*step*dt",
+        f"variable lift equal {float(wall_velocity[2])!r}*step*dt",
+        "region moving plane 0 0 0 0 0 1 side in move v_shift NULL v_lift",
+        "region resting plane 0 0 0 0 0 1 side in",
+    ]
+    lines += sphere_lines(
+        [[0.0, 0.0, RADIUS + START_GAP]] * 2, [[0.0, 0.0, 0.0], (-wall_velocity).tolist()], [spin, spin]
+    )
     material = material_words(e=0.5)
-    lines += ["group lab id 1", "group wallframe id 2",
-              f"fix wall1 lab wall/jkr/marshall/region moving {material}",
-              f"fix wall2 wallframe wall/jkr/marshall/region resting {material}",
-              f"timestep {DT!r}", "fix integrate all nve/sphere", "thermo 0",
-              f"dump traj all custom {every} traj.dump id x y z vx vy vz omegax omegay omegaz",
-              "dump_modify traj format float %.17g sort id", f"run {steps}"]
+    lines += [
+        "group lab id 1",
+        "group wallframe id 2",
+        f"fix wall1 lab wall/jkr/marshall/region moving {material}",
+        f"fix wall2 wallframe wall/jkr/marshall/region resting {material}",
+        f"timestep {DT!r}",
+        "fix integrate all nve/sphere",
+        "thermo 0",
+        f"dump traj all custom {every} traj.dump id x y z vx vy vz omegax omegay omegaz",
+        "dump_modify traj format float %.17g sort id",
+        f"run {steps}",
+    ]
     lammps.run("\n".join(lines) + "\n", tmp_path)
     frames = read_dump_frames(tmp_path / "traj.dump")
     t = np.arange(len(frames))[:, None] * every * DT
@@ -265,11 +310,15 @@ def test_moving_plane_gives_the_relative_motion_of_a_resting_one(lammps, tmp_pat
     velocity_error = np.abs(relative_velocity - wallframe[:, 4:7]).max() / np.linalg.norm(wall_velocity)
     spin_error = np.abs(lab[:, 7:10] - wallframe[:, 7:10]).max() / np.abs(wallframe[:, 7:10]).max()
     travelled = (wallframe[-1, 1] - wallframe[0, 1]) / RADIUS
-    print(f"wall frame: x travelled {travelled:.3f} r, final height - r = "
-          f"{(wallframe[-1, 3] - RADIUS) / s.delta_C:.3f} delta_C, spin changed by "
-          f"{np.abs(wallframe[-1, 7:10] - spin).max():.4g} rad/s")
-    print(f"lab vs wall frame: position {position_error:.3e} delta_C, velocity {velocity_error:.3e} V, "
-          f"spin {spin_error:.3e}")
+    print(
+        f"wall frame: x travelled {travelled:.3f} r, final height - r = "
+        f"{(wallframe[-1, 3] - RADIUS) / s.delta_C:.3f} delta_C, spin changed by "
+        f"{np.abs(wallframe[-1, 7:10] - spin).max():.4g} rad/s"
+    )
+    print(
+        f"lab vs wall frame: position {position_error:.3e} delta_C, velocity {velocity_error:.3e} V, "
+        f"spin {spin_error:.3e}"
+    )
     assert abs(travelled) > 0.01, "the impact must slide along the plane"
     assert np.abs(wallframe[-1, 7:10] - spin).max() > 1e3, "the contact must change the spin"
     assert position_error < 1e-6
@@ -286,25 +335,35 @@ def test_pulloff_from_a_receding_plane(lammps, tmp_path):
     dt = STEP_OVERLAP_RATIO * s.delta_C / PULL_SPEED
     steps = int((EQUILIBRIUM_OVERLAP_RATIO + 1.3) / STEP_OVERLAP_RATIO)
     z0 = RADIUS - EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
-    lines = [scene_header((-3 * RADIUS, 3 * RADIUS, -3 * RADIUS, 3 * RADIUS, -2 * RADIUS, 3 * RADIUS)),
-             f"variable sink equal {-PULL_SPEED!r}*step*dt",
-             f"variable slide equal {2 * PULL_SPEED!r}*step*dt",
-             "region floor plane 0 0 0 0 0 1 side in move v_slide NULL v_sink"]
+    lines = [
+        scene_header((-3 * RADIUS, 3 * RADIUS, -3 * RADIUS, 3 * RADIUS, -2 * RADIUS, 3 * RADIUS)),
+        f"variable sink equal {-PULL_SPEED!r}*step*dt",
+        f"variable slide equal {2 * PULL_SPEED!r}*step*dt",
+        "region floor plane 0 0 0 0 0 1 side in move v_slide NULL v_sink",
+    ]
     lines += sphere_lines([[0.0, 0.0, z0]])
-    lines += [f"fix wall all wall/jkr/marshall/region floor {material_words(e=1.0)} damping off sliding off "
-              "rolling off twisting off",
-              f"timestep {dt!r}", "fix hold all move linear 0 0 0",
-              "variable f equal f_wall[5]", "variable n equal f_wall[2]", "variable fx equal f_wall[3]",
-              "variable s equal step",
-              "fix out all print 1 \"${s} ${f} ${n} ${fx}\" file pull.txt screen no", f"run {steps}"]
+    lines += [
+        f"fix wall all wall/jkr/marshall/region floor {material_words(e=1.0)} damping off sliding off "
+        "rolling off twisting off",
+        f"timestep {dt!r}",
+        "fix hold all move linear 0 0 0",
+        "variable f equal f_wall[5]",
+        "variable n equal f_wall[2]",
+        "variable fx equal f_wall[3]",
+        "variable s equal step",
+        'fix out all print 1 "${s} ${f} ${n} ${fx}" file pull.txt screen no',
+        f"run {steps}",
+    ]
     lammps.run("\n".join(lines) + "\n", tmp_path)
     table = read_table(tmp_path / "pull.txt")
     step, force, necked, sideways = table[:, 0], table[:, 1], table[:, 2], table[:, 3]
     overlap = RADIUS - (z0 + PULL_SPEED * dt * step)  # the plane is at -PULL_SPEED * step * dt
     alive = force != 0.0
     first_dead = int(np.argmin(alive))
-    print(f"receding plane: min F / F_C = {force.min() / s.F_C:.7f}, breaks between delta/delta_C = "
-          f"{overlap[first_dead - 1] / s.delta_C:.4f} and {overlap[first_dead] / s.delta_C:.4f}")
+    print(
+        f"receding plane: min F / F_C = {force.min() / s.F_C:.7f}, breaks between delta/delta_C = "
+        f"{overlap[first_dead - 1] / s.delta_C:.4f} and {overlap[first_dead] / s.delta_C:.4f}"
+    )
     assert alive[0] and not alive[-1] and alive[:first_dead].all() and not alive[first_dead:].any()
     assert force.min() / s.F_C == pytest.approx(-1.0, rel=1e-3)
     assert overlap[first_dead] / s.delta_C <= -1.0 < overlap[first_dead - 1] / s.delta_C
@@ -326,16 +385,24 @@ def drum_single_script(position, velocity, spin, steps: int, every: int, extra: 
     1: LAMMPS differences a region's motion from the previous step, and at step 0 there is none (its
     velocity is 0 there); from step 1 on theta = OMEGA t gives exactly OMEGA."""
     half = DRUM + 2 * RADIUS
-    lines = [scene_header((-half, half, -half, half, -3 * RADIUS, 3 * RADIUS)),
-             f"variable theta equal {OMEGA!r}*step*dt",
-             f"region drum cylinder z 0 0 {DRUM!r} {-2 * RADIUS!r} {2 * RADIUS!r} side in "
-             "rotate v_theta 0 0 0 0 0 1"]
+    lines = [
+        scene_header((-half, half, -half, half, -3 * RADIUS, 3 * RADIUS)),
+        f"variable theta equal {OMEGA!r}*step*dt",
+        f"region drum cylinder z 0 0 {DRUM!r} {-2 * RADIUS!r} {2 * RADIUS!r} side in rotate v_theta 0 0 0 0 0 1",
+    ]
     lines += sphere_lines([position], [velocity], [spin])
-    lines += ["reset_timestep 1", f"fix wall all wall/jkr/marshall/region drum {material_words(e=0.5)} {extra}",
-              f"timestep {DT!r}", "fix integrate all nve/sphere", "thermo 0",
-              f"dump traj all custom {every} traj.dump id x y z vx vy vz omegax omegay omegaz",
-              "dump_modify traj format float %.17g sort id", "variable n equal f_wall[1]",
-              f"fix out all print {every} \"${{n}}\" file contacts.txt screen no", f"run {steps}"]
+    lines += [
+        "reset_timestep 1",
+        f"fix wall all wall/jkr/marshall/region drum {material_words(e=0.5)} {extra}",
+        f"timestep {DT!r}",
+        "fix integrate all nve/sphere",
+        "thermo 0",
+        f"dump traj all custom {every} traj.dump id x y z vx vy vz omegax omegay omegaz",
+        "dump_modify traj format float %.17g sort id",
+        "variable n equal f_wall[1]",
+        f'fix out all print {every} "${{n}}" file contacts.txt screen no',
+        f"run {steps}",
+    ]
     return "\n".join(lines) + "\n"
 
 
@@ -350,8 +417,10 @@ def test_sphere_co_rotating_with_a_drum_stays_co_rotating(lammps, tmp_path):
     orbit = (x * vy - y * vx) / (x**2 + y**2)
     turned = np.unwrap(np.arctan2(y, x)) - math.atan2(-rho, 0.0)
     t = ((np.arange(len(frames)) + 1) * every - 1) * DT  # dumps at steps every, 2 every, ...; start at step 1
-    print(f"drum turned {OMEGA * t[-1]:.4f} rad, sphere {turned[-1]:.6f} rad; orbit / Omega - 1 = "
-          f"{np.abs(orbit / OMEGA - 1).max():.3e}, spin / Omega - 1 = {np.abs(wz / OMEGA - 1).max():.3e}")
+    print(
+        f"drum turned {OMEGA * t[-1]:.4f} rad, sphere {turned[-1]:.6f} rad; orbit / Omega - 1 = "
+        f"{np.abs(orbit / OMEGA - 1).max():.3e}, spin / Omega - 1 = {np.abs(wz / OMEGA - 1).max():.3e}"
+    )
     assert read_table(tmp_path / "contacts.txt").min() == 1, "the contact must hold"
     assert np.abs(orbit / OMEGA - 1).max() < 1e-4
     assert np.abs(wz / OMEGA - 1).max() < 1e-4
@@ -375,8 +444,11 @@ def test_drum_spins_up_a_resting_sphere_into_rolling_without_slip(lammps, tmp_pa
     orbit = (x[:, 0] * v[:, 1] - x[:, 1] * v[:, 0]) / np.sum(x[:, :2] ** 2, axis=1)
     late = slice(7, None)  # from step 8000 (8e-8 s) on: the initial slip and its spring oscillation have ended
     print("slip / (Omega R_c) at steps 1000, 2000, ...:", np.array2string(slip, precision=4))
-    print(f"slip / (Omega R_c) from step 8000 on: max {slip[late].max():.3e}; orbit / Omega "
-          f"{orbit[7] / OMEGA:.4f} -> {orbit[-1] / OMEGA:.4f}, spin / Omega {w[7, 2] / OMEGA:.4f} -> {w[-1, 2] / OMEGA:.4f}")
+    print(
+        f"slip / (Omega R_c) from step 8000 on: max {slip[late].max():.3e}; orbit / Omega "
+        f"{orbit[7] / OMEGA:.4f} -> {orbit[-1] / OMEGA:.4f}, "
+        f"spin / Omega {w[7, 2] / OMEGA:.4f} -> {w[-1, 2] / OMEGA:.4f}"
+    )
     assert read_table(tmp_path / "contacts.txt").min() == 1, "the contact must hold"
     assert slip[late].max() < 0.01, "the sphere must roll without slip on the moving wall"
     assert slip[-1] < 1e-3
@@ -385,7 +457,6 @@ def test_drum_spins_up_a_resting_sphere_into_rolling_without_slip(lammps, tmp_pa
     assert orbit[-1] > 0.2 * OMEGA
     assert w[-1, 2] > OMEGA
     assert orbit[-1] > orbit[7]
-
 
 
 # --- a drum with many spheres: restart and 2 ranks ---------------------------------------------------
@@ -413,14 +484,16 @@ def many_drum_positions():
 def many_drum_lines(steps: int, restart_file: str | None) -> list[str]:
     return [
         f"variable theta equal {MANY_OMEGA!r}*step*dt",
-        f"region drum cylinder z 0 0 {MANY_DRUM!r} {-2 * RADIUS!r} {2 * RADIUS!r} side in "
-        "rotate v_theta 0 0 0 0 0 1",
+        f"region drum cylinder z 0 0 {MANY_DRUM!r} {-2 * RADIUS!r} {2 * RADIUS!r} side in rotate v_theta 0 0 0 0 0 1",
         f"fix wall all wall/jkr/marshall/region drum {material_words(e=0.5)}",
-        f"neighbor {0.05 * RADIUS!r} bin", "neigh_modify every 1 delay 0 check yes",
+        f"neighbor {0.05 * RADIUS!r} bin",
+        "neigh_modify every 1 delay 0 check yes",
         # weight 0.73 F_C: the spheres hang from the cap by necked contacts
         f"fix weight all gravity {MANY_GRAVITY!r} vector 0 0 -1",
-        f"timestep {MANY_DT!r}", "fix integrate all nve/sphere",
-        "thermo_style custom step f_wall[1] f_wall[2]", "thermo 500",
+        f"timestep {MANY_DT!r}",
+        "fix integrate all nve/sphere",
+        "thermo_style custom step f_wall[1] f_wall[2]",
+        "thermo 500",
         f"run {steps}",
         *([f"write_restart {restart_file}"] if restart_file else []),
         "write_dump all custom final.dump id x y z vx vy vz omegax omegay omegaz modify format float %.17g",
@@ -438,8 +511,17 @@ def many_drum_script(steps: int, restart_file: str | None = None) -> str:
 
 
 def many_drum_continuation(steps: int, restart_file: str) -> str:
-    return "\n".join(["plugin load ${plugin}", f"read_restart {restart_file}", "comm_modify vel yes",
-                      *many_drum_lines(steps, None)]) + "\n"
+    return (
+        "\n".join(
+            [
+                "plugin load ${plugin}",
+                f"read_restart {restart_file}",
+                "comm_modify vel yes",
+                *many_drum_lines(steps, None),
+            ]
+        )
+        + "\n"
+    )
 
 
 def wall_counts(log: str) -> tuple[int, int]:
@@ -462,7 +544,8 @@ def test_region_wall_restart_and_two_ranks_give_one_trajectory(lammps, tmp_path)
         lammps.run(many_drum_continuation(steps // 2, "half.restart"), tmp_path / "split", np=ranks)
         restarted = read_last_dump(tmp_path / "split" / "final.dump")
         deviations[f"restart read by {ranks} rank(s)"] = np.abs(restarted[:, 1:4] - reference[:, 1:4]).max() / (
-            2 * RADIUS)
+            2 * RADIUS
+        )
     for name, deviation in deviations.items():
         print(f"{name}: max |dx| / d = {deviation:.3e}")
         assert deviation < 1e-10
@@ -476,13 +559,22 @@ def test_region_wall_history_migrates_with_atoms(lammps, tmp_path):
     z0 = RADIUS - EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
     positions = [[-2.5 * RADIUS, y * 3 * RADIUS, z0] for y in (-1, 0, 1)]
     spins = [[0.0, 0.0, 0.0], [1e5, 0.0, 0.0], [0.0, 0.0, 1e5]]
-    lines = [scene_header((-8 * RADIUS, 8 * RADIUS, -5 * RADIUS, 5 * RADIUS, -2 * RADIUS, 3 * RADIUS)),
-             "variable slide equal 1.0*step*dt", "region floor plane 0 0 0 0 0 1 side in move v_slide NULL NULL"]
+    lines = [
+        scene_header((-8 * RADIUS, 8 * RADIUS, -5 * RADIUS, 5 * RADIUS, -2 * RADIUS, 3 * RADIUS)),
+        "variable slide equal 1.0*step*dt",
+        "region floor plane 0 0 0 0 0 1 side in move v_slide NULL NULL",
+    ]
     lines += sphere_lines(positions, None, spins)
-    lines += [f"fix wall all wall/jkr/marshall/region floor {material_words(e=0.5)}", "timestep 1e-10",
-              "fix integrate all nve/sphere", "variable n equal f_wall[1]", "thermo_style custom step v_n",
-              "thermo 10000", "run 40000",
-              "write_dump all custom final.dump id x y z vx vy vz omegax omegay omegaz modify format float %.17g"]
+    lines += [
+        f"fix wall all wall/jkr/marshall/region floor {material_words(e=0.5)}",
+        "timestep 1e-10",
+        "fix integrate all nve/sphere",
+        "variable n equal f_wall[1]",
+        "thermo_style custom step v_n",
+        "thermo 10000",
+        "run 40000",
+        "write_dump all custom final.dump id x y z vx vy vz omegax omegay omegaz modify format float %.17g",
+    ]
     script = "\n".join(lines) + "\n"
     for ranks in (1, 2):
         lammps.run(script, tmp_path / f"np{ranks}", np=ranks)
@@ -490,9 +582,11 @@ def test_region_wall_history_migrates_with_atoms(lammps, tmp_path):
     b = read_last_dump(tmp_path / "np2" / "final.dump")
     travelled = a[:, 1] + 2.5 * RADIUS
     deviation = np.abs(a[:, 1:] - b[:, 1:]).max(axis=0)
-    print(f"carried {travelled.min() / RADIUS:.3f} .. {travelled.max() / RADIUS:.3f} r; 2 ranks vs 1: max |dx| "
-          f"{deviation[:3].max() / RADIUS:.3e} r, |dv| {deviation[3:6].max():.3e} m/s, |d omega| "
-          f"{deviation[6:].max():.3e} rad/s")
+    print(
+        f"carried {travelled.min() / RADIUS:.3f} .. {travelled.max() / RADIUS:.3f} r; 2 ranks vs 1: max |dx| "
+        f"{deviation[:3].max() / RADIUS:.3e} r, |dv| {deviation[3:6].max():.3e} m/s, |d omega| "
+        f"{deviation[6:].max():.3e} rad/s"
+    )
     assert travelled.min() > 3.0 * RADIUS and np.all(a[:, 1] > 0.5 * RADIUS), "every sphere must cross x = 0"
     assert np.all(np.abs(a[:, 3] - z0) < 0.01 * RADIUS), "and stay on the plane"
     assert deviation[:3].max() < 1e-10 * RADIUS
@@ -521,13 +615,20 @@ def test_x_and_y_planes_are_the_z_plane_turned(lammps, tmp_path):
     lines = [scene_header((0.0, top, 0.0, top, 0.0, top))]
     lines += sphere_lines(positions, velocities, spins)
     material = material_words(e=0.5)
-    lines += ["group onz id 1 2", "group onx id 3 4", "group ony id 5 6",
-              f"fix wz onz wall/jkr/marshall zplane 0 {top!r} {material}",
-              f"fix wx onx wall/jkr/marshall xplane 0 {top!r} {material}",
-              f"fix wy ony wall/jkr/marshall yplane 0 {top!r} {material}",
-              f"timestep {DT!r}", "fix integrate all nve/sphere", "thermo 0",
-              "dump traj all custom 500 traj.dump id x y z vx vy vz omegax omegay omegaz",
-              "dump_modify traj format float %.17g sort id", "run 10000"]
+    lines += [
+        "group onz id 1 2",
+        "group onx id 3 4",
+        "group ony id 5 6",
+        f"fix wz onz wall/jkr/marshall zplane 0 {top!r} {material}",
+        f"fix wx onx wall/jkr/marshall xplane 0 {top!r} {material}",
+        f"fix wy ony wall/jkr/marshall yplane 0 {top!r} {material}",
+        f"timestep {DT!r}",
+        "fix integrate all nve/sphere",
+        "thermo 0",
+        "dump traj all custom 500 traj.dump id x y z vx vy vz omegax omegay omegaz",
+        "dump_modify traj format float %.17g sort id",
+        "run 10000",
+    ]
     lammps.run("\n".join(lines) + "\n", tmp_path)
     frames = read_dump_frames(tmp_path / "traj.dump")
     worst = 0.0
@@ -540,8 +641,10 @@ def test_x_and_y_planes_are_the_z_plane_turned(lammps, tmp_path):
             worst = max(worst, np.abs(turned_back - reference[:, columns]).max() / scale)
     slid = [abs(frames[-1, k, 1] - frames[0, k, 1]) / RADIUS for k in (0, 1)]
     spun = [np.abs(frames[-1, k, 7:10] - spin).max() for k in (0, 1)]
-    print(f"z walls: slid {slid[0]:.3f} r and {slid[1]:.3f} r, spin changed by {spun[0]:.4g} and {spun[1]:.4g} "
-          f"rad/s; x and y walls: largest relative difference {worst:.3e}")
+    print(
+        f"z walls: slid {slid[0]:.3f} r and {slid[1]:.3f} r, spin changed by {spun[0]:.4g} and {spun[1]:.4g} "
+        f"rad/s; x and y walls: largest relative difference {worst:.3e}"
+    )
     assert min(slid) > 0.01 and min(spun) > 1e3, "both impacts must slide and change the spin"
     assert worst < 1e-10
 
@@ -573,8 +676,12 @@ def test_every_region_style_holds_spheres(lammps, tmp_path):
         ids = []
         for m, command in enumerate(commands):
             words = command.format(*[f"w{k}_{j}" for j in range(m)]).split()
-            numeric = [f"{float(w) * RADIUS!r}" if re.fullmatch(r"-?[0-9.]+", w) and words[0] not in ("union",
-                       "intersect") else w for w in words[1:]]
+            numeric = [
+                f"{float(w) * RADIUS!r}"
+                if re.fullmatch(r"-?[0-9.]+", w) and words[0] not in ("union", "intersect")
+                else w
+                for w in words[1:]
+            ]
             if words[0] in ("cylinder", "cone"):
                 numeric[0] = words[1]  # the axis
             ids.append(f"w{k}_{m}")
@@ -585,14 +692,21 @@ def test_every_region_style_holds_spheres(lammps, tmp_path):
             positions.append((start * RADIUS * d).tolist())
             velocities.append(((-1 if outside else 1) * speed * d + speed * t).tolist())
         first = len(positions) - 5
-        wall_lines += [f"group g{k} id {first}:{first + 5}",
-                       f"fix wall{k} g{k} wall/jkr/marshall/region {ids[-1]} {material_words(e=0.5)}",
-                       f"variable in{k} equal count(g{k},{ids[-1]})"]
+        wall_lines += [
+            f"group g{k} id {first}:{first + 5}",
+            f"fix wall{k} g{k} wall/jkr/marshall/region {ids[-1]} {material_words(e=0.5)}",
+            f"variable in{k} equal count(g{k},{ids[-1]})",
+        ]
     lines += sphere_lines(positions, velocities)
     lines += wall_lines
     report = " ".join(f"f_wall{k}[1] v_in{k}" for k in range(len(REGION_STYLES)))
-    lines += ["timestep 2e-10", "fix integrate all nve/sphere", f"thermo_style custom step atoms {report}",
-              "thermo 20000", "run 20000"]
+    lines += [
+        "timestep 2e-10",
+        "fix integrate all nve/sphere",
+        f"thermo_style custom step atoms {report}",
+        "thermo 20000",
+        "run 20000",
+    ]
     result = lammps.run("\n".join(lines) + "\n", tmp_path)
     rows = [line.split() for line in result.log().splitlines() if re.match(r"^\s+20000\s", line)]
     values = [float(v) for v in rows[-1][1:]]

@@ -46,12 +46,12 @@ class FixWallJkrMarshall : public FixPerAtomRecord {
   static constexpr int touch_slot = 0;
   static constexpr int history_slot = 1;
 
-  template <class Fx> void apply_walls();
+  template <class Fx> [[gnu::flatten]] void apply_walls();    // the law inlined into the loop (see the pair style)
   const char *wall_name(bool lower) const;
   // divergence guards (physics.md 12.5), cold paths: each stops with error->one naming the atom
-  [[noreturn]] void stop_beyond_wall(int i, double overlap, bool lower) const;
-  [[noreturn]] void stop_non_finite_result(int i, double overlap, bool lower) const;
-  [[noreturn]] void stop_bad_curvature(int i) const;
+  [[noreturn, gnu::noinline, gnu::cold]] void stop_beyond_wall(int i, double overlap, bool lower) const;
+  [[noreturn, gnu::noinline, gnu::cold]] void stop_non_finite_result(int i, double overlap, bool lower) const;
+  [[noreturn, gnu::noinline, gnu::cold]] void stop_bad_curvature(int i) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -56,12 +56,12 @@ class FixWallJkrMarshallRegion : public FixPerAtomRecord {
   int contact_capacity;
   double *fresh_history;    // a new contact's history at setup, which never claims a slot
 
-  template <class Fx> void apply_wall();
+  template <class Fx> [[gnu::flatten]] void apply_wall();    // the law inlined into the loop (see the pair style)
   std::string wall_name(int face) const;
-  [[noreturn]] void stop_outside(int i) const;
-  [[noreturn]] void stop_beyond_wall(int i, double overlap, int face) const;
-  [[noreturn]] void stop_non_finite_result(int i, double overlap, int face) const;
-  [[noreturn]] void stop_bad_curvature(int i, double curvature_radius, int face) const;
+  [[noreturn, gnu::noinline, gnu::cold]] void stop_outside(int i) const;
+  [[noreturn, gnu::noinline, gnu::cold]] void stop_beyond_wall(int i, double overlap, int face) const;
+  [[noreturn, gnu::noinline, gnu::cold]] void stop_non_finite_result(int i, double overlap, int face) const;
+  [[noreturn, gnu::noinline, gnu::cold]] void stop_bad_curvature(int i, double curvature_radius, int face) const;
 };
 
 }    // namespace LAMMPS_NS

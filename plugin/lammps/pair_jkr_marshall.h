@@ -58,17 +58,19 @@ class PairJkrMarshall : public Pair {
   char *id_dummy, *id_history;
   int neighprev;    // search hint of single() in the neighbour list
 
-  template <class Fx> void compute_contacts(int evflag_here);
+  // The contact loop, with everything it calls inlined into it (the law of plugin/core is header-only and
+  // otherwise partly left as calls: measured in bench/); the cold paths below are kept out of it.
+  template <class Fx> [[gnu::flatten]] void compute_contacts(int evflag_here);
   template <class Fx>
   adpack::core::ContactOutput contact_of(int i, int j, double *history, bool was_touching, bool update_history) const;
   void allocate();
   void gather_particle_sizes();
   void report_time_scales();
-  void follow_insertions();
+  [[gnu::noinline]] void follow_insertions();
   // divergence guards (core/guards.hpp): stop with the atoms and the quantity instead of writing NaN
-  void require_finite_inputs() const;
-  template <class Fx> void require_finite_results();
-  [[noreturn]] void stop_diverged_overlap() const;
+  [[gnu::noinline]] void require_finite_inputs() const;
+  template <class Fx> [[gnu::noinline]] void require_finite_results();
+  [[noreturn, gnu::noinline, gnu::cold]] void stop_diverged_overlap() const;
   // the neighbour-list slot of pair i-j: the owner atom and the index in its list (owner < 0: not found)
   struct ListSlot {
     int owner, index;

@@ -7,7 +7,10 @@ reports:
 - the tensile peak of a quasi-static pull-off against -F_C, and the break point against -delta_C;
 - the cost: time steps of the adhesive collision run (approach, contact, separation) and its wall time.
 
-    .venv/bin/python bench/bench_accuracy.py [--factors 0.005 0.01 0.02 0.05 0.1]
+    .venv/bin/python bench/bench_accuracy.py [--factors 0.005 0.01 0.02 0.05 0.1] [--json PATH]
+
+Writes --json (default bench/results_accuracy.json): the rows with git revision, host, LAMMPS version,
+date and load average.
 """
 
 from __future__ import annotations
@@ -21,7 +24,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from lammps_timing import LMP, PLUGIN, REPO
+from lammps_timing import LMP, PLUGIN, REPO, finish_metadata, load_summary, metadata, write_json
 
 V_STAR = 0.15751  # m/s, physics.md §9.3 worked example (the decks' default material)
 
@@ -47,7 +50,10 @@ def run_deck(deck: str, variables: dict[str, object]) -> tuple[dict, float, int]
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--factors", type=float, nargs="+", default=[0.005, 0.01, 0.02, 0.05, 0.1])
+    parser.add_argument("--json", type=Path, default=REPO / "bench" / "results_accuracy.json")
     args = parser.parse_args()
+    meta = metadata(repeats=1, factors=args.factors)
+    rows = []
     factors = sorted(args.factors)
     reference_factor = factors[0] / 4
     adhesive_ref, _, _ = run_deck("collision.lmp", {"V": 4 * V_STAR, "dt_factor": reference_factor})
@@ -68,8 +74,15 @@ def main() -> None:
         break_err = pull["delta_last_over_delta_C"] + 1.0
         print(f"{f:9.4g} {e_err:12.2e} {en_err:14.2e} {fmin_err:12.2e} {break_err:11.2e} "
               f"{steps:15d} {wall:11.2f}")
+        rows.append({"dt_factor": f, "restitution_error_w0": e_err, "restitution_error_4vstar": en_err,
+                     "pulloff_peak_error": fmin_err, "break_point_error": break_err, "collision_steps": steps,
+                     "collision_wall_seconds": wall})
         if not all(math.isfinite(v) for v in (e_err, en_err, fmin_err, break_err)):
             raise SystemExit("non-finite error: the run diverged")
+    finish_metadata(meta)
+    print(load_summary(meta))
+    write_json(args.json, meta, {"reference_dt_factor": reference_factor, "reference_e_n": adhesive_ref["e_n"],
+                                 "rows": rows})
 
 
 if __name__ == "__main__":

@@ -14,8 +14,9 @@ than the physical model's seed-to-seed standard deviation.
         [--cases ad48 ad096] [--settings physical lambda0.01 ...] [--report docs/accuracy_cost.md]
 
 Runs already finished in ``--out`` are reused (their wall time too), so an interrupted benchmark resumes.
-It writes ``<out>/bench_scene.json`` (every run, with git revision, host, load and LAMMPS version), the
-table between the markers of ``--report``, and the figure ``docs/figures/accuracy_cost.png``.
+It writes ``<out>/bench_scene.json`` and ``--json`` (default ``bench/results_scene_N<N>.json``; every run,
+with git revision, host, load, LAMMPS version and date), the table between the markers of ``--report``, and
+the figure ``docs/figures/accuracy_cost.png``.
 """
 
 from __future__ import annotations
@@ -287,7 +288,11 @@ def main() -> None:
     parser.add_argument("--settings", nargs="+", default=list(SETTINGS), choices=list(SETTINGS))
     parser.add_argument("--report", type=Path, default=None, help="markdown file whose marked block gets the table")
     parser.add_argument("--figure", type=Path, default=REPO / "docs" / "figures" / "accuracy_cost.png")
+    parser.add_argument("--json", type=Path, default=None,
+                        help="results file (default bench/results_scene_N<N>.json)")
     args = parser.parse_args()
+    if args.json is None:
+        args.json = REPO / "bench" / f"results_scene_N{args.N}.json"
     if "physical" not in args.settings:
         args.settings = ["physical", *args.settings]
     cases = [CASES[c] for c in args.cases]
@@ -313,9 +318,12 @@ def main() -> None:
             "load_before": load_before, "load_after": os.getloadavg(), "jobs": args.jobs, "N": args.N,
             # the command as typed, with the run folder written as OUT (no machine paths in reports)
             "command": " ".join([Path(sys.argv[0]).name, *sys.argv[1:]]).replace(str(args.out), "OUT"),
-            "date": time.strftime("%Y-%m-%d %H:%M"), "settings": {s.name: s.params for s in settings},
+            "date": time.strftime("%Y-%m-%d %H:%M"), "repeats": len(seeds), "settings": {s.name: s.params for s in settings},
             "cases": {c.name: {**asdict(c), "U0": c.U0} for c in cases}}
-    (out / "bench_scene.json").write_text(json.dumps({"meta": meta, "runs": [asdict(r) for r in records]}, indent=1))
+    summary = json.dumps({"meta": meta, "runs": [asdict(r) for r in records]}, indent=1)
+    (out / "bench_scene.json").write_text(summary)
+    args.json.parent.mkdir(parents=True, exist_ok=True)
+    args.json.write_text(summary)
     header = (f"`{meta['command']}` — {meta['date']}, git {meta['git']}, LAMMPS {meta['lammps']}, "
               f"{meta['cpus']} cores, {args.jobs} runs at a time, load average {load_before[0]:.1f} before and "
               f"{meta['load_after'][0]:.1f} after.\n")

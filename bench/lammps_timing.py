@@ -1,17 +1,25 @@
-"""Run a LAMMPS input several times and read its timings: shared by the benchmark scripts.
+"""Run a LAMMPS input and read its timings; the metadata and JSON output shared by the benchmark scripts.
 
-Times are taken from LAMMPS's own "Loop time" line and the "Pair" row of its timing
-breakdown, of the last ``run`` in the input; medians over repeats, because the machine is shared.
+Times are taken from LAMMPS's own "Loop time" line and its "MPI task timing breakdown" (the avg column)
+of the last ``run`` in the input. The machine is shared: the scripts run their variants interleaved,
+repeat by repeat, and report medians and ratios between runs of the same invocation.
+
+Every script writes a JSON file (``--json``) with its results and :func:`metadata`: git revision, host,
+LAMMPS version (from the log), date, load averages, repeats and the command line.
 """
 
 from __future__ import annotations
 
+import json
 import os
+import platform
 import re
 import statistics
 import subprocess
+import sys
 import tempfile
-from dataclasses import dataclass
+import time
+from dataclasses import dataclass, field
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
@@ -19,7 +27,9 @@ LMP = Path(os.environ.get("ADPACK_LMP", REPO / "build" / "lmp"))
 PLUGIN = Path(os.environ.get("ADPACK_PLUGIN", REPO / "build" / "adpackplugin.so"))
 
 _LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
-_PAIR = re.compile(r"^Pair\s*\|\s*[0-9.eE+-]+\s*\|\s*([0-9.eE+-]+)\s*\|", re.M)
+_BREAKDOWN = "MPI task timing breakdown:"
+_SECTION = re.compile(r"^(\w+)\s*\|\s*[0-9.eE+-]*\s*\|\s*([0-9.eE+-]+)\s*\|", re.M)
+_VERSION = re.compile(r"^LAMMPS \((.+)\)\s*$", re.M)
 
 
 @dataclass
@@ -31,6 +41,45 @@ class Timing:
     steps: int
     atoms: int
     log: str
+    ranks: int = 1
+    #: avg column of the timing breakdown: Pair, Neigh, Comm, Output, Modify, Other [s]
+    sections: dict[str, float] = field(default_factory=dict)
+    #: thermo rows of the last run (column name -> value)
+    thermo: list[dict[str, float]] = field(default_factory=list)
+    lammps_version: str = "unknown"
+    neighbor_builds: int = 0
+
+
+def _thermo_rows(log: str) -> list[dict[str, float]]:
+    """The thermo table printed before the last "Loop time" line."""
+    head = log[: log.rfind("Loop time of")]
+    lines = head.splitlines()
+    start = max((k for k, line in enumerate(lines) if line.split()[:1] == ["Step"]), default=None)
+    if start is None:
+        return []
+    names = lines[start].split()
+    rows = []
+    for line in lines[start + 1:]:
+        values = line.split()
+        if len(values) != len(names):
+            break
+        try:
+            rows.append({n: float(v) for n, v in zip(names, values)})
+        except ValueError:
+            break
+    return rows
+
+
+def parse_log(log: str) -> Timing:
+    """Timing of the last run in a LAMMPS log."""
+    loop = _LOOP.findall(log)[-1]
+    tail = log[log.rfind(_BREAKDOWN):]
+    sections = {name: float(value) for name, value in _SECTION.findall(tail.split("\n\n")[0])}
+    version = _VERSION.search(log)
+    builds = re.findall(r"Neighbor list builds = (\d+)", log)
+    return Timing(float(loop[0]), sections.get("Pair", 0.0), int(loop[2]), int(loop[3]), log, int(loop[1]),
+                  sections, _thermo_rows(log), version.group(1) if version else "unknown",
+                  int(builds[-1]) if builds else 0)
 
 
 def run_lammps(input_file: Path, variables: dict[str, object], np: int = 1) -> Timing:
@@ -46,12 +95,10 @@ def run_lammps(input_file: Path, variables: dict[str, object], np: int = 1) -> T
         done = subprocess.run(cmd, cwd=work, capture_output=True, text=True)
         log_path = Path(work) / "log.lammps"
         log = log_path.read_text() if log_path.exists() else ""
-    if done.returncode != 0:
+    if done.returncode != 0 or "Loop time of" not in log:
         errors = [line for line in (log + done.stdout + done.stderr).splitlines() if "ERROR" in line]
         raise RuntimeError(f"{input_file.name} {variables}: {errors[-1] if errors else done.stderr[-500:]}")
-    loop = _LOOP.findall(log)[-1]
-    pair = _PAIR.findall(log)[-1]
-    return Timing(float(loop[0]), float(pair), int(loop[2]), int(loop[3]), log)
+    return parse_log(log)
 
 
 def median_timing(input_file: Path, variables: dict[str, object], repeats: int, np: int = 1) -> Timing:
@@ -60,3 +107,74 @@ def median_timing(input_file: Path, variables: dict[str, object], repeats: int, 
     loop = statistics.median(r.loop_seconds for r in runs)
     pair = statistics.median(r.pair_seconds for r in runs)
     return Timing(loop, pair, runs[0].steps, runs[0].atoms, runs[0].log)
+
+
+def rotated(items: list, shift: int) -> list:
+    """``items`` cyclically shifted by ``shift``: repeat k starts at a different variant, so that a slow
+    drift of the machine's load does not always hit the same variant first."""
+    if not items:
+        return items
+    shift %= len(items)
+    return items[shift:] + items[:shift]
+
+
+def lammps_version() -> str:
+    """The version string of ``lmp -h`` (for scripts whose runs do not keep the log)."""
+    try:
+        text = subprocess.run([str(LMP), "-h"], capture_output=True, text=True, timeout=60).stdout
+    except OSError:
+        return "unknown"
+    for line in text.splitlines():
+        if line.startswith("Large-scale Atomic/Molecular Massively Parallel Simulator"):
+            return line.split(" - ", 1)[-1].strip()
+    return "unknown"
+
+
+def git_revision() -> str:
+    """Short hash of HEAD, with +dirty if tracked files differ from it."""
+    proc = subprocess.run(["git", "-C", str(REPO), "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
+    dirty = subprocess.run(["git", "-C", str(REPO), "status", "--porcelain", "--untracked-files=no"],
+                           capture_output=True, text=True).stdout.strip()
+    return proc.stdout.strip() + ("+dirty" if dirty else "")
+
+
+def command_line() -> str:
+    """The command as typed, relative to the checkout (no machine paths in the results)."""
+    text = " ".join([f"bench/{Path(sys.argv[0]).name}", *sys.argv[1:]])
+    return text.replace(str(REPO) + "/", "").replace(str(REPO), ".")
+
+
+def metadata(repeats: int, **extra: object) -> dict:
+    """What a results file needs besides the results; call at the start, then :func:`finish_metadata`."""
+    return {"git": git_revision(), "host": platform.node(), "cpus": os.cpu_count(), "lammps": "unknown",
+            "date": time.strftime("%Y-%m-%d %H:%M %Z"), "command": command_line(), "repeats": repeats,
+            "load_before": list(os.getloadavg()), "load_during": [], "started": time.time(), **extra}
+
+
+def sample_load(meta: dict) -> None:
+    """Record the 1-minute load average now (call once per repeat)."""
+    meta["load_during"].append(round(os.getloadavg()[0], 2))
+
+
+def finish_metadata(meta: dict, version: str | None = None) -> dict:
+    meta["load_after"] = list(os.getloadavg())
+    meta["lammps"] = version or lammps_version()
+    meta["seconds"] = round(time.time() - meta.pop("started", time.time()))
+    return meta
+
+
+def load_summary(meta: dict) -> str:
+    during = meta["load_during"] or [meta["load_before"][0]]
+    return (f"load average (1 min) {meta['load_before'][0]:.2f} before, {min(during):.2f}-{max(during):.2f} "
+            f"during, {meta['load_after'][0]:.2f} after, on {meta['cpus']} cores")
+
+
+def write_json(path: Path, meta: dict, results: object) -> None:
+    """Write {"meta": ..., "results": ...} atomically."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(json.dumps({"meta": meta, "results": results}, indent=1) + "\n")
+    os.replace(tmp, path)
+    shown = path.resolve()
+    print(f"wrote {shown.relative_to(REPO) if shown.is_relative_to(REPO) else shown}")

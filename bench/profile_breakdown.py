@@ -29,6 +29,7 @@ SCENE = REPO / "bench" / "lattice_box.lmp"
 OURS = REPO / "bench" / "pair_jkr_marshall.lmp"
 EFFECTS = {
     "full": "adhesion on damping on sliding on rolling on twisting on",
+    "jkr-damping-sliding-rolling": "adhesion on damping on sliding on rolling on twisting off",
     "jkr-damping": "adhesion on damping on sliding off rolling off twisting off",
     "hertz": "adhesion off damping off sliding off rolling off twisting off",
 }

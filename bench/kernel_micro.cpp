@@ -3,6 +3,10 @@
 // 2 nm +- 10 %, random velocities and spins of the scene's scale), to cross-check the sampling profile of
 // bench/profile_breakdown.py and to size the candidate optimisations of docs/performance.md. Each
 // measurement is the median of --sweeps sweeps over all contacts, sweeps of all kernels interleaved.
+// "throughput" kernels treat the contacts independently (the CPU may overlap consecutive contacts);
+// "latency" kernels make each contact's input depend on the previous result (x + 0.0 * previous, which
+// the compiler may not fold), so the time is that of the dependency chain — closer to the real contact
+// loop, whose ~1000-instruction iterations leave little room to overlap one contact's chain with the next.
 // Reads plugin/core only; nothing here is used by the plugin.
 //
 //   g++ -O3 -DNDEBUG -std=c++17 -Iplugin bench/kernel_micro.cpp -o /tmp/kernel_micro && /tmp/kernel_micro
@@ -106,6 +110,17 @@ int main(int argc, char** argv) {
       return acc;
     };
   };
+  // body(c, chained overlap) -> result; the next contact's overlap waits for it
+  auto chained = [&](auto body) {
+    return [&, body]() {
+      double previous = 0.0, acc = 0.0;
+      for (int c = 0; c < contacts; ++c) {
+        previous = body(c, s.inputs[c].overlap + 0.0 * previous);
+        acc += previous;
+      }
+      return acc;
+    };
+  };
   std::vector<Kernel> kernels = {
       {"compute_contact, all effects", over_contacts([&](int c) {
          return core::compute_contact<Full>(s.inputs[c], p, rules, &s.history[c * Full::history_size]).force_i.x;
@@ -141,6 +156,41 @@ int main(int argc, char** argv) {
          return p.alpha * std::sqrt(s.inputs[c].effective_mass * s.inputs[c].overlap * 1e9);
        })},
       {"empty loop (load one input)", over_contacts([&](int c) { return s.inputs[c].overlap; })},
+      {"latency: compute_contact, all effects", chained([&](int c, double delta) {
+         core::ContactInput in = s.inputs[c];
+         in.overlap = delta;
+         return core::compute_contact<Full>(in, p, rules, &s.history[c * Full::history_size]).force_i.x;
+       })},
+      {"latency: compute_contact, JKR + damping", chained([&](int c, double delta) {
+         core::ContactInput in = s.inputs[c];
+         in.overlap = delta;
+         return core::compute_contact<JkrDamping>(in, p, rules, &s.history[c * Full::history_size]).force_i.x;
+       })},
+      {"latency: compute_contact, Hertz only", chained([&](int c, double delta) {
+         core::ContactInput in = s.inputs[c];
+         in.overlap = delta;
+         return core::compute_contact<HertzOnly>(in, p, rules, &s.history[c * Full::history_size]).force_i.x;
+       })},
+      {"latency: jkr_contact_radius", chained([&](int c, double delta) {
+         return core::jkr_contact_radius(delta, dC3, s.inputs[c].effective_radius);
+       })},
+      {"latency: jkr_contact_radius + adhesive force + F_ne", chained([&](int c, double delta) {
+         const double R = s.inputs[c].effective_radius;
+         const double a = core::jkr_contact_radius(delta, dC3, R);
+         return (4.0 / 3.0) * p.E_eff * a * a * a / R - core::jkr_adhesive_force(p.E_eff, p.w, a);
+       })},
+      {"latency: std::cbrt of the kernel's argument", chained([&](int, double d) {
+         const double d3 = d * d * d;
+         return std::cbrt(2.0 * dC3 + d3 + 2.0 * std::sqrt(dC3 * (dC3 + d3)));
+       })},
+      {"latency: cbrt_newton of the same argument", chained([&](int, double d) {
+         const double d3 = d * d * d;
+         return cbrt_newton(2.0 * dC3 + d3 + 2.0 * std::sqrt(dC3 * (dC3 + d3)));
+       })},
+      {"latency: one sqrt", chained([&](int c, double d) {
+         return std::sqrt(s.inputs[c].effective_mass * d);
+       })},
+      {"latency: empty chain", chained([&](int, double d) { return d; })},
   };
   for (int warm = 0; warm < 3; ++warm)
     for (auto& k : kernels) sink = k.sweep();

@@ -43,6 +43,7 @@ CATEGORIES = [
     "JKR inversion: cbrt (libm call)",
     "JKR inversion: sqrt, divisions, arithmetic",
     "JKR adhesive force sqrt(8 pi w E a^3), delta_C^3",
+    "Hertz branch: a = sqrt(R delta), F_ne",
     "damping sqrt eta_N = alpha sqrt(m* k_N)",
     "tangent-plane projection + rescale (sliding and rolling)",
     "sliding: slip velocity, trial force, cap",
@@ -125,45 +126,49 @@ def classify(chain: list[tuple[str, str, int]]) -> str:
             continue
         text = source_line(name, number)
         if name == "tangent_plane.hpp":
-            return CATEGORIES[4]
+            return CATEGORIES[5]
         if name == "jkr.hpp":
             if "jkr_contact_radius" in function or "contact_radius_ratio" in function:
                 return CATEGORIES[1]
+            if "hertz" in function:
+                return CATEGORIES[3]
             return CATEGORIES[2]
         if name == "damping.hpp":
-            return CATEGORIES[3] if "normal_damping_coefficient" in function else CATEGORIES[9]
+            return CATEGORIES[4] if "normal_damping_coefficient" in function else CATEGORIES[10]
         if name == "sliding.hpp":
-            return CATEGORIES[5]
-        if name == "rolling.hpp":
             return CATEGORIES[6]
-        if name == "twisting.hpp":
+        if name == "rolling.hpp":
             return CATEGORIES[7]
+        if name == "twisting.hpp":
+            return CATEGORIES[8]
         if name == "contact.hpp":
             if "load_vec3" in function or "store_vec3" in function or "history" in text:
-                return CATEGORIES[8]
+                return CATEGORIES[9]
             if "compute_contact(" in text or text.strip().startswith("double* history"):
-                return CATEGORIES[14]
-            return CATEGORIES[9]
+                return CATEGORIES[15]
+            return CATEGORIES[10]
+        if name == "pair_jkr_marshall.h" and "index" in function:
+            return CATEGORIES[11]  # the type-pair lookup of the pair constants
         if name == "pair_jkr_marshall.cpp":
             if "add_to" in function:
-                return CATEGORIES[12]
-            if "require_finite" in function or "checksum" in function or "finite3" in function:
                 return CATEGORIES[13]
+            if "require_finite" in function or "checksum" in function or "finite3" in function:
+                return CATEGORIES[14]
             if "contact_of" in function:
-                return CATEGORIES[14] if "PairJkrMarshall::contact_of(" in text else CATEGORIES[10]
+                return CATEGORIES[15] if "PairJkrMarshall::contact_of(" in text else CATEGORIES[11]
             if "compute_contacts" in function:
                 if "add_to" in text:
-                    return CATEGORIES[12]
-                if "deepest" in text or "stop_diverged" in text or "require_finite" in text:
                     return CATEGORIES[13]
-                if "history" in text or "touch[" in text:
-                    return CATEGORIES[8]
-                if "contact_of" in text:
+                if "deepest" in text or "stop_diverged" in text or "require_finite" in text:
                     return CATEGORIES[14]
-                return CATEGORIES[11]
-            return CATEGORIES[15]
-        return CATEGORIES[15]
-    return CATEGORIES[15]
+                if "history" in text or "touch[" in text:
+                    return CATEGORIES[9]
+                if "contact_of" in text:
+                    return CATEGORIES[15]
+                return CATEGORIES[12]
+            return CATEGORIES[16]
+        return CATEGORIES[16]
+    return CATEGORIES[16]
 
 
 def profile(plugin: Path, args: argparse.Namespace, effects: str, work: Path) -> dict:
@@ -197,7 +202,7 @@ def profile(plugin: Path, args: argparse.Namespace, effects: str, work: Path) ->
             counts[CATEGORIES[0]] += count
         elif dso == plugin.name:
             if symbol.endswith("@plt") or key not in addresses:
-                counts[CATEGORIES[14]] += count
+                counts[CATEGORIES[15]] += count
                 continue
             chain = chains.get(addresses[key], [])
             category = classify(chain)

@@ -43,6 +43,18 @@ inline double cbrt_newton(double x) {
   return y;
 }
 
+// Candidate for the steady state of a contact (docs/performance.md): the JKR relation
+// delta = a^2/R - sqrt(2 pi w a / E) is, in u = sqrt(a), the quartic f(u) = u^4/R - c u - delta with
+// c = sqrt(2 pi w / E) (a per-type-pair constant), increasing on the physical branch (4 u^3/R > c).
+// Newton from the previous step's root: no cbrt, no sqrt; a^3 = u^6, sqrt(8 pi w E a^3) = sqrt(8 pi w E) u^3.
+inline double jkr_root_newton(double delta, double u, double inv_R, double c, int steps) {
+  for (int k = 0; k < steps; ++k) {
+    const double u3 = u * u * u;
+    u -= (u3 * u * inv_R - c * u - delta) / (4.0 * u3 * inv_R - c);
+  }
+  return u;
+}
+
 struct Scene {
   std::vector<core::ContactInput> inputs;
   std::vector<double> history;  // Full::history_size per contact
@@ -90,6 +102,21 @@ int main(int argc, char** argv) {
       core::same_material(core::Material{1e9, 0.3, 0.03, 0.7, 0.3, 0.01}, core::DampingRule::exact);
   const core::ContactRules rules{};
   const double dC3 = core::critical_overlap_cubed(p.E_eff, p.w, 0.5e-6);
+
+  // Newton seeds: the root u = sqrt(a) of the previous step, taken at overlap delta (1 - step_change)
+  const double step_change = 1e-3;  // relative change of delta per step (scene: v dt / delta0 ~ 1e-3)
+  const double c_jkr = std::sqrt(2.0 * core::pi * p.w / p.E_eff), sqrt_8piwE = std::sqrt(8.0 * core::pi * p.w * p.E_eff);
+  std::vector<double> seed(contacts);
+  for (int c = 0; c < contacts; ++c)
+    seed[c] = std::sqrt(core::jkr_contact_radius(s.inputs[c].overlap * (1.0 - step_change), dC3, 0.5e-6));
+  double newton_error[4] = {0, 0, 0, 0};
+  for (int c = 0; c < contacts; ++c) {
+    const double a = core::jkr_contact_radius(s.inputs[c].overlap, dC3, 0.5e-6);
+    for (int steps = 1; steps <= 3; ++steps) {
+      const double u = jkr_root_newton(s.inputs[c].overlap, seed[c], 2e6, c_jkr, steps);
+      newton_error[steps] = std::max(newton_error[steps], std::fabs(u * u / a - 1.0));
+    }
+  }
 
   // worst relative error of cbrt_newton on the arguments the kernel passes to cbrt
   double worst = 0.0;
@@ -179,6 +206,18 @@ int main(int argc, char** argv) {
          const double a = core::jkr_contact_radius(delta, dC3, R);
          return (4.0 / 3.0) * p.E_eff * a * a * a / R - core::jkr_adhesive_force(p.E_eff, p.w, a);
        })},
+      {"latency: Newton for u = sqrt(a), 2 steps from the previous root, + F_ne", chained([&](int c, double delta) {
+         const double R = s.inputs[c].effective_radius;
+         const double u = jkr_root_newton(delta, seed[c], 1.0 / R, c_jkr, 2);
+         const double u3 = u * u * u;
+         return (4.0 / 3.0) * p.E_eff * u3 * u3 / R - sqrt_8piwE * u3;
+       })},
+      {"latency: Newton for u = sqrt(a), 3 steps from the previous root, + F_ne", chained([&](int c, double delta) {
+         const double R = s.inputs[c].effective_radius;
+         const double u = jkr_root_newton(delta, seed[c], 1.0 / R, c_jkr, 3);
+         const double u3 = u * u * u;
+         return (4.0 / 3.0) * p.E_eff * u3 * u3 / R - sqrt_8piwE * u3;
+       })},
       {"latency: std::cbrt of the kernel's argument", chained([&](int, double d) {
          const double d3 = d * d * d;
          return std::cbrt(2.0 * dC3 + d3 + 2.0 * std::sqrt(dC3 * (dC3 + d3)));
@@ -209,5 +248,8 @@ int main(int argc, char** argv) {
     std::printf("%8.2f  %s\n", v[v.size() / 2], kernels[k].name);
   }
   std::printf("cbrt_newton: worst relative error against std::cbrt %.2e\n", worst);
+  std::printf("Newton for u = sqrt(a) from the root at delta (1 - %.0e): worst relative error of a against "
+              "jkr_contact_radius after 1, 2, 3 steps: %.2e %.2e %.2e\n", step_change, newton_error[1],
+              newton_error[2], newton_error[3]);
   return 0;
 }

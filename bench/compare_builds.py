@@ -17,7 +17,7 @@ import statistics
 from pathlib import Path
 
 from lammps_timing import (REPO, finish_metadata, load_summary, metadata, rotated, run_lammps, sample_load,
-                           write_json)
+                           scrub_path, write_json)
 
 SCENE = REPO / "bench" / "lattice_box.lmp"
 OURS = REPO / "bench" / "pair_jkr_marshall.lmp"
@@ -66,8 +66,7 @@ def main() -> None:
         print(f"| {e} | " + " | ".join(f"{row[b]['median']:.3f}" for b in labels) + " | "
               + " | ".join(f"{row[b]['ratio']:.2f}" for b in labels[1:]) + " |")
     print(f"\n{meta['date']}, git {meta['git']}, LAMMPS {meta['lammps']}; {load_summary(meta)}")
-    meta["builds"] = {b: Path(p).name if not Path(p).resolve().is_relative_to(REPO)
-                      else str(Path(p).resolve().relative_to(REPO)) for b, p in builds.items()}
+    meta["builds"] = {b: scrub_path(str(Path(p).resolve())) for b, p in builds.items()}
     write_json(args.json, meta, {"atoms": atoms, "steps": args.steps, "effects": results})
 
 

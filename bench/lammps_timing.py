@@ -138,10 +138,16 @@ def git_revision() -> str:
     return proc.stdout.strip() + ("+dirty" if dirty else "")
 
 
+def scrub_path(text: str) -> str:
+    """``text`` with paths inside the checkout made relative and other absolute paths shortened to
+    SCRATCH/<last two components> (no machine paths in the results)."""
+    text = text.replace(str(REPO) + "/", "").replace(str(REPO), ".")
+    return re.sub(r"(?<![\w.])/(?:[^\s/=]+/)*([^\s/=]+/[^\s/=]+)", r"SCRATCH/\1", text)
+
+
 def command_line() -> str:
     """The command as typed, relative to the checkout (no machine paths in the results)."""
-    text = " ".join([f"bench/{Path(sys.argv[0]).name}", *sys.argv[1:]])
-    return text.replace(str(REPO) + "/", "").replace(str(REPO), ".")
+    return scrub_path(" ".join([f"bench/{Path(sys.argv[0]).name}", *sys.argv[1:]]))
 
 
 def metadata(repeats: int, **extra: object) -> dict:

@@ -13,10 +13,10 @@ For each run the Pair, Neigh, Comm, Modify, Output and Other shares of the loop 
 forces a rebuild every k steps, the cost a dynamic scene pays. Each value of --neigh-every is its own
 series. All runs of a repeat are interleaved, each repeat starting at a different run. With 2 ranks on a
 2-core machine the runs use every core: the load average is recorded (--json, default
-bench/results_scaling.json).
+bench/results_scaling.json), and --wait-idle makes each repeat wait for idle CPUs first.
 
     .venv/bin/python bench/bench_scaling.py [--strong 40] [--ranks 1 2] [--weak-cells 40 40 20]
-        [--neigh-every 0 20] [--steps 300] [--repeats 3] [--json bench/results_scaling.json]
+        [--neigh-every 0 20] [--steps 300] [--repeats 3] [--wait-idle 0] [--json bench/results_scaling.json]
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ import statistics
 from pathlib import Path
 
 from lammps_timing import (REPO, Timing, finish_metadata, load_summary, metadata, rotated, run_lammps,
-                           sample_load, write_json)
+                           sample_load, wait_for_idle, write_json)
 
 SCENE = REPO / "bench" / "lattice_box.lmp"
 OURS = REPO / "bench" / "pair_jkr_marshall.lmp"
@@ -45,6 +45,8 @@ def main() -> None:
     parser.add_argument("--effects", default=FULL, help="jkr/marshall effect keywords (default: all on)")
     parser.add_argument("--steps", type=int, default=300)
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--wait-idle", type=float, default=0.0, metavar="SECONDS",
+                        help="before each repeat wait up to SECONDS for the CPUs to be >= 90 %% idle (shared machine)")
     parser.add_argument("--json", type=Path, default=REPO / "bench" / "results_scaling.json")
     args = parser.parse_args()
 
@@ -62,6 +64,7 @@ def main() -> None:
     meta = metadata(args.repeats, steps=args.steps, effects=args.effects, configs=len(configs))
     runs: dict[tuple, list[Timing]] = {c: [] for c in configs}
     for r in range(args.repeats):
+        wait_for_idle(meta, args.wait_idle)
         sample_load(meta)
         for c in rotated(configs, r):
             k, cx, cy, cz, p = c

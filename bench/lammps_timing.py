@@ -157,6 +157,31 @@ def metadata(repeats: int, **extra: object) -> dict:
             "load_before": list(os.getloadavg()), "load_during": [], "started": time.time(), **extra}
 
 
+def idle_fraction(seconds: float = 2.0) -> float:
+    """Fraction of all CPUs' time spent idle over the next ``seconds`` (from /proc/stat)."""
+    def read() -> tuple[int, int]:
+        fields = [int(v) for v in Path("/proc/stat").read_text().splitlines()[0].split()[1:]]
+        return fields[3] + fields[4], sum(fields)  # idle + iowait, total
+    idle0, total0 = read()
+    time.sleep(seconds)
+    idle1, total1 = read()
+    return (idle1 - idle0) / max(1, total1 - total0)
+
+
+def wait_for_idle(meta: dict, max_wait: float, idle: float = 0.9) -> None:
+    """Wait (at most ``max_wait`` s) until the CPUs are at least ``idle`` idle; record what was found.
+    For runs that need every core (MPI on all cores of a shared machine)."""
+    if max_wait <= 0:
+        return
+    start = time.time()
+    found = idle_fraction()
+    while found < idle and time.time() - start < max_wait:
+        time.sleep(8.0)
+        found = idle_fraction()
+    meta.setdefault("idle_before_repeat", []).append(
+        {"idle_fraction": round(found, 3), "waited_seconds": round(time.time() - start)})
+
+
 def sample_load(meta: dict) -> None:
     """Record the 1-minute load average now (call once per repeat)."""
     meta["load_during"].append(round(os.getloadavg()[0], 2))

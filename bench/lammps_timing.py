@@ -154,6 +154,7 @@ def metadata(repeats: int, **extra: object) -> dict:
     """What a results file needs besides the results; call at the start, then :func:`finish_metadata`."""
     return {"git": git_revision(), "host": platform.node(), "cpus": os.cpu_count(), "lammps": "unknown",
             "date": time.strftime("%Y-%m-%d %H:%M %Z"), "command": command_line(), "repeats": repeats,
+            "plugin": scrub_path(str(PLUGIN.resolve())),
             "load_before": list(os.getloadavg()), "load_during": [], "started": time.time(), **extra}
 
 

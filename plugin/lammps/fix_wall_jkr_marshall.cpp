@@ -20,19 +20,12 @@ using namespace FixConst;
 namespace core = adpack::core;
 namespace adapter = adpack::lammps_adapter;
 
-static const char *const command = "fix wall/jkr/marshall";
-
 /* ---------------------------------------------------------------------- */
 
 FixWallJkrMarshall::FixWallJkrMarshall(LAMMPS *lmp, int narg, char **arg) :
-    FixPerAtomRecord(lmp, narg, arg, "wall/jkr/marshall:history"), shape(Shape::plane), axis(2), has_lo(false),
-    has_hi(false), lo(0.0), hi(0.0), cylinder_radius(0.0), curvature_radius(0.0)
+    FixWallJkrMarshallBase(lmp, narg, arg, "wall/jkr/marshall:history", "fix wall/jkr/marshall"), shape(Shape::plane),
+    axis(2), has_lo(false), has_hi(false), lo(0.0), hi(0.0), cylinder_radius(0.0), curvature_radius(0.0)
 {
-  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR,
-               "{} requires atom_style sphere (per-atom radius, rmass, omega, torque); "
-               "atom_style {} lacks them",
-               command, atom->atom_style);
   const char *style = narg > 3 ? arg[3] : "";
   int first_keyword = 0;
   if (strcmp(style, "xplane") == 0 || strcmp(style, "yplane") == 0 || strcmp(style, "zplane") == 0) {
@@ -67,36 +60,10 @@ FixWallJkrMarshall::FixWallJkrMarshall(LAMMPS *lmp, int narg, char **arg) :
   // the inside of a cylinder: concave, the region convention (core/walls.hpp)
   if (shape == Shape::zcylinder && law.geometry.curvature) curvature_radius = -2.0 * cylinder_radius;
 
-  vector_flag = 1;
-  size_vector = adapter::WallTally::size;
-  global_freq = 1;
-  extvector = 1;
-
   allocate_records(history_slot + core::history_size(law.model.effects));
 }
 
 FixWallJkrMarshall::~FixWallJkrMarshall() = default;
-
-int FixWallJkrMarshall::setmask()
-{
-  return POST_FORCE;
-}
-
-void FixWallJkrMarshall::init()
-{
-  if (utils::strmatch(update->integrate_style, "^respa"))
-    error->all(FLERR, "fix wall/jkr/marshall does not support run_style respa");
-}
-
-void FixWallJkrMarshall::setup(int vflag)
-{
-  post_force(vflag);
-}
-
-double FixWallJkrMarshall::compute_vector(int n)
-{
-  return tally.value(n, world);
-}
 
 /* ---------------------------------------------------------------------- */
 
@@ -110,12 +77,7 @@ void FixWallJkrMarshall::post_force(int /*vflag*/)
 template <class Fx> void FixWallJkrMarshall::apply_walls()
 {
   const double *const *x = atom->x;
-  const double *const *v = atom->v;
-  const double *const *omega = atom->omega;
-  double **f = atom->f;
-  double **torque = atom->torque;
   const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
   const int *mask = atom->mask;
   // as in the pair style: setup does not advance the history (core::compute_contact then takes the
   // stored springs as they are), so that split and restarted runs follow one trajectory
@@ -150,8 +112,7 @@ template <class Fx> void FixWallJkrMarshall::apply_walls()
     // a branch that is never taken in a sound run (core/guards.hpp)
     if (core::wall_overlap_diverged(overlap, radius[i])) stop_beyond_wall(i, overlap, lower);
 
-    const core::SphereState sphere{core::Vec3{x[i][0], x[i][1], x[i][2]}, core::Vec3{v[i][0], v[i][1], v[i][2]},
-                                   core::Vec3{omega[i][0], omega[i][1], omega[i][2]}, radius[i], rmass[i]};
+    const core::SphereState sphere = sphere_state(i);
     core::ContactInput in;
     if (shape == Shape::plane) {
       in = core::wall_input(sphere, normal, overlap, zero, was_touching, dt);
@@ -165,13 +126,7 @@ template <class Fx> void FixWallJkrMarshall::apply_walls()
     if (update_history) *touch = out.touching ? 1.0 : 0.0;
     if (!out.touching) continue;
     if (!core::finite(out.force_i) || !core::finite(out.torque_i)) stop_non_finite_result(i, overlap, lower);
-    tally.add(out);
-    f[i][0] += out.force_i.x;
-    f[i][1] += out.force_i.y;
-    f[i][2] += out.force_i.z;
-    torque[i][0] += out.torque_i.x;
-    torque[i][1] += out.torque_i.y;
-    torque[i][2] += out.torque_i.z;
+    add_contact(i, out);
   }
 }
 
@@ -190,19 +145,15 @@ const char *FixWallJkrMarshall::wall_name(bool lower) const
 
 void FixWallJkrMarshall::stop_beyond_wall(int i, double overlap, bool lower) const
 {
-  const core::Vec3 x{atom->x[i][0], atom->x[i][1], atom->x[i][2]};
-  const core::Vec3 v{atom->v[i][0], atom->v[i][1], atom->v[i][2]};
+  stop_if_non_finite_state(i);
   const core::UnitNames units = core::unit_names(update->unit_style);
-  if (!core::finite(x) || !core::finite(v))
-    error->one(FLERR,
-               core::wall_non_finite_state_message(command, atom->tag[i], x, v, update->ntimestep, update->dt, units));
   std::string where;
   if (shape == Shape::plane) {
     const char name = static_cast<char>('x' + axis);
     where = fmt::format("{} = {:.6g} {}, v_{} = {:.6g} {}", name, atom->x[i][axis], units.length, name,
                         atom->v[i][axis], units.speed);
   } else {
-    const double distance = std::sqrt(x.x * x.x + x.y * x.y);
+    const double distance = std::sqrt(atom->x[i][0] * atom->x[i][0] + atom->x[i][1] * atom->x[i][1]);
     where = fmt::format("distance from the axis {:.6g} {}, cylinder radius {:.6g} {}", distance, units.length,
                         cylinder_radius, units.length);
   }

@@ -16,25 +16,18 @@
    necked contacts, total force of the wall on the atoms (x, y, z). */
 #pragma once
 
-#include "fix_per_atom_record.h"
-#include "wall_common.h"
+#include "fix_wall_jkr_marshall_base.h"
 
 namespace LAMMPS_NS {
 
-class FixWallJkrMarshall : public FixPerAtomRecord {
+class FixWallJkrMarshall : public FixWallJkrMarshallBase {
  public:
   FixWallJkrMarshall(class LAMMPS *, int, char **);
   ~FixWallJkrMarshall() override;
-  int setmask() override;
-  void init() override;
-  void setup(int) override;
   void post_force(int) override;
-  double compute_vector(int) override;
 
  private:
   enum class Shape { plane, zcylinder };
-  adpack::lammps_adapter::WallLaw law;
-  adpack::lammps_adapter::WallTally tally;
   Shape shape;
   int axis;    // plane: 0, 1, 2 for x, y, z
   bool has_lo, has_hi;

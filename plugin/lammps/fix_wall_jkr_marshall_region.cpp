@@ -24,19 +24,13 @@ using namespace FixConst;
 namespace core = adpack::core;
 namespace adapter = adpack::lammps_adapter;
 
-static const char *const command = "fix wall/jkr/marshall/region";
-
 /* ---------------------------------------------------------------------- */
 
 FixWallJkrMarshallRegion::FixWallJkrMarshallRegion(LAMMPS *lmp, int narg, char **arg) :
-    FixPerAtomRecord(lmp, narg, arg, "wall/jkr/marshall/region:history"), region(nullptr), motion_reset(false),
-    slots(0), slot_width(0), slot_of_contact(nullptr), contact_capacity(0), fresh_history(nullptr)
+    FixWallJkrMarshallBase(lmp, narg, arg, "wall/jkr/marshall/region:history", "fix wall/jkr/marshall/region"),
+    region(nullptr), motion_reset(false), slots(0), slot_width(0), slot_of_contact(nullptr), contact_capacity(0),
+    fresh_history(nullptr)
 {
-  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR,
-               "{} requires atom_style sphere (per-atom radius, rmass, omega, torque); "
-               "atom_style {} lacks them",
-               command, atom->atom_style);
   if (narg < 4) error->all(FLERR, "{}: expected a region ID after the style", command);
   region_id = arg[3];
   region = domain->get_region_by_id(region_id);
@@ -44,10 +38,6 @@ FixWallJkrMarshallRegion::FixWallJkrMarshallRegion(LAMMPS *lmp, int narg, char *
   law = adapter::read_wall_law(lmp, command, narg, arg, 4);
 
   restart_global = 1;
-  vector_flag = 1;
-  size_vector = adapter::WallTally::size;
-  global_freq = 1;
-  extvector = 1;
 
   slots = region->tmax > 0 ? region->tmax : 1;
   contact_capacity = region->cmax;
@@ -64,15 +54,9 @@ FixWallJkrMarshallRegion::~FixWallJkrMarshallRegion()
   delete[] fresh_history;
 }
 
-int FixWallJkrMarshallRegion::setmask()
-{
-  return POST_FORCE;
-}
-
 void FixWallJkrMarshallRegion::init()
 {
-  if (utils::strmatch(update->integrate_style, "^respa"))
-    error->all(FLERR, "{} does not support run_style respa", command);
+  FixWallJkrMarshallBase::init();
   // the region may have been deleted and defined again between runs (as LAMMPS's funnel example does)
   Region *current = domain->get_region_by_id(region_id);
   if (!current) error->all(FLERR, "{}: region {} does not exist", command, region_id);
@@ -102,16 +86,6 @@ void FixWallJkrMarshallRegion::init()
   }
 }
 
-void FixWallJkrMarshallRegion::setup(int vflag)
-{
-  post_force(vflag);
-}
-
-double FixWallJkrMarshallRegion::compute_vector(int n)
-{
-  return tally.value(n, world);
-}
-
 /* ---------------------------------------------------------------------- */
 
 void FixWallJkrMarshallRegion::post_force(int /*vflag*/)
@@ -129,12 +103,7 @@ void FixWallJkrMarshallRegion::post_force(int /*vflag*/)
 template <class Fx> void FixWallJkrMarshallRegion::apply_wall()
 {
   double **x = atom->x;
-  const double *const *v = atom->v;
-  const double *const *omega = atom->omega;
-  double **f = atom->f;
-  double **torque = atom->torque;
   const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
   const int *mask = atom->mask;
   // as in the pair style: setup does not advance the history, so that split and restarted runs follow one
   // trajectory; a contact that is new at setup is evaluated from a zero history and claims no slot
@@ -178,8 +147,7 @@ template <class Fx> void FixWallJkrMarshallRegion::apply_wall()
           for (int k = 0; k < slot_width; k++) slot[k] = 0.0;
       }
 
-    const core::SphereState sphere{core::Vec3{x[i][0], x[i][1], x[i][2]}, core::Vec3{v[i][0], v[i][1], v[i][2]},
-                                   core::Vec3{omega[i][0], omega[i][1], omega[i][2]}, radius[i], rmass[i]};
+    const core::SphereState sphere = sphere_state(i);
     for (int c = 0; c < contacts; c++) {
       const Region::Contact &contact = region->contact[c];
       const int s = slot_of_contact[c];
@@ -238,13 +206,7 @@ template <class Fx> void FixWallJkrMarshallRegion::apply_wall()
       }
       if (!out.touching) continue;
       if (!core::finite(out.force_i) || !core::finite(out.torque_i)) stop_non_finite_result(i, overlap, contact.iwall);
-      tally.add(out);
-      f[i][0] += out.force_i.x;
-      f[i][1] += out.force_i.y;
-      f[i][2] += out.force_i.z;
-      torque[i][0] += out.torque_i.x;
-      torque[i][1] += out.torque_i.y;
-      torque[i][2] += out.torque_i.z;
+      add_contact(i, out);
     }
   }
 }
@@ -294,12 +256,10 @@ std::string FixWallJkrMarshallRegion::wall_name(int face) const
 
 void FixWallJkrMarshallRegion::stop_outside(int i) const
 {
+  stop_if_non_finite_state(i);
   const core::Vec3 x{atom->x[i][0], atom->x[i][1], atom->x[i][2]};
   const core::Vec3 v{atom->v[i][0], atom->v[i][1], atom->v[i][2]};
   const core::UnitNames units = core::unit_names(update->unit_style);
-  if (!core::finite(x) || !core::finite(v))
-    error->one(FLERR,
-               core::wall_non_finite_state_message(command, atom->tag[i], x, v, update->ntimestep, update->dt, units));
   const std::string wall = "region " + region_id;
   error->one(FLERR, core::wall_centre_outside_message(command, atom->tag[i], wall.c_str(), x, v, update->ntimestep,
                                                       update->dt, units));

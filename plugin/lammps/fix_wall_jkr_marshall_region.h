@@ -19,22 +19,18 @@
    atoms (x, y, z). */
 #pragma once
 
-#include "fix_per_atom_record.h"
-#include "wall_common.h"
+#include "fix_wall_jkr_marshall_base.h"
 
 #include <string>
 
 namespace LAMMPS_NS {
 
-class FixWallJkrMarshallRegion : public FixPerAtomRecord {
+class FixWallJkrMarshallRegion : public FixWallJkrMarshallBase {
  public:
   FixWallJkrMarshallRegion(class LAMMPS *, int, char **);
   ~FixWallJkrMarshallRegion() override;
-  int setmask() override;
   void init() override;
-  void setup(int) override;
   void post_force(int) override;
-  double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
   void unpack_restart(int, int) override;
@@ -42,8 +38,6 @@ class FixWallJkrMarshallRegion : public FixPerAtomRecord {
  private:
   std::string region_id;
   class Region *region;
-  adpack::lammps_adapter::WallLaw law;
-  adpack::lammps_adapter::WallTally tally;
   bool motion_reset;    // the restart file's region motion did not match the region: reset it at init
   // The per-atom record: `slots` contact slots of `slot_width` doubles each, a slot being
   // [touch flag, face id, core history]; a free slot is all zero.

@@ -132,6 +132,12 @@ def read_table(path: Path) -> np.ndarray:
     return np.array(rows)
 
 
+def run_table(lammps, lines: list[str], workdir: Path, table_name: str) -> np.ndarray:
+    """Runs the script of `lines` in `workdir` and reads the `fix print` file `table_name` it writes."""
+    lammps.run("\n".join(lines) + "\n", workdir)
+    return read_table(workdir / table_name)
+
+
 def read_last_dump(path: Path) -> np.ndarray:
     """The last frame of a `dump custom` file, rows sorted by the first column (id)."""
     lines = path.read_text().splitlines()

@@ -22,15 +22,18 @@ run             0
 """
 
 
-def run_example(lammps, tmp_path: Path, name: str, input_name: str, variables: dict[str, object]):
+def run_example(lammps, tmp_path: Path, name: str, variables: dict[str, object], columns: int):
+    """Runs examples/<name>/in.<name> with `variables`; returns its end state (<name>.final.dump), its thermo
+    rows of `columns` numbers and the number of necked pair contacts at the end."""
     workdir = tmp_path / name
     workdir.mkdir(parents=True)
-    script = (EXAMPLES / name / input_name).read_text() + CONTACT_STATES
+    script = (EXAMPLES / name / f"in.{name}").read_text() + CONTACT_STATES
     result = lammps.run(script, workdir, variables=variables)
     assert "ERROR" not in result.output
     states = read_dump_local_frames(workdir / "states.dump")[-1][1]
     necked = int((states[:, 0] == 2).sum()) if states.size else 0
-    return result, workdir, necked
+    atoms = read_last_dump(workdir / f"{name}.final.dump")
+    return atoms, thermo_rows(result.log(), columns), necked
 
 
 def thermo_rows(log: str, columns: int) -> list[list[float]]:
@@ -48,15 +51,10 @@ def thermo_rows(log: str, columns: int) -> list[list[float]]:
 
 
 def test_pour_flatwall(lammps, tmp_path):
-    result, workdir, necked = run_example(
-        lammps,
-        tmp_path,
-        "pour.flatwall",
-        "in.pour.flatwall",
-        {"per_cylinder": 150, "pour_steps": 22000, "settle_steps": 12000},
+    # atoms: id type radius x y z vx vy vz; rows: step atoms ke f_floor[1] c_neck
+    atoms, rows, necked = run_example(
+        lammps, tmp_path, "pour.flatwall", {"per_cylinder": 150, "pour_steps": 22000, "settle_steps": 12000}, 5
     )
-    atoms = read_last_dump(workdir / "pour.flatwall.final.dump")  # id type radius x y z vx vy vz
-    rows = thermo_rows(result.log(), 5)  # step atoms ke f_floor[1] c_neck
     floor_contacts = rows[-1][3]
     deepest_neck = min(row[4] for row in rows)
     print(
@@ -72,11 +70,10 @@ def test_pour_flatwall(lammps, tmp_path):
 
 
 def test_pour_drum(lammps, tmp_path):
-    result, workdir, necked = run_example(
-        lammps, tmp_path, "pour.drum", "in.pour.drum", {"per_type": 100, "pour_steps": 24000, "turn_steps": 12000}
+    # rows: step atoms ke f_side[1] f_bottom[1] f_bottom[2] v_theta c_neck
+    atoms, rows, necked = run_example(
+        lammps, tmp_path, "pour.drum", {"per_type": 100, "pour_steps": 24000, "turn_steps": 12000}, 8
     )
-    atoms = read_last_dump(workdir / "pour.drum.final.dump")
-    rows = thermo_rows(result.log(), 8)  # step atoms ke f_side[1] f_bottom[1] f_bottom[2] v_theta c_neck
     side_contacts, theta = rows[-1][3], rows[-1][6]
     deepest_neck = min(row[7] for row in rows)
     centre, radius, depth = 7.0, 6.0, 4.0
@@ -102,15 +99,14 @@ def test_pour_drum(lammps, tmp_path):
 
 
 def test_funnel(lammps, tmp_path):
-    result, workdir, necked = run_example(
+    # rows: step atoms ke f_hopper[1] f_hopper[2] f_floor[1] c_neck
+    atoms, rows, necked = run_example(
         lammps,
         tmp_path,
         "funnel",
-        "in.funnel",
         {"particles": 150, "pour_steps": 36000, "settle_steps": 4000, "flow_steps": 10000},
+        7,
     )
-    atoms = read_last_dump(workdir / "funnel.final.dump")
-    rows = thermo_rows(result.log(), 7)  # step atoms ke f_hopper[1] f_hopper[2] f_floor[1] c_neck
     plugged = [row for row in rows if row[0] == 40000][0]
     rho = np.hypot(atoms[:, 3] - 10.0, atoms[:, 4] - 10.0)
     z, r = atoms[:, 5], atoms[:, 2]

@@ -12,7 +12,7 @@ arms r - delta/2 (D6), and velocity Verlet with nve/sphere conserves L of such f
 
 import numpy as np
 from hard_oracle import deck_timestep
-from scene import DENSITY, POISSON, RADIUS, YOUNG, equal_spheres, header, material_words, read_table
+from scene import DENSITY, POISSON, RADIUS, YOUNG, equal_spheres, header, material_words, run_table
 
 CELLS = 6
 STEPS = 10_000
@@ -64,8 +64,7 @@ def test_spinning_agglomerate_keeps_angular_momentum(lammps, tmp_path):
         "thermo_style custom step ke c_n_contacts",
         f"run {STEPS}",
     ]
-    lammps.run("\n".join(lines) + "\n", tmp_path)
-    table = read_table(tmp_path / "angmom.txt")
+    table = run_table(lammps, lines, tmp_path, "angmom.txt")
     assert np.isfinite(table).all()
     L = table[:, 1:4] + table[:, 4:7]
     change = np.linalg.norm(L - L[0], axis=1).max() / np.linalg.norm(L[0])

@@ -42,6 +42,7 @@ from scene import (
     read_dump_frames,
     read_last_dump,
     read_table,
+    run_table,
     sphere_mass,
 )
 
@@ -69,6 +70,18 @@ def sphere_lines(positions, velocities=None, spins=None) -> list[str]:
     for k, w in enumerate(spins if spins is not None else [], start=1):
         lines.append(f"set atom {k} omega {float(w[0])!r} {float(w[1])!r} {float(w[2])!r}")
     return lines
+
+
+def impact_script(lines: list[str], steps: int) -> str:
+    """The script of `lines` run for `steps` steps of DT (nve/sphere), the end positions in final.dump."""
+    run = [
+        f"timestep {DT!r}",
+        "fix integrate all nve/sphere",
+        "thermo 0",
+        f"run {steps}",
+        "write_dump all custom final.dump id type x y z modify format float %.17g",
+    ]
+    return "\n".join(lines + run) + "\n"
 
 
 # --- cylinder: sticking velocity and pull-off ---------------------------------------------------------
@@ -106,14 +119,7 @@ def cylinder_impacts_script(speed_lists, steps: int) -> str:
     lines += sphere_lines(positions, velocities)
     for k, ((first, last), (_, fix, _)) in enumerate(zip(groups, CYLINDER_KINDS)):
         lines += [f"group kind{k} id {first}:{last}", f"fix wall{k} kind{k} {fix}"]
-    lines += [
-        f"timestep {DT!r}",
-        "fix integrate all nve/sphere",
-        "thermo 0",
-        f"run {steps}",
-        "write_dump all custom final.dump id type x y z modify format float %.17g",
-    ]
-    return "\n".join(lines) + "\n"
+    return impact_script(lines, steps)
 
 
 def test_sticking_velocity_on_a_cylinder(lammps, tmp_path):
@@ -182,8 +188,7 @@ def cylinder_pulloff(lammps, workdir):
         f'fix out all print 1 "${{y}} {" ".join(prints)}" file pull.txt screen no',
         f"run {steps}",
     ]
-    lammps.run("\n".join(lines) + "\n", workdir)
-    return read_table(workdir / "pull.txt")
+    return run_table(lammps, lines, workdir, "pull.txt")
 
 
 def test_pulloff_on_a_cylinder(lammps, tmp_path):
@@ -238,13 +243,8 @@ def moving_plane_impacts_script(moving_speeds, resting_speeds, steps: int) -> st
     lines += [
         f"group falling id {len(moving_speeds) + 1}:{count}",
         f"fix rest falling wall/jkr/marshall/region rest {material_words(e=1.0)}",
-        f"timestep {DT!r}",
-        "fix integrate all nve/sphere",
-        "thermo 0",
-        f"run {steps}",
-        "write_dump all custom final.dump id type x y z modify format float %.17g",
     ]
-    return "\n".join(lines) + "\n"
+    return impact_script(lines, steps)
 
 
 def test_sticking_velocity_on_a_moving_plane(lammps, tmp_path):
@@ -354,8 +354,7 @@ def test_pulloff_from_a_receding_plane(lammps, tmp_path):
         'fix out all print 1 "${s} ${f} ${n} ${fx}" file pull.txt screen no',
         f"run {steps}",
     ]
-    lammps.run("\n".join(lines) + "\n", tmp_path)
-    table = read_table(tmp_path / "pull.txt")
+    table = run_table(lammps, lines, tmp_path, "pull.txt")
     step, force, necked, sideways = table[:, 0], table[:, 1], table[:, 2], table[:, 3]
     overlap = RADIUS - (z0 + PULL_SPEED * dt * step)  # the plane is at -PULL_SPEED * step * dt
     alive = force != 0.0

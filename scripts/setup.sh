@@ -12,6 +12,7 @@
 #   LAMMPS_SOURCE_DIR  an existing LAMMPS src/ to build against instead of the download
 #   ADPACK_JOBS        parallel build jobs (default: nproc)
 #   ADPACK_SKIP_APT=1  do not call apt-get (packages already installed)
+#   ADPACK_LIGGGHTS=0  do not build LIGGGHTS (scripts/setup_liggghts.sh, its own variables there)
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -166,5 +167,12 @@ cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DADPACK_BUILD_
   || { cat "$build/adpack-build.log" >&2; false; }
 cmake --build "$build" -j "$jobs" >> "$build/adpack-build.log" 2>&1 || { tail -40 "$build/adpack-build.log" >&2; false; }
 [ -x "$build/lmp" ] || { echo "$build_dir/lmp was not created" >&2; false; }
+
+# 6. LIGGGHTS 3.8.0 with the jkr/marshall models (scripts/setup_liggghts.sh; cached) -------------------
+# Once, with the pinned LAMMPS build folder; ADPACK_LIGGGHTS=0 skips it.
+if [ "$lammps_version" = "$pinned_lammps" ] && [ "${ADPACK_LIGGGHTS:-1}" != 0 ]; then
+  step="liggghts (scripts/setup_liggghts.sh)"
+  bash "$here/scripts/setup_liggghts.sh" --build-dir "$build_dir"
+fi
 
 echo "adpack setup: done (LAMMPS $lammps_date; lmp: $build_dir/lmp, plugin: $build_dir/adpackplugin.so, venv: .venv)"

@@ -1,0 +1,97 @@
+"""Displacement-controlled pull-off of two equal spheres through LIGGGHTS (physics.md §2, §3, D1, (9.8)):
+the LIGGGHTS twin of tests/integration/test_pulloff.py, with the same analytic expectations.
+
+Sphere 1 is held and sphere 2 pulled along x at constant speed by fix move, from the equilibrium overlap
+through the neck (delta < 0: LIGGGHTS's surfacesClose) until the contact breaks. Damping is off, so the
+force on the pulled sphere is the quasi-static JKR force (2.1)+(2.2) at every step. Measured: its most
+tensile value (-F_C), the overlap of the break (-delta_C with `break neck`, -3^(-2/3) delta_C with
+`break pulloff`) and F(delta) along the whole curve.
+"""
+import numpy as np
+import pytest
+
+from decks import header, materials, model
+from scene import (EQUILIBRIUM_OVERLAP_RATIO, PULLOFF_OVERLAP_RATIO, RADIUS, contact_radius_ratio,
+                   equal_spheres, read_dump_frames)
+
+PULL_SPEED = 1.0  # m/s
+STEP_OVERLAP_RATIO = 0.002  # overlap change per step in units of delta_C
+
+
+def pulloff_script(break_rule: str, processors: str = "") -> tuple[str, object]:
+    s = equal_spheres()
+    dt = STEP_OVERLAP_RATIO * s.delta_C / PULL_SPEED
+    start_overlap = EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
+    end_ratio = -1.0 if break_rule == "neck" else PULLOFF_OVERLAP_RATIO
+    steps = int((EQUILIBRIUM_OVERLAP_RATIO - end_ratio + 0.2) / STEP_OVERLAP_RATIO)
+    # x from -3r to 5r: with processors 2 1 1 the ranks meet at x = r, between the two centres
+    text = header((-3 * RADIUS, 5 * RADIUS, -3 * RADIUS, 3 * RADIUS, -3 * RADIUS, 3 * RADIUS),
+                  processors=processors) + materials(1) + f"""
+pair_style gran {model(sliding=False, rolling=False, settings=f"damping off twisting off break {break_rule}")}
+pair_coeff * *
+create_atoms 1 single 0 0 0 units box
+create_atoms 1 single {2 * RADIUS - start_overlap!r} 0 0 units box
+set atom * diameter {2 * RADIUS!r} density 2500
+neighbor {0.2 * RADIUS!r} bin
+neigh_modify delay 0
+timestep {dt!r}
+group held id 1
+group pulled id 2
+fix hold held move linear 0 0 0
+fix pull pulled move linear {PULL_SPEED!r} 0 0
+dump pull all custom 1 pull.dump id x fx
+dump_modify pull format "%d %.17g %.17g" sort id
+run {steps}
+"""
+    return text, s
+
+
+def run_pulloff(liggghts, workdir, break_rule, np_ranks=1):
+    processors = "processors 2 1 1" if np_ranks == 2 else ""
+    text, s = pulloff_script(break_rule, processors)
+    liggghts.run(text, workdir, np=np_ranks)
+    frames = read_dump_frames(workdir / "pull.dump")[1:]  # the steps of the run (frame 0: the setup)
+    return s, {"overlap": 2 * RADIUS - (frames[:, 1, 1] - frames[:, 0, 1]), "force": frames[:, 1, 2],
+               "force_1": frames[:, 0, 2]}
+
+
+@pytest.mark.parametrize("break_rule, break_ratio", [("neck", -1.0), ("pulloff", PULLOFF_OVERLAP_RATIO)])
+def test_pulloff_force_and_break_point(liggghts, tmp_path, break_rule, break_ratio):
+    s, d = run_pulloff(liggghts, tmp_path, break_rule)
+    alive = d["force"] != 0.0
+    assert alive[0] and not alive[-1], "the contact must exist at the start and break by the end"
+    first_dead = int(np.argmin(alive))
+    assert alive[:first_dead].all() and not alive[first_dead:].any(), "broken contacts must stay broken"
+
+    # (9.8): the most tensile force is -F_C
+    min_force = d["force"].min()
+    print(f"LIGGGHTS {break_rule}: min F / F_C = {min_force / s.F_C:.7f}")
+    assert min_force / s.F_C == pytest.approx(-1.0, rel=1e-3)
+
+    # D1: the break between the last live and the first dead sample
+    last_live = d["overlap"][first_dead - 1] / s.delta_C
+    first_dead_ratio = d["overlap"][first_dead] / s.delta_C
+    print(f"LIGGGHTS {break_rule}: breaks between delta/delta_C = {last_live:.5f} and {first_dead_ratio:.5f}")
+    assert first_dead_ratio <= break_ratio < last_live
+    assert 0.5 * (last_live + first_dead_ratio) == pytest.approx(break_ratio, abs=0.01)
+
+    # §2: F(delta) on the JKR curve at every live sample, the neck included
+    ratios = d["overlap"][alive] / s.delta_C
+    x = np.array([contact_radius_ratio(ov) for ov in ratios])
+    expected = s.F_C * (4 * x**3 - 4 * x**1.5)
+    assert np.max(np.abs(d["force"][alive] - expected)) < 1e-7 * s.F_C
+    assert (ratios < 0).sum() > 100, "the neck (delta < 0) must be crossed through surfacesClose"
+    # Newton's third law on the pair
+    assert np.max(np.abs(d["force"] + d["force_1"])) < 1e-12 * s.F_C
+
+
+def test_pulloff_on_two_ranks_matches_one(liggghts, tmp_path):
+    """The pair split across two MPI ranks (processors 2 1 1: one sphere per rank, the contact through a
+    ghost) gives the serial curve: same break step, forces equal to 1e-12 of F_C."""
+    s, one = run_pulloff(liggghts, tmp_path / "np1", "neck", 1)
+    _, two = run_pulloff(liggghts, tmp_path / "np2", "neck", 2)
+    log = (tmp_path / "np2" / "log.liggghts").read_text()
+    assert "Nlocal:    1 ave 1 max 1 min" in log, "each rank must own one sphere"
+    assert one["force"].shape == two["force"].shape
+    assert np.array_equal(one["force"] != 0, two["force"] != 0)
+    assert np.max(np.abs(one["force"] - two["force"])) <= 1e-12 * s.F_C

@@ -7,6 +7,7 @@ from scene import MU, POISSON, THETA, WORK_OF_ADHESION, YOUNG
 
 
 def header(box, ntypes: int = 1, processors: str = "") -> str:
+    """Box and atom style; `hard_particles yes` lifts LIGGGHTS's SI check E <= 1e9 Pa (not a physics limit)."""
     xlo, xhi, ylo, yhi, zlo, zhi = box
     return f"""units si
 atom_style granular
@@ -17,6 +18,7 @@ communicate single vel yes
 {processors}
 region box block {xlo!r} {xhi!r} {ylo!r} {yhi!r} {zlo!r} {zhi!r} units box
 create_box {ntypes} box
+hard_particles yes
 """
 
 

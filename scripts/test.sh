@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's test command: set everything up (cached), then run the core unit tests (ctest), the
 # Python and LAMMPS integration tests (pytest) with the pinned LAMMPS, and the LAMMPS integration tests
-# again with each other supported LAMMPS version (built into build-lammps<version>/).
+# again with each other supported LAMMPS version (built into build-lammps<version>/), and the LIGGGHTS
+# tests (tests/liggghts) against build/liggghts.
 # Extra arguments go to every pytest run (e.g. -k pulloff).
 #
 # Environment:
@@ -18,7 +19,7 @@ for v in $others; do
 done
 
 echo "== C++ format (clang-format --dry-run, .clang-format files)"
-clang-format --dry-run --Werror plugin/core/*.hpp plugin/lammps/*.cpp plugin/lammps/*.h tests/core/*.cpp tests/core/*.hpp
+clang-format --dry-run --Werror plugin/core/*.hpp plugin/lammps/*.cpp plugin/lammps/*.h plugin/liggghts/*.h tests/core/*.cpp tests/core/*.hpp
 
 echo "== core unit tests (ctest)"
 ctest --test-dir build --output-on-failure -j "$(nproc)"
@@ -34,10 +35,13 @@ run_pytest() {  # label, then pytest arguments
   summary+=("$label: pytest exit $rc")
   [ "$rc" = 0 ] || status=1
 }
-run_pytest "integration and analysis tests (pytest, pinned LAMMPS)" tests "$@"
+run_pytest "integration and analysis tests (pytest, pinned LAMMPS)" tests --ignore=tests/liggghts "$@"
 for v in $others; do
   ADPACK_BUILD_DIR=build-lammps$v run_pytest "integration tests against LAMMPS $v (pytest)" tests/integration "$@"
 done
+
+# --- LIGGGHTS 3.8.0 with the jkr/marshall models (built by scripts/setup.sh through setup_liggghts.sh) ---
+run_pytest "LIGGGHTS oracle and golden tests (pytest, build/liggghts)" tests/liggghts "$@"
 
 echo "== summary"
 printf '  %s\n' "${summary[@]}"

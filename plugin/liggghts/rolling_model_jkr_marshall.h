@@ -2,10 +2,13 @@
    with the setting twisting on (default), the twisting resistance (§7), which has no slot of its own in
    LIGGGHTS. The torques are computed and added by normal model jkr/marshall in the same
    core::compute_contact call (plugin/liggghts/README.md); this model only declares the effects. */
+// Make.sh reads the registration line as it stands (no spaces in the name):
+// clang-format off
 #ifdef ROLLING_MODEL
 ROLLING_MODEL(ROLLING_JKR_MARSHALL,jkr/marshall,40)
 #else
 #ifndef ROLLING_MODEL_JKR_MARSHALL_H_
+// clang-format on
 #define ROLLING_MODEL_JKR_MARSHALL_H_
 #include "contact_models.h"
 #include "rolling_model_base.h"
@@ -17,21 +20,20 @@ namespace ContactModels {
 template <>
 class RollingModel<ROLLING_JKR_MARSHALL> : public RollingModelBase {
  public:
-  RollingModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c) : RollingModelBase(lmp, hsetup, c)
-  {
+  RollingModel(LAMMPS* lmp, IContactHistorySetup* hsetup, class ContactModelBase* c)
+      : RollingModelBase(lmp, hsetup, c) {
     adpack::liggghts_adapter::mark(c, adpack::liggghts_adapter::rolling_marker);
   }
-  void registerSettings(Settings &) {}
-  void postSettings(IContactHistorySetup *, ContactModelBase *cmb)
-  {
+  void registerSettings(Settings&) {}
+  void postSettings(IContactHistorySetup*, ContactModelBase* cmb) {
     if (!adpack::liggghts_adapter::marked(cmb, adpack::liggghts_adapter::normal_marker))
       error->all(FLERR, "rolling_friction jkr/marshall needs model jkr/marshall");
   }
-  void connectToProperties(PropertyRegistry &) {}
-  void surfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
-  void surfacesClose(SurfacesCloseData &, ForceData &, ForceData &) {}
-  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
-  void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+  void connectToProperties(PropertyRegistry&) {}
+  void surfacesIntersect(SurfacesIntersectData&, ForceData&, ForceData&) {}
+  void surfacesClose(SurfacesCloseData&, ForceData&, ForceData&) {}
+  void beginPass(SurfacesIntersectData&, ForceData&, ForceData&) {}
+  void endPass(SurfacesIntersectData&, ForceData&, ForceData&) {}
 };
 
 }  // namespace ContactModels

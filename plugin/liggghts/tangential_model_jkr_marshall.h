@@ -2,10 +2,13 @@
    the adhesion-raised limit, physics.md §5). The force itself is computed and added by normal model
    jkr/marshall in the same core::compute_contact call (plugin/liggghts/README.md); this model only declares
    the effect, and insists on that normal model. */
+// Make.sh reads the registration line as it stands (no spaces in the name):
+// clang-format off
 #ifdef TANGENTIAL_MODEL
 TANGENTIAL_MODEL(TANGENTIAL_JKR_MARSHALL,jkr/marshall,40)
 #else
 #ifndef TANGENTIAL_MODEL_JKR_MARSHALL_H_
+// clang-format on
 #define TANGENTIAL_MODEL_JKR_MARSHALL_H_
 #include "contact_models.h"
 #include "tangential_model_base.h"
@@ -17,22 +20,20 @@ namespace ContactModels {
 template <>
 class TangentialModel<TANGENTIAL_JKR_MARSHALL> : public TangentialModelBase {
  public:
-  TangentialModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c)
-      : TangentialModelBase(lmp, hsetup, c)
-  {
+  TangentialModel(LAMMPS* lmp, IContactHistorySetup* hsetup, class ContactModelBase* c)
+      : TangentialModelBase(lmp, hsetup, c) {
     adpack::liggghts_adapter::mark(c, adpack::liggghts_adapter::tangential_marker);
   }
-  void registerSettings(Settings &) {}
-  void postSettings(IContactHistorySetup *, ContactModelBase *cmb)
-  {
+  void registerSettings(Settings&) {}
+  void postSettings(IContactHistorySetup*, ContactModelBase* cmb) {
     if (!adpack::liggghts_adapter::marked(cmb, adpack::liggghts_adapter::normal_marker))
       error->all(FLERR, "tangential jkr/marshall needs model jkr/marshall");
   }
-  void connectToProperties(PropertyRegistry &) {}
-  void surfacesIntersect(const SurfacesIntersectData &, ForceData &, ForceData &) {}
-  void surfacesClose(SurfacesCloseData &, ForceData &, ForceData &) {}
-  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
-  void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+  void connectToProperties(PropertyRegistry&) {}
+  void surfacesIntersect(const SurfacesIntersectData&, ForceData&, ForceData&) {}
+  void surfacesClose(SurfacesCloseData&, ForceData&, ForceData&) {}
+  void beginPass(SurfacesIntersectData&, ForceData&, ForceData&) {}
+  void endPass(SurfacesIntersectData&, ForceData&, ForceData&) {}
 };
 
 }  // namespace ContactModels

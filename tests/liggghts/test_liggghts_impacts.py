@@ -4,7 +4,8 @@
   speed is e (9.7), for sphere pairs (e = 0.5, 0.9) and for a sphere on fix wall/gran (e = 0.9);
 - the sticking velocity of physics.md §9.3 (universal in v* = sqrt(F_C delta_C / m*)): 1.3678 v* undamped,
   1.9040 v* for e = 0.9 and 6.0572 v* for e = 0.5, `break neck`, found by bisection on the impact speed
-  (resolution 0.3 %, tolerance 0.5 %).
+  (resolution 0.3 %, tolerance 0.5 %); with `break pulloff` 0.9613 v* for a pair and for a sphere on
+  fix wall/gran (v* of the pair R = r, m* = m).
 """
 import pytest
 
@@ -64,3 +65,33 @@ def test_sticking_velocities_of_the_table(liggghts, tmp_path):
     assert ratios[0] == pytest.approx(1.3678, rel=5e-3)
     assert ratios[1] == pytest.approx(6.0572, rel=5e-3)
     assert ratios[2] == pytest.approx(1.9040, rel=5e-3)
+
+
+def test_sticking_velocity_pulloff_rule_pair_and_wall(liggghts, tmp_path):
+    """Undamped, `break pulloff`: 0.9613 v* (§9.3) for a sphere pair and for a sphere on fix wall/gran, whose
+    v* is that of the pair R = r, m* = m (the wall: a sphere of infinite radius and mass); the wall's
+    necked branch goes through LIGGGHTS's surfacesClose of the wall."""
+    from scene import JkrScales, PULLOFF_OVERLAP_RATIO, WORK_OF_ADHESION, effective_modulus, sphere_mass
+    pair = equal_spheres()
+    wall = JkrScales(R=RADIUS, m_eff=sphere_mass(), E_eff=effective_modulus(), w=WORK_OF_ADHESION)
+    kinds = [ImpactType(1, RADIUS, DENSITY), ImpactType(2, RADIUS, DENSITY, wall=True)]
+    scales = [pair, wall]
+    steps = int(DURATION_T_STAR * max(s.t_star for s in scales) / DT)
+    counter = iter(range(100))
+
+    def run_round(speed_lists):
+        workdir = tmp_path / f"round{next(counter)}"
+        script, impacts = impact_script(kinds, speed_lists, "break pulloff", {}, DT, steps)
+        liggghts.run(script, workdir)
+        flags = stuck_flags(workdir, impacts, kinds, [-PULLOFF_OVERLAP_RATIO * s.delta_C for s in scales])
+        per_kind = [[] for _ in kinds]
+        for (kind_index, *_), flag in zip(impacts, flags):
+            per_kind[kind_index].append(flag)
+        return per_kind
+
+    brackets = [(INITIAL_BRACKET[0] * s.v_star, INITIAL_BRACKET[1] * s.v_star) for s in scales]
+    final = bisect_critical_speeds(run_round, brackets, PER_ROUND, ROUNDS)
+    ratios = [0.5 * (lo + hi) / s.v_star for (lo, hi), s in zip(final, scales)]
+    print(f"LIGGGHTS sticking velocity, break pulloff: pair {ratios[0]:.4f} v*, wall {ratios[1]:.4f} v* (0.9613)")
+    assert ratios[0] == pytest.approx(0.9613, rel=5e-3)
+    assert ratios[1] == pytest.approx(0.9613, rel=5e-3)

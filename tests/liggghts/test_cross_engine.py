@@ -1,0 +1,99 @@
+"""Cross-engine agreement (issue 11 item 5): the same oblique two-sphere collision with every effect (JKR,
+damping, sliding, rolling, twisting), spins and a wall contact, run in LAMMPS (pair_style jkr/marshall +
+fix wall/jkr/marshall, build/lmp with build/adpackplugin.so) and in LIGGGHTS (pair_style gran model
+jkr/marshall + fix wall/gran), must give the same trajectory to 1e-9 of each quantity's scale.
+
+Both hosts call the same core function per contact and integrate with the same velocity Verlet
+(fix nve/sphere): what may differ is the order in which they sum contacts and the walls' normal, i.e.
+rounding. The collision runs through impact, necking and the break of the pair contact while sphere 1
+is driven into the adhesive wall; 1e-9 is far below any change of the law (the damping rule moves forces by
+10-30 %) and far above rounding over the 20 000 steps (measured: 2e-15 at most, in the torques).
+"""
+from __future__ import annotations
+
+import os
+import subprocess
+
+import numpy as np
+
+from conftest import BUILD
+from decks import header as liggghts_header, materials, model
+from scene import MU, POISSON, RADIUS, THETA, WORK_OF_ADHESION, YOUNG, header as lammps_header, read_dump_frames
+
+E_REST = 0.7
+DT = 1e-11
+STEPS = 20000
+EVERY = 500
+MASS = 4.0 / 3.0 * np.pi * RADIUS**3 * 2500.0
+# sphere 1 in contact with the wall, sphere 2 arriving obliquely with spin and driving it into the wall
+_Z1 = RADIUS * (1 - 1e-3)
+_DIRECTION = np.array([1.2, 0.5, 1.6]) / np.linalg.norm([1.2, 0.5, 1.6])
+_X2 = np.array([0.0, 0.0, _Z1]) + (2 * RADIUS + 5e-9) * _DIRECTION  # 5 nm surface gap
+ATOMS = [
+    (1, (0.0, 0.0, _Z1), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)),
+    (2, tuple(float(v) for v in _X2), (-0.6, -0.3, -0.9), (1e5, -2e5, 3e5)),
+]
+COLUMNS = "id x y z vx vy vz omegax omegay omegaz fx fy fz tqx tqy tqz"
+BOX = (-6 * RADIUS, 6 * RADIUS, -6 * RADIUS, 6 * RADIUS, 0.0, 8 * RADIUS)
+
+
+def atom_lines(omega_words) -> list[str]:
+    lines = [f"create_atoms 1 single {x!r} {y!r} {z!r} units box" for _, (x, y, z), _, _ in ATOMS]
+    for k, _, (vx, vy, vz), w in ATOMS:
+        lines.append(f"set atom {k} diameter {2 * RADIUS!r} mass {MASS!r} vx {vx!r} vy {vy!r} vz {vz!r} "
+                     + omega_words(w))
+    return lines
+
+
+def tail_lines(dump_format: str) -> list[str]:
+    return [f"neighbor {0.2 * RADIUS!r} bin", "neigh_modify every 1 delay 0 check yes", f"timestep {DT!r}",
+            "fix integrate all nve/sphere",
+            f"dump traj all custom {EVERY} traj.dump {COLUMNS}",
+            f"dump_modify traj {dump_format} sort id",
+            f"run {STEPS}"]
+
+
+def lammps_script() -> str:
+    words = f"E {YOUNG!r} nu {POISSON!r} w {WORK_OF_ADHESION!r} e {E_REST!r} mu {MU!r} theta {THETA!r}"
+    lines = [lammps_header(BOX, newton="off").rstrip()] + atom_lines(lambda w: f"omega {w[0]!r} {w[1]!r} {w[2]!r}")
+    lines += ["pair_style jkr/marshall", f"pair_coeff * * {words}", f"fix wall all wall/jkr/marshall zplane 0 NULL {words}"]
+    return "\n".join(lines + tail_lines("format float %.17g")) + "\n"
+
+
+def liggghts_script() -> str:
+    lines = [liggghts_header(BOX).rstrip(), materials(1, e=E_REST).rstrip(), f"pair_style gran {model()}", "pair_coeff * *"]
+    lines += atom_lines(lambda w: f"omegax {w[0]!r} omegay {w[1]!r} omegaz {w[2]!r}")
+    lines.append(f"fix wall all wall/gran {model()} primitive type 1 zplane 0.0")
+    return "\n".join(lines + tail_lines('format "%d' + " %.17g" * 15 + '"')) + "\n"
+
+
+def run_lammps(workdir):
+    workdir.mkdir(parents=True, exist_ok=True)
+    (workdir / "in.lmp").write_text(lammps_script())
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    proc = subprocess.run([str((BUILD / "lmp").resolve()), "-in", "in.lmp", "-var", "plugin",
+                           str((BUILD / "adpackplugin.so").resolve())], cwd=workdir, env=env,
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
+
+
+def test_lammps_and_liggghts_give_the_same_trajectory(liggghts, tmp_path):
+    assert (BUILD / "lmp").exists() and (BUILD / "adpackplugin.so").exists(), "run scripts/setup.sh (LAMMPS)"
+    run_lammps(tmp_path / "lammps")
+    liggghts.run(liggghts_script(), tmp_path / "liggghts")
+    a = read_dump_frames(tmp_path / "lammps" / "traj.dump")
+    b = read_dump_frames(tmp_path / "liggghts" / "traj.dump")
+    assert a.shape == b.shape == (STEPS // EVERY + 1, 2, 16)
+    # the scene does what it claims: the pair touches and separates again, sphere 1 stays on the wall
+    gap = np.linalg.norm(a[:, 1, 1:4] - a[:, 0, 1:4], axis=1) - 2 * RADIUS
+    assert gap.min() < 0 and gap[-1] > 0, "the pair must collide and separate"
+    assert a[:, 0, 3].min() < RADIUS, "sphere 1 must be pressed into the wall"
+    assert np.abs(a[:, :, 13:16]).max() > 0, "torques (sliding, rolling, twisting) must act"
+    worst = {}
+    for name, cols in {"position": slice(1, 4), "velocity": slice(4, 7), "angular velocity": slice(7, 10),
+                       "force": slice(10, 13), "torque": slice(13, 16)}.items():
+        scale = np.abs(a[:, :, cols]).max()
+        worst[name] = np.abs(a[:, :, cols] - b[:, :, cols]).max() / scale
+    print("LAMMPS vs LIGGGHTS, largest deviation over the trajectory / scale: "
+          + ", ".join(f"{k} {v:.2e}" for k, v in worst.items()))
+    assert max(worst.values()) < 1e-9

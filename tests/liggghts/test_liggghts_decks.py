@@ -1,7 +1,10 @@
 """The LIGGGHTS decks of inputs/liggghts run as a user runs them (from any folder, -var inputs), on the
 templated fast path, and give the law's numbers: the pull-off deck reaches -F_C and breaks at -delta_C;
-the collision deck with w = 0 rebounds with e (9.7)."""
+the collision deck with w = 0 rebounds with e (9.7); a small deposition (20 spheres, H = L) inserts all,
+settles, leaves no overlap beyond 5 % of rp and a run folder that `adpack analyze` reads."""
+import json
 import re
+import subprocess
 
 import numpy as np
 import pytest
@@ -14,9 +17,10 @@ NOT_WHITELISTED = "not located in any whitelist"
 
 
 def run_deck(liggghts, name, workdir, variables):
-    """The deck included from a script that first sets its index variables (what -var NAME VALUE does)."""
+    """The deck's text after lines setting its index variables (what -var NAME VALUE does): the deck is the
+    input file itself, so its `jump SELF` loops work."""
     lines = [f"variable {k} index {v}" for k, v in dict(variables, inputs=str(INPUTS)).items()]
-    return liggghts.run("\n".join(lines) + f"\ninclude {INPUTS / name}\n", workdir)
+    return liggghts.run("\n".join(lines) + "\n" + (INPUTS / name).read_text(), workdir)
 
 
 def test_pulloff_deck(liggghts, tmp_path):
@@ -40,3 +44,30 @@ def test_collision_deck_without_adhesion_rebounds_with_e(liggghts, tmp_path, e):
     e_n = float(re.search(r"adpack collision: e_n = (\S+)", result.output).group(1))
     print(f"collision deck, w = 0: e_n = {e_n:.6f} (e = {e})")
     assert e_n == pytest.approx(e, rel=1e-3)
+
+
+def test_small_deposition_settles_and_is_analysed(liggghts, tmp_path):
+    n = 20
+    result = run_deck(liggghts, "deposition.liggghts", tmp_path, {"N": n, "H_L": 1})
+    assert NOT_WHITELISTED not in result.output
+    assert "settled (" in result.output, result.output[-2000:]
+    params = json.loads((tmp_path / "params.json").read_text())
+    assert (params["N"], params["rp"], params["engine"]) == (n, 1e-6, "liggghts")
+    assert params["L"] == pytest.approx(20e-6, rel=1e-12) and params["H"] == pytest.approx(20e-6, rel=1e-12)
+    from scene import read_last_dump
+    atoms = read_last_dump(tmp_path / "final_atoms.dump")  # id type x y z radius vx vy vz
+    assert len(atoms) == n and np.array_equal(atoms[:, 0], np.arange(1, n + 1))
+    assert np.allclose(atoms[:, 5], 1e-6, rtol=1e-12)
+    z = atoms[:, 4]
+    assert z.min() > 0.9e-6 and z.max() < 20e-6, "all on the plane or on other spheres, none left in flight"
+    # no overlap deeper than 5 % of rp (periodic in x and y)
+    L = params["L"]
+    d = atoms[:, None, 2:5] - atoms[None, :, 2:5]
+    d[..., :2] -= L * np.round(d[..., :2] / L)
+    dist = np.linalg.norm(d, axis=2) + np.eye(n)
+    assert (2e-6 - dist).max() < 0.05e-6
+    proc = subprocess.run([str(REPO / ".venv" / "bin" / "adpack"), "analyze", str(tmp_path), "--no-figures"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    summary = json.loads((tmp_path / "analysis.json").read_text())
+    assert summary["n_atoms"] == n and summary["Ad"] == pytest.approx(48, rel=1e-9)

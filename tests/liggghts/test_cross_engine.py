@@ -67,9 +67,9 @@ def liggghts_script() -> str:
     return "\n".join(lines + tail_lines('format "%d' + " %.17g" * 15 + '"')) + "\n"
 
 
-def run_lammps(workdir):
+def run_lammps(workdir, text: str | None = None):
     workdir.mkdir(parents=True, exist_ok=True)
-    (workdir / "in.lmp").write_text(lammps_script())
+    (workdir / "in.lmp").write_text(lammps_script() if text is None else text)
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     proc = subprocess.run([str((BUILD / "lmp").resolve()), "-in", "in.lmp", "-var", "plugin",
                            str((BUILD / "adpackplugin.so").resolve())], cwd=workdir, env=env,
@@ -96,4 +96,73 @@ def test_lammps_and_liggghts_give_the_same_trajectory(liggghts, tmp_path):
         worst[name] = np.abs(a[:, :, cols] - b[:, :, cols]).max() / scale
     print("LAMMPS vs LIGGGHTS, largest deviation over the trajectory / scale: "
           + ", ".join(f"{k} {v:.2e}" for k, v in worst.items()))
+    assert max(worst.values()) < 1e-9
+
+
+# --- many contacts: 150 spheres fall onto the adhesive wall under gravity and pile up (periodic in x, y) ---
+
+FALL_N, FALL_STEPS, FALL_EVERY = 150, 100000, 5000
+FALL_DT = 4.675468147e-09  # the deposition deck's step at stiffness_scale 0.01
+FALL_BOX = (0.0, 20 * RADIUS, 0.0, 20 * RADIUS, 0.0, 84 * RADIUS)
+
+
+def fall_atoms() -> list[list[float]]:
+    rng = np.random.default_rng(7)
+    side = FALL_BOX[1]
+    points: list[np.ndarray] = []
+    while len(points) < FALL_N:
+        p = np.array([rng.uniform(0, side), rng.uniform(0, side), rng.uniform(1.05 * RADIUS, 60 * RADIUS)])
+        gaps = [q - p for q in points]
+        for g in gaps:
+            g[:2] -= side * np.round(g[:2] / side)
+        if all(np.linalg.norm(g) >= 2.1 * RADIUS for g in gaps):
+            points.append(p)
+    return [[float(v) for v in p] for p in points]
+
+
+def fall_lines(omega_words: str) -> list[str]:
+    atoms = fall_atoms()
+    lines = [f"create_atoms 1 single {x!r} {y!r} {z!r} units box" for x, y, z in atoms]
+    lines += [f"set atom {k + 1} diameter {2 * RADIUS!r} mass {MASS!r} vx 0 vy 0 vz -0.5 {omega_words}"
+              for k in range(len(atoms))]
+    return lines
+
+
+def fall_tail(dump_format: str) -> list[str]:
+    return [f"neighbor {0.2 * RADIUS!r} bin", "neigh_modify every 1 delay 0 check yes", f"timestep {FALL_DT!r}",
+            "fix gravity all gravity 31.40625 vector 0 0 -1", "fix integrate all nve/sphere",
+            f"dump traj all custom {FALL_EVERY} traj.dump {COLUMNS}", f"dump_modify traj {dump_format} sort id",
+            f"run {FALL_STEPS}"]
+
+
+def test_many_spheres_landing_agree_in_both_engines(liggghts, tmp_path):
+    """150 spheres at random heights (1-60 r) fall at 0.5 m/s under gravity onto the adhesive wall and pile
+    up, with every effect and the deposition deck's reduced stiffness (0.01): hundreds of contacts form,
+    neck and break, across re-neighbouring and the periodic boundaries. Both engines must agree to 1e-9
+    of scale at every dump (measured: 1.2e-14 in position, 5e-13 in velocity, 1.3e-12 in force)."""
+    words = f"E {YOUNG!r} nu {POISSON!r} w {WORK_OF_ADHESION!r} e {E_REST!r} mu {MU!r} theta {THETA!r}"
+    scale_word = "stiffness_scale 0.01"
+    lammps_text = "\n".join([lammps_header(FALL_BOX, boundary="p p f", newton="off").rstrip()] + fall_lines("omega 0 0 0")
+                            + [f"pair_style jkr/marshall {scale_word}", f"pair_coeff * * {words}",
+                               f"fix wall all wall/jkr/marshall zplane 0 NULL {words} {scale_word}"]
+                            + fall_tail("format float %.17g")) + "\n"
+    liggghts_text = "\n".join([liggghts_header(FALL_BOX).replace("boundary f f f", "boundary p p f").rstrip(),
+                               materials(1, e=E_REST).rstrip(), f"pair_style gran {model(settings=scale_word)}",
+                               "pair_coeff * *"] + fall_lines("omegax 0 omegay 0 omegaz 0")
+                              + [f"fix wall all wall/gran {model()} primitive type 1 zplane 0.0 {scale_word}"]
+                              + fall_tail('format "%d' + " %.17g" * 15 + '"')) + "\n"
+    run_lammps(tmp_path / "lammps", lammps_text)
+    liggghts.run(liggghts_text, tmp_path / "liggghts")
+    a = read_dump_frames(tmp_path / "lammps" / "traj.dump")
+    b = read_dump_frames(tmp_path / "liggghts" / "traj.dump")
+    assert a.shape == b.shape == (FALL_STEPS // FALL_EVERY + 1, FALL_N, 16)
+    landed = a[-1, :, 3] < 20 * RADIUS
+    assert landed.mean() > 0.9, "the spheres must have landed and piled up"
+    assert np.abs(a[-1, landed, 6]).max() < 0.2, "and the landed ones be nearly at rest"
+    worst = {}
+    for name, cols in {"position": slice(1, 4), "velocity": slice(4, 7), "force": slice(10, 13),
+                       "torque": slice(13, 16)}.items():
+        scale = np.abs(a[:, :, cols]).max()
+        worst[name] = np.abs(a[:, :, cols] - b[:, :, cols]).max() / scale
+    print("150 spheres landing, LAMMPS vs LIGGGHTS / scale: " + ", ".join(f"{k} {v:.2e}" for k, v in worst.items()))
     assert max(worst.values()) < 1e-9

@@ -1,8 +1,9 @@
-"""The DEM program that runs the scenes' decks: where it and its decks are, how it is started, how its output is read.
+"""The DEM programs that run the scenes' decks: where they and their decks are, how they are started, how their
+output is read.
 
-An :class:`Engine` is everything ``adpack run`` and ``adpack study`` need to know of that program.  LAMMPS
-with the adpack plugin is the only one built (:data:`LAMMPS`); :func:`engine_named` is where another one
-(``liggghts``) will be added, with its own decks folder, command line and output parser.
+An :class:`Engine` is everything ``adpack run`` needs to know of that program: :data:`LAMMPS` (with the
+adpack plugin, the decks of ``inputs/``) and :data:`LIGGGHTS` (LIGGGHTS 3.8.0 with the jkr/marshall models
+compiled in, the decks of ``inputs/liggghts/``). :func:`engine_named` looks one up by its ``--engine`` name.
 """
 
 from __future__ import annotations
@@ -10,11 +11,11 @@ from __future__ import annotations
 import os
 import shutil
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import scenes
-from .progress import RunProgress
+from .progress import LiggghtsProgress, RunProgress
 
 
 @dataclass(frozen=True)
@@ -29,12 +30,22 @@ class Engine:
         The program in messages.
     executable_env, executable_default : str, Path
         The program: ``$<executable_env>``, else ``executable_default`` (under the checkout).
-    plugin_env, plugin_default : str, Path
-        The contact-law plugin it loads, found the same way.
+    executable_option : str
+        The ``adpack run`` option that names the program (``lmp`` for ``--lmp``).
     deck_folder : callable
         The folder of its decks (a function: it may follow the environment).
     decks : mapping
         Scene name -> deck file in that folder.
+    snippets : tuple of str
+        Files of that folder every deck includes; their ``variable NAME index VALUE`` lines are parameters too
+        (read after the deck's own, as the program sees them).
+    plugin_env, plugin_default : str, Path or None
+        The contact-law plugin it loads, found like the program; None for a program with the law compiled in
+        (then it takes no ``--plugin`` and its command line passes none).
+    rules : mapping
+        Parameter rules of this engine's decks that differ from (or add to) :data:`adpack.scenes.RULES`.
+    scene_rules : mapping
+        Scene name -> rules that differ in that scene only (they win over ``rules``).
     output_parser : callable
         A new parser of its screen output (``feed(line)``, see :class:`adpack.progress.RunProgress`).
     summary_prefixes : tuple of str
@@ -45,37 +56,73 @@ class Engine:
     label: str
     executable_env: str
     executable_default: Path
-    plugin_env: str
-    plugin_default: Path
+    executable_option: str
     deck_folder: Callable[[], Path]
     decks: Mapping[str, str]
+    snippets: tuple[str, ...] = ()
+    plugin_env: str | None = None
+    plugin_default: Path | None = None
+    rules: Mapping[str, scenes.Rule] = field(default_factory=dict)
+    scene_rules: Mapping[str, Mapping[str, scenes.Rule]] = field(default_factory=dict)
     output_parser: Callable[[], RunProgress] = RunProgress
     summary_prefixes: tuple[str, ...] = ()
+
+    @property
+    def has_plugin(self) -> bool:
+        """Whether the program loads the contact law as a plugin (else it is compiled in)."""
+        return self.plugin_env is not None
 
     def executable(self, given: Path | None = None) -> Path:
         """``given``, else ``$<executable_env>``, else the default (not checked: see :meth:`missing`)."""
         return Path(given) if given is not None else Path(os.environ.get(self.executable_env, self.executable_default))
 
-    def plugin(self, given: Path | None = None) -> Path:
-        """``given``, else ``$<plugin_env>``, else the default (not checked)."""
+    def plugin(self, given: Path | None = None) -> Path | None:
+        """``given``, else ``$<plugin_env>``, else the default (not checked); None for an engine without a
+        plugin, which refuses a ``given`` one with :class:`EngineError`."""
+        if not self.has_plugin:
+            if given is not None:
+                raise EngineError(f"--engine {self.name}: {self.label} has the contact law compiled in (no --plugin)")
+            return None
+        assert self.plugin_env is not None and self.plugin_default is not None
         return Path(given) if given is not None else Path(os.environ.get(self.plugin_env, self.plugin_default))
 
     def missing(self, executable: Path | None = None, plugin: Path | None = None) -> list[tuple[str, Path]]:
         """(what, path) of the program and plugin that do not exist, as looked up from ``executable``, ``plugin``."""
-        found = ((self.label, self.executable(executable)), ("the adpack plugin", self.plugin(plugin)))
+        found = [(self.label, self.executable(executable))]
+        plugin_path = self.plugin(plugin)
+        if plugin_path is not None:
+            found.append(("the adpack plugin", plugin_path))
         return [(what, path) for what, path in found if not path.exists()]
 
     def deck(self, scene: str) -> Path:
-        """The deck of ``scene``; :class:`adpack.scenes.ParameterError` for an unknown scene."""
+        """The deck of ``scene``; :class:`adpack.scenes.ParameterError` for a scene this engine has no deck of."""
         if scene not in self.decks:
-            raise scenes.ParameterError(f"unknown scene '{scene}' (choose one of: {', '.join(self.decks)})")
+            raise scenes.ParameterError(
+                f"unknown scene '{scene}' for --engine {self.name} (its scenes: {', '.join(self.decks)})"
+            )
         return self.deck_folder() / self.decks[scene]
 
-    def command(self, scene: str, assignments: Mapping[str, str], executable: Path, plugin: Path, np: int) -> list[str]:
+    def parameter_files(self, scene: str) -> list[Path]:
+        """The deck of ``scene`` and the snippets it includes, in the order their variables are defined."""
+        return [self.deck(scene)] + [self.deck_folder() / snippet for snippet in self.snippets]
+
+    def rule(self, scene: str, name: str) -> scenes.Rule | None:
+        """The rule of parameter ``name`` in ``scene`` (None: only checked as a number if its default is one)."""
+        for table in (self.scene_rules.get(scene, {}), self.rules, scenes.RULES):
+            if name in table:
+                return table[name]
+        return None
+
+    def command(
+        self, scene: str, assignments: Mapping[str, str], executable: Path, plugin: Path | None = None, np: int = 1
+    ) -> list[str]:
         """The command line that runs ``scene`` with the deck variables ``assignments`` on ``np`` MPI ranks
-        (run it in the run folder)."""
-        command = [str(executable), "-in", str(self.deck(scene)), "-var", "inputs", str(self.deck_folder()),
-                   "-var", "plugin", str(plugin)]  # fmt: skip
+        (run it in the run folder); ``plugin`` is passed as ``-var plugin`` to an engine that loads one."""
+        command = [str(executable), "-in", str(self.deck(scene)), "-var", "inputs", str(self.deck_folder())]
+        if self.has_plugin:
+            if plugin is None:
+                raise EngineError(f"--engine {self.name}: the command needs the plugin's path")
+            command += ["-var", "plugin", str(plugin)]
         for name, value in assignments.items():
             command += ["-var", name, value]
         if np > 1:
@@ -99,10 +146,13 @@ LAMMPS = Engine(
     label="LAMMPS (lmp)",
     executable_env="ADPACK_LMP",
     executable_default=scenes.REPO_ROOT / "build" / "lmp",
+    executable_option="lmp",
     plugin_env="ADPACK_PLUGIN",
     plugin_default=scenes.REPO_ROOT / "build" / "adpackplugin.so",
     deck_folder=scenes.inputs_dir,
     decks=scenes.SCENE_DECKS,
+    snippets=(scenes.MODEL_SNIPPET,),
+    scene_rules=scenes.SCENE_RULES,
     summary_prefixes=(
         "adpack deposition: settled",
         "adpack deposition: all",
@@ -113,16 +163,35 @@ LAMMPS = Engine(
     ),
 )
 
+#: LIGGGHTS 3.8.0 with the jkr/marshall models compiled in (scripts/setup_liggghts.sh), the decks of
+#: inputs/liggghts/ (plugin/liggghts/README.md)
+LIGGGHTS = Engine(
+    name="liggghts",
+    label="LIGGGHTS (liggghts)",
+    executable_env="ADPACK_LIGGGHTS",
+    executable_default=scenes.REPO_ROOT / "build" / "liggghts",
+    executable_option="liggghts",
+    deck_folder=scenes.liggghts_inputs_dir,
+    decks=scenes.LIGGGHTS_SCENE_DECKS,
+    snippets=(scenes.LIGGGHTS_MATERIALS_SNIPPET,),
+    rules=scenes.LIGGGHTS_RULES,
+    output_parser=LiggghtsProgress,
+    summary_prefixes=(
+        "adpack deposition (LIGGGHTS): N =",
+        "adpack deposition (LIGGGHTS): all",
+        "adpack deposition (LIGGGHTS): settled",
+        "adpack collision: e_n",
+        "ERROR: adpack",
+        "WARNING: adpack",
+    ),
+)
+
 #: every engine adpack runs, by name
-ENGINES: dict[str, Engine] = {LAMMPS.name: LAMMPS}
-#: engines planned but not built: ``--engine`` names them, and they stop with a clear message
-PLANNED_ENGINES = ("liggghts",)
+ENGINES: dict[str, Engine] = {engine.name: engine for engine in (LAMMPS, LIGGGHTS)}
 
 
 def engine_named(name: str) -> Engine:
-    """The engine ``name``; :class:`EngineError` for a planned or an unknown one."""
+    """The engine ``name``; :class:`EngineError` for an unknown one."""
     if name in ENGINES:
         return ENGINES[name]
-    if name in PLANNED_ENGINES:
-        raise EngineError(f"--engine {name}: not built yet (adpack has no {name} decks or build; use --engine lammps)")
     raise EngineError(f"--engine {name}: unknown engine (choose one of: {', '.join(ENGINES)})")

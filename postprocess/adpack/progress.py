@@ -1,4 +1,4 @@
-"""Follow a LAMMPS run from its screen output: thermo rows, the deck's plan line, errors; show progress.
+"""Follow a LAMMPS or LIGGGHTS run from its screen output: thermo rows, the deck's plan line, errors; show progress.
 
 The decks print ``adpack plan: t_insert_end = ... t_fall = ... t_settle = ... N = ...`` once (deposition)
 and thermo rows with the columns ``Step Time Atoms ...``. From them this module estimates the remaining
@@ -171,6 +171,38 @@ class RunProgress:
         if eta is not None:
             parts.append(f"ETA {_clock(eta)}")
         return " | ".join(parts)
+
+
+_LIGGGHTS_COUNT = re.compile(r"^adpack deposition \(LIGGGHTS\): N = (\d+)")
+_LIGGGHTS_STEP = re.compile(r"^adpack deposition \(LIGGGHTS\): dt = (\S+) s")
+
+
+class LiggghtsProgress(RunProgress):
+    """:class:`RunProgress` for the LIGGGHTS decks (inputs/liggghts/): their thermo rows have no ``Time``
+    column and the deposition deck prints no plan line, but it prints N and dt first ("adpack deposition
+    (LIGGGHTS): N = ...", "... dt = ... s"); from them the simulated time is step x dt and the particles in
+    the box are the ones inserted. No ETA (no plan)."""
+
+    def feed(self, line: str) -> bool:
+        text = line.strip()
+        count = _LIGGGHTS_COUNT.match(text)
+        if count:
+            self.plan["N"] = float(count.group(1))
+            return False
+        step = _LIGGGHTS_STEP.match(text)
+        if step:
+            try:
+                self.dt = float(step.group(1))
+            except ValueError:
+                pass
+            return False
+        if not super().feed(line):
+            return False
+        if self.dt is not None and self.step is not None:
+            self.sim_time = self.step * self.dt
+        if "N" in self.plan and self.atoms is not None:
+            self.inserted = self.atoms
+        return True
 
 
 def _clock(seconds: float) -> str:

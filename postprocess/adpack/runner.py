@@ -1,10 +1,12 @@
-"""``adpack run SCENE [--param value ...]``: run a deck of ``inputs/`` in LAMMPS, in a fresh run folder.
+"""``adpack run SCENE [--param value ...]``: run a deck in LAMMPS (``inputs/``, the default) or, with
+``--engine liggghts``, in LIGGGHTS (``inputs/liggghts/``), in a fresh run folder.
 
 Parameter flags are named as the deck's variables (``--N 300 --rp 1e-6 --w 0.03 --U0 0.5``; list them with
 ``--list-params``). ``--Ad`` derives U0 from the adhesion number Ad = w/(2 rho U0^2 R), R = rp/2, with the
 run's rp, w and rho. The run folder (``--out``, default ``runs/<scene>-<timestamp>``) receives
 ``command.txt`` (the exact command line), ``params.json`` (every deck variable and derived value, written
-by the deck itself), ``log.lammps``, ``screen.txt``, the deck's outputs, and ``run.json`` (wall time, steps,
+by the deck itself; LIGGGHTS's collision and pull-off decks write none, and the folder's one records what
+was asked for), the program's log, ``screen.txt``, the deck's outputs, and ``run.json`` (wall time, steps,
 particle-steps per second, exit status). An existing non-empty folder is never reused.
 """
 
@@ -22,7 +24,7 @@ from datetime import datetime
 from pathlib import Path
 
 from adpack import scenes
-from adpack.engine import LAMMPS, Engine, EngineError, engine_named
+from adpack.engine import ENGINES, LAMMPS, Engine, EngineError, engine_named
 from adpack.progress import ProgressDisplay, RunProgress
 
 #: cli.py hands the unparsed ``--name value`` pairs to this module in ``args.extra``
@@ -34,7 +36,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.allow_abbrev = False  # --N must never be read as an abbreviation of --np
     parser.add_argument("scene", help=f"one of: {', '.join(scenes.SCENE_DECKS)}")
     parser.add_argument("--engine", default=LAMMPS.name, metavar="NAME",
-                        help="the DEM program: lammps (default; liggghts is not built yet)")  # fmt: skip
+                        help="the DEM program: lammps (default, the decks of inputs/) or liggghts "
+                        "(the decks of inputs/liggghts/; their own parameters, see --list-params)")  # fmt: skip
     parser.add_argument("--np", type=int, default=1, metavar="N", help="MPI ranks (runs under mpirun if > 1)")
     parser.add_argument(
         "--out",
@@ -51,11 +54,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="LAMMPS executable (default $ADPACK_LMP or build/lmp of this checkout)",
     )
     parser.add_argument(
+        "--liggghts",
+        type=Path,
+        default=None,
+        metavar="PATH",
+        help="LIGGGHTS executable for --engine liggghts (default $ADPACK_LIGGGHTS or build/liggghts)",
+    )
+    parser.add_argument(
         "--plugin",
         type=Path,
         default=None,
         metavar="PATH",
-        help="adpackplugin.so (default $ADPACK_PLUGIN or build/adpackplugin.so)",
+        help="adpackplugin.so (LAMMPS; default $ADPACK_PLUGIN or build/adpackplugin.so)",
     )
     parser.add_argument(
         "--Ad",
@@ -103,10 +113,10 @@ def parse_scene_parameters(extra: list[str]) -> dict[str, str]:
     return values
 
 
-def resolve_parameters(scene: str, values: dict[str, str], Ad: float | None) -> dict[str, str]:
-    """Validate ``values`` for ``scene`` and apply ``--Ad``; return the -var assignments to pass."""
+def resolve_parameters(scene: str, values: dict[str, str], Ad: float | None, engine: Engine = LAMMPS) -> dict[str, str]:
+    """Validate ``values`` for ``engine``'s deck of ``scene`` and apply ``--Ad``; return the -var assignments."""
     try:
-        scenes.validate(scene, values)
+        scenes.validate(scene, values, engine)
     except scenes.ParameterError as exc:
         raise RunError(str(exc)) from None
     values = {name: scenes.deck_value(text) for name, text in values.items()}
@@ -116,7 +126,7 @@ def resolve_parameters(scene: str, values: dict[str, str], Ad: float | None) -> 
         raise RunError(f"--Ad applies to the deposition scene only (not {scene})")
     if "U0" in values:
         raise RunError(f"give either --Ad or --U0, not both (--Ad {Ad:g}, --U0 {values['U0']})")
-    defaults = scenes.deck_variables(scene)
+    defaults = scenes.deck_variables(scene, engine)
 
     def number(name: str) -> float:
         return float(values.get(name, defaults[name]))
@@ -130,11 +140,20 @@ def resolve_parameters(scene: str, values: dict[str, str], Ad: float | None) -> 
     return resolved
 
 
-def _tools(engine: Engine, lmp: Path | None, plugin: Path | None) -> tuple[Path, Path]:
-    """The engine's program and plugin (given, else from the environment or the checkout); RunError if missing."""
-    for what, path in engine.missing(lmp, plugin):
+def _tools(engine: Engine, args: argparse.Namespace) -> tuple[Path, Path | None]:
+    """The engine's program and plugin (given, else from the environment or the checkout); RunError if missing
+    or if an option names another engine's program."""
+    for other in ENGINES.values():
+        if other is not engine and getattr(args, other.executable_option, None) is not None:
+            raise RunError(
+                f"--{other.executable_option} is {other.label}'s executable; with --engine {engine.name} "
+                f"use --{engine.executable_option}"
+            )
+    given = getattr(args, engine.executable_option, None)
+    plugin = engine.plugin(getattr(args, "plugin", None))  # EngineError for a --plugin it cannot take
+    for what, path in engine.missing(given, plugin):
         raise RunError(f"{what} not found at {path}: run `bash scripts/setup.sh` (or pass its path)")
-    return engine.executable(lmp).absolute(), engine.plugin(plugin).absolute()
+    return engine.executable(given).absolute(), None if plugin is None else plugin.absolute()
 
 
 def timestamped_folder(parent: str, name: str) -> Path:
@@ -168,6 +187,7 @@ class RunReport:
     final_time_s: float | None
     particle_steps: float
     particle_steps_per_s: float | None
+    engine: str = LAMMPS.name
 
     def write(self, folder: Path) -> None:
         (folder / "run.json").write_text(json.dumps(asdict(self), indent=2) + "\n")
@@ -205,17 +225,18 @@ def _stream(engine: Engine, command: list[str], folder: Path, scene: str) -> tup
 
 
 def run(args: argparse.Namespace) -> int:
-    """Check everything, create the run folder, run LAMMPS; return the exit code."""
+    """Check everything, create the run folder, run the engine's program; return the exit code."""
     engine = engine_named(getattr(args, "engine", LAMMPS.name))
     engine.deck(args.scene)  # unknown scene -> ParameterError
     values = parse_scene_parameters(list(getattr(args, "extra", []) or []))
     if args.list_params:
-        notes = scenes.deck_variable_notes(args.scene)
-        for name, default in scenes.deck_variables(args.scene).items():
+        notes = scenes.deck_variable_notes(args.scene, engine)
+        for name, default in scenes.deck_variables(args.scene, engine).items():
             print(f"--{name:<17} {default:<20} {notes[name]}".rstrip())
         return 0
-    assignments = resolve_parameters(args.scene, values, args.Ad)
-    if getattr(args, "fidelity", "fast") == "physical":
+    assignments = resolve_parameters(args.scene, values, args.Ad, engine)
+    defaults = scenes.deck_variables(args.scene, engine)
+    if getattr(args, "fidelity", "fast") == "physical" and "stiffness_scale" in defaults:
         if "stiffness_scale" in values and values["stiffness_scale"] not in ("1", "1.0"):
             raise RunError(
                 f"--fidelity physical runs stiffness_scale 1, not --stiffness_scale {values['stiffness_scale']}"
@@ -223,8 +244,8 @@ def run(args: argparse.Namespace) -> int:
         assignments["stiffness_scale"] = "1"
     if args.np < 1:
         raise RunError(f"--np {args.np}: must be >= 1")
-    lmp, plugin = _tools(engine, args.lmp, args.plugin)
-    command = engine.command(args.scene, assignments, lmp, plugin, args.np)
+    executable, plugin = _tools(engine, args)
+    command = engine.command(args.scene, assignments, executable, plugin, args.np)
     folder = args.out if args.out is not None else default_run_folder(args.scene)
     if folder.exists() and (not folder.is_dir() or any(folder.iterdir())):
         raise RunError(f"run folder {folder} exists and is not empty: choose another --out")
@@ -240,17 +261,19 @@ def run(args: argparse.Namespace) -> int:
     # (or if LAMMPS fails first) it records what was asked for.
     (folder / "params.json").write_text(json.dumps({"scene": args.scene, **assignments}, indent=2) + "\n")
 
-    scale = assignments.get("stiffness_scale", scenes.deck_variables(args.scene).get("stiffness_scale", "1"))
+    scale = assignments.get("stiffness_scale", defaults.get("stiffness_scale", "1"))
     print(
         f"adpack run {args.scene}: fidelity {getattr(args, 'fidelity', 'fast')}: stiffness_scale {scale} "
         "(the value used is in params.json and the log)"
     )
     started = time.monotonic()
-    returncode, progress, summaries = _stream(engine, command, folder, args.scene)
+    exit_status, progress, summaries = _stream(engine, command, folder, args.scene)
     wall = time.monotonic() - started
+    # A deck that reports an ERROR line fails even if the program exits 0 (LIGGGHTS has no `quit N`).
+    returncode = exit_status if exit_status != 0 or not progress.errors else 1
     RunReport(
         args.scene, assignments, args.Ad, args.np, command, returncode, wall, progress.step, progress.sim_time,
-        progress.particle_steps, progress.particle_steps / wall if wall > 0 else None,
+        progress.particle_steps, progress.particle_steps / wall if wall > 0 else None, engine.name,
     ).write(folder)  # fmt: skip
     for line in summaries:
         print(line)
@@ -258,14 +281,16 @@ def run(args: argparse.Namespace) -> int:
         shown = progress.errors[:3] or ["(no ERROR line; see screen.txt)"]
         for line in shown:
             print(line, file=sys.stderr)
-        print(f"adpack run {args.scene}: LAMMPS failed (exit {returncode}); run folder {folder}", file=sys.stderr)
+        why = f"exit {exit_status}" if exit_status != 0 else "an ERROR line, exit 0"
+        print(f"adpack run {args.scene}: {engine.label} failed ({why}); run folder {folder}", file=sys.stderr)
         return returncode
     print(f"adpack run {args.scene}: done in {wall:.1f} s; run folder {folder}")
     return 0
 
 
 def main(args: argparse.Namespace) -> int:
-    """Entry point of ``adpack run``: returns 0 on success, 2 on bad arguments, LAMMPS's code on failure."""
+    """Entry point of ``adpack run``: returns 0 on success, 2 on bad arguments, the program's code on failure
+    (1 if it exited 0 after an ERROR line)."""
     try:
         return run(args)
     except (RunError, EngineError, scenes.ParameterError) as exc:

@@ -1,10 +1,12 @@
 """The scenes ``adpack run`` can launch, their deck variables, and the checks on user values.
 
-The decks in ``inputs/`` are the single source of truth: a scene's parameters and their defaults are read
-from the ``variable NAME index VALUE`` lines of its deck and of the shared snippet ``inputs/model.lmp``
-(the deck's own lines first, as LAMMPS sees them). This module adds what a deck cannot say: which values
-are admissible, so that bad input stops before LAMMPS starts, and the U0 of a requested adhesion number
-Ad = w / (2 rho_p U0^2 R), R = rp / 2 (design.md; seed section 3; the formula is :mod:`adpack.formulas`).
+The decks are the single source of truth: a scene's parameters and their defaults are read from the
+``variable NAME index VALUE`` lines of its deck and of the snippets it includes (the deck's own lines first,
+as the program sees them): for LAMMPS the decks of ``inputs/`` and ``inputs/model.lmp``, for LIGGGHTS those
+of ``inputs/liggghts/`` and ``inputs/liggghts/materials.liggghts`` (the engine picks; :mod:`adpack.engine`).
+This module adds what a deck cannot say: which values are admissible, so that bad input stops before the
+program starts, and the U0 of a requested adhesion number Ad = w / (2 rho_p U0^2 R), R = rp / 2 (design.md;
+seed section 3; the formula is :mod:`adpack.formulas`).
 """
 
 from __future__ import annotations
@@ -14,9 +16,13 @@ import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from . import formulas
 from .formulas import adhesion_number as adhesion_number  # re-exported for the scenes' users
+
+if TYPE_CHECKING:
+    from .engine import Engine
 
 #: repository root (postprocess/adpack/scenes.py -> ../..)
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -37,10 +43,26 @@ SCENE_DECKS: dict[str, str] = {
 #: the shared snippet every deck includes
 MODEL_SNIPPET = "model.lmp"
 
+
+def liggghts_inputs_dir() -> Path:
+    """Folder of the LIGGGHTS decks: ``liggghts/`` in :func:`inputs_dir`."""
+    return inputs_dir() / "liggghts"
+
+
+#: scene name -> LIGGGHTS deck file in inputs/liggghts/ (the scenes of SCENE_DECKS, same names)
+LIGGGHTS_SCENE_DECKS: dict[str, str] = {
+    "deposition": "deposition.liggghts",
+    "collision": "collision.liggghts",
+    "pulloff": "pulloff.liggghts",
+}
+
+#: the material snippet every LIGGGHTS deck includes
+LIGGGHTS_MATERIALS_SNIPPET = "materials.liggghts"
+
 #: deck variables the runner sets itself (paths), not user parameters
 RUNNER_VARIABLES = frozenset({"inputs", "plugin"})
 
-_INDEX_LINE = re.compile(r"^\s*variable\s+(\w+)\s+index\s+(\S+)(?:\s*#\s*(.*))?")
+_INDEX_LINE = re.compile(r'^\s*variable\s+(\w+)\s+index\s+("[^"]*"|\S+)(?:\s*#\s*(.*))?')
 
 
 class ParameterError(ValueError):
@@ -51,17 +73,18 @@ class ParameterError(ValueError):
 class Rule:
     """What a parameter admits: a kind and an interval (``None`` = unbounded)."""
 
-    kind: str  # "int", "float" or "choice"
+    kind: str  # "int", "float", "choice" or "text" (any value, e.g. a deck's model string)
     low: float | None = None
     high: float | None = None
     low_open: bool = False  # True: low itself is excluded
     high_open: bool = False
     choices: tuple[str, ...] = ()
     words: tuple[str, ...] = ()  # words a number rule also accepts (e.g. "auto")
+    prime: bool = False  # an int rule for a prime (LIGGGHTS's random seeds)
 
     def check(self, name: str, text: str) -> None:
         """Raise :class:`ParameterError` unless ``text`` is an admissible value of parameter ``name``."""
-        if text in self.words:
+        if text in self.words or self.kind == "text":
             return
         if self.kind == "choice":
             if text not in self.choices:
@@ -81,6 +104,8 @@ class Rule:
             raise ParameterError(f"--{name} {text}: must be {self._range_text()}")
         if self.high is not None and (value > self.high or (self.high_open and value == self.high)):
             raise ParameterError(f"--{name} {text}: must be {self._range_text()}")
+        if self.prime and not _is_prime(int(value)):
+            raise ParameterError(f"--{name} {text}: must be a prime")
 
     def _range_text(self) -> str:
         if self.low is not None and self.high is not None:
@@ -178,6 +203,32 @@ SCENE_RULES: dict[str, dict[str, Rule]] = {
 }
 
 
+#: rules of the LIGGGHTS decks (inputs/liggghts/) that differ from or add to RULES
+LIGGGHTS_RULES: dict[str, Rule] = {
+    "r": _positive(),
+    "dt": _positive(),
+    "steps": Rule("int", low=1),
+    "delta0": Rule("float"),  # start overlap [m]; negative = a gap
+    "v_pull": _positive(),  # no automatic speed in this deck: 0 would never break the contact
+    "stiffness_scale": Rule("float", low=0.0, high=1.0, low_open=True),  # no auto in the LIGGGHTS decks
+    "seed": Rule("int", low=10001, prime=True),  # LIGGGHTS stops without a readable message otherwise
+    "insertion": Rule("choice", choices=("create", "rate")),
+    "model": Rule("text"),
+    "settings": Rule("text"),
+}
+
+
+def _is_prime(n: int) -> bool:
+    if n < 2:
+        return False
+    k = 2
+    while k * k <= n:
+        if n % k == 0:
+            return False
+        k += 1
+    return True
+
+
 def _is_number(text: str) -> bool:
     try:
         float(text)
@@ -186,49 +237,67 @@ def _is_number(text: str) -> bool:
     return True
 
 
-def deck_path(scene: str) -> Path:
-    """Path of the deck of ``scene`` (LAMMPS's, the decks this module reads); :class:`ParameterError` for an
-    unknown scene."""
-    from .engine import LAMMPS  # engine builds on this module
+def _engine(engine: Engine | str | None) -> Engine:
+    from .engine import LAMMPS, engine_named  # engine builds on this module
 
-    return LAMMPS.deck(scene)
+    if engine is None:
+        return LAMMPS
+    return engine_named(engine) if isinstance(engine, str) else engine
 
 
-def deck_variables(scene: str) -> dict[str, str]:
-    """The user parameters of ``scene``: name -> default text, in the order LAMMPS defines them.
+def deck_path(scene: str, engine: Engine | str | None = None) -> Path:
+    """Path of the deck of ``scene`` for ``engine`` (default LAMMPS); :class:`ParameterError` for a scene it has
+    no deck of."""
+    return _engine(engine).deck(scene)
 
-    Read from the deck's and the snippet's top-level ``variable NAME index VALUE`` lines; the first
-    definition wins (LAMMPS ignores a later ``index`` definition of a set variable).
+
+def deck_variables(scene: str, engine: Engine | str | None = None) -> dict[str, str]:
+    """The user parameters of ``scene`` in ``engine``'s deck (default LAMMPS): name -> default text, in the
+    order the program defines them.
+
+    Read from the deck's and its snippets' top-level ``variable NAME index VALUE`` lines; the first
+    definition wins (LAMMPS and LIGGGHTS ignore a later ``index`` definition of a set variable). A quoted
+    default is given without its quotes.
     """
-    return {name: default for name, (default, _) in _deck_index_lines(scene).items()}
+    return {name: default for name, (default, _) in _deck_index_lines(scene, _engine(engine)).items()}
 
 
-def deck_variable_notes(scene: str) -> dict[str, str]:
-    """name -> the deck's comment on that variable (empty if none)."""
-    return {name: note for name, (_, note) in _deck_index_lines(scene).items()}
+def deck_variable_notes(scene: str, engine: Engine | str | None = None) -> dict[str, str]:
+    """name -> the deck's comment on that variable (empty if none; a later definition's if the first has none)."""
+    return {name: note for name, (_, note) in _deck_index_lines(scene, _engine(engine)).items()}
 
 
-def _deck_index_lines(scene: str) -> dict[str, tuple[str, str]]:
+def _deck_index_lines(scene: str, engine: Engine) -> dict[str, tuple[str, str]]:
     found: dict[str, tuple[str, str]] = {}
-    for path in (deck_path(scene), inputs_dir() / MODEL_SNIPPET):
+    for path in engine.parameter_files(scene):
         for line in path.read_text().splitlines():
             match = _INDEX_LINE.match(line)
-            if match and match.group(1) not in found:
-                found[match.group(1)] = (match.group(2), (match.group(3) or "").strip())
+            if not match:
+                continue
+            name, default, note = match.group(1), match.group(2), (match.group(3) or "").strip()
+            if len(default) >= 2 and default[0] == default[-1] == '"':
+                default = default[1:-1]
+            if name not in found:
+                found[name] = (default, note)
+            elif not found[name][1] and note:
+                found[name] = (found[name][0], note)
     for name in RUNNER_VARIABLES:
         found.pop(name, None)
     return found
 
 
-def validate(scene: str, values: dict[str, str]) -> None:
-    """Raise :class:`ParameterError` for the first unknown or inadmissible parameter of ``values``."""
-    known = deck_variables(scene)
+def validate(scene: str, values: dict[str, str], engine: Engine | str | None = None) -> None:
+    """Raise :class:`ParameterError` for the first parameter of ``values`` that ``engine``'s deck of ``scene``
+    (default LAMMPS) does not have, or that it does not admit."""
+    engine = _engine(engine)
+    known = deck_variables(scene, engine)
     for name, text in values.items():
         if name not in known:
             raise ParameterError(
-                f"unknown parameter --{name} for scene {scene} (its parameters: {', '.join(sorted(known))})"
+                f"unknown parameter --{name} for scene {scene} with --engine {engine.name} "
+                f"(its parameters: {', '.join(sorted(known))})"
             )
-        rule = SCENE_RULES.get(scene, {}).get(name, RULES.get(name))
+        rule = engine.rule(scene, name)
         if rule is not None:
             rule.check(name, text)
         elif _is_number(known[name]) and not _is_number(text):

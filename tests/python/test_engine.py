@@ -1,12 +1,14 @@
-"""The Engine record: LAMMPS's program, plugin, decks and command line; ``--engine`` for the engines to come."""
+"""The Engine records: LAMMPS's and LIGGGHTS's programs, plugin, decks, parameters and command lines."""
 
 from __future__ import annotations
 
+import math
+import shlex
 from pathlib import Path
 
 import pytest
 from adpack import cli, scenes
-from adpack.engine import LAMMPS, EngineError, engine_named
+from adpack.engine import LAMMPS, LIGGGHTS, EngineError, engine_named
 
 
 def test_lammps_is_the_default_engine_and_finds_its_tools_like_adpack_run(monkeypatch, tmp_path):
@@ -32,9 +34,112 @@ def test_unknown_scene_is_a_parameter_error():
         LAMMPS.deck("heap")
 
 
-@pytest.mark.parametrize("name, message", [("liggghts", "not built yet"), ("yade", "unknown engine")])
-def test_other_engines_stop_with_a_clear_message(capsys, tmp_path, name, message):
-    with pytest.raises(EngineError, match=message):
-        engine_named(name)
-    assert cli.main(["run", "collision", "--engine", name, "--out", str(tmp_path / "r"), "--dry-run"]) == 2
-    assert message in capsys.readouterr().err and not (tmp_path / "r").exists()
+def test_an_unknown_engine_stops_with_a_clear_message(capsys, tmp_path):
+    with pytest.raises(EngineError, match="unknown engine"):
+        engine_named("yade")
+    assert cli.main(["run", "collision", "--engine", "yade", "--out", str(tmp_path / "r"), "--dry-run"]) == 2
+    assert "unknown engine" in capsys.readouterr().err and not (tmp_path / "r").exists()
+
+
+# --- LIGGGHTS: the law compiled in, its own decks and parameters --------------------------------------------
+
+
+def test_liggghts_finds_its_program_and_has_no_plugin(monkeypatch, tmp_path):
+    assert engine_named("liggghts") is LIGGGHTS
+    monkeypatch.delenv("ADPACK_LIGGGHTS", raising=False)
+    assert LIGGGHTS.executable() == scenes.REPO_ROOT / "build" / "liggghts"
+    monkeypatch.setenv("ADPACK_LIGGGHTS", str(tmp_path / "liggghts"))
+    assert LIGGGHTS.plugin() is None and not LIGGGHTS.has_plugin
+    assert LIGGGHTS.missing() == [("LIGGGHTS (liggghts)", tmp_path / "liggghts")]  # no plugin looked for
+    (tmp_path / "liggghts").write_text("")
+    assert LIGGGHTS.missing() == []
+    with pytest.raises(EngineError, match="compiled in"):
+        LIGGGHTS.plugin(Path("p.so"))
+
+
+def test_the_liggghts_command_runs_its_deck_without_a_plugin(monkeypatch):
+    folder = scenes.inputs_dir() / "liggghts"
+    command = LIGGGHTS.command("collision", {"V": "0.3", "e": "0.5"}, Path("/x/liggghts"), None, 1)
+    assert command == ["/x/liggghts", "-in", str(folder / "collision.liggghts"), "-var", "inputs", str(folder),
+                       "-var", "V", "0.3", "-var", "e", "0.5"]  # fmt: skip
+    monkeypatch.setattr("shutil.which", lambda name: "/usr/bin/mpirun")
+    command = LIGGGHTS.command("deposition", {"N": "20"}, Path("/x/liggghts"), None, 2)
+    assert command[:3] == ["/usr/bin/mpirun", "-np", "2"] and "plugin" not in command
+    assert command[command.index("-in") + 1] == str(folder / "deposition.liggghts")
+
+
+def test_both_engines_cover_the_same_scenes_and_name_themselves_for_another():
+    assert set(LIGGGHTS.decks) == set(LAMMPS.decks) == {"deposition", "collision", "pulloff"}
+    for scene in LIGGGHTS.decks:
+        assert LIGGGHTS.deck(scene).is_file()
+    with pytest.raises(scenes.ParameterError, match="unknown scene 'heap' for --engine liggghts") as error:
+        LIGGGHTS.deck("heap")
+    assert "deposition, collision, pulloff" in str(error.value)
+
+
+def test_liggghts_parameters_are_its_decks_and_materials_variables():
+    deposition = scenes.deck_variables("deposition", LIGGGHTS)
+    assert {"N", "rp", "rho", "U0", "g", "seed", "insertion", "E", "w", "theta", "settings"} <= set(deposition)
+    assert deposition["stiffness_scale"] == "1" and deposition["settings"] == "damping on break neck twisting on"
+    collision = scenes.deck_variables("collision", "liggghts")
+    assert {"r", "V", "b", "dt", "steps", "E", "nu", "e", "mu", "w", "theta"} <= set(collision)
+    assert "inputs" not in collision  # set by the runner
+    assert scenes.deck_variable_notes("collision", LIGGGHTS)["E"].startswith("Young")  # from materials.liggghts
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["collision", "--r1", "2e-6"], "unknown parameter --r1 for scene collision with --engine liggghts"),
+        (["deposition", "--adhesion", "off"], "unknown parameter --adhesion for scene deposition"),
+        (["deposition", "--stiffness_scale", "auto"], "--stiffness_scale auto: must be a number"),
+        (["deposition", "--seed", "12345"], "--seed 12345: must be a prime"),
+        (["deposition", "--seed", "7"], "--seed 7: must be >= 10001"),
+        (["deposition", "--insertion", "pour"], "--insertion pour: must be one of create, rate"),
+        (["deposition", "--N", "0"], "--N 0: must be >= 1"),
+        (["pulloff", "--v_pull", "0"], "--v_pull 0: must be > 0"),
+        (["collision", "--e", "0"], "--e 0: must be in (0, 1]"),
+        (["collision", "--plugin", "x.so"], "compiled in"),
+        (["collision", "--lmp", "x/lmp"], "--lmp is LAMMPS (lmp)'s executable; with --engine liggghts use --liggghts"),
+    ],
+)
+def test_liggghts_refuses_what_its_decks_do_not_have(capsys, tmp_path, argv, message):
+    out = tmp_path / "r"
+    assert cli.main(["run", *argv, "--engine", "liggghts", "--out", str(out), "--dry-run"]) == 2
+    assert message in capsys.readouterr().err and not out.exists()
+
+
+def test_liggghts_dry_run_maps_the_options_onto_its_deck(capsys, tmp_path, monkeypatch):
+    (tmp_path / "liggghts").write_text("")
+    monkeypatch.setenv("ADPACK_LIGGGHTS", str(tmp_path / "liggghts"))
+    argv = ["run", "deposition", "--engine", "liggghts", "--N", "50", "--Ad", "10", "--seed", "10007",
+            "--settings", "damping off break neck", "--out", str(tmp_path / "r"), "--dry-run"]  # fmt: skip
+    assert cli.main(argv) == 0
+    command = shlex.split(capsys.readouterr().out.splitlines()[0])
+    assigned = dict(zip(command[7::3], command[8::3]))
+    assert command[0] == str(tmp_path / "liggghts") and command[4:6] == ["inputs", str(LIGGGHTS.deck_folder())]
+    assert assigned["N"] == "50" and assigned["seed"] == "10007" and assigned["settings"] == "damping off break neck"
+    # U0 from Ad with the deck's w, rho, rp (0.03, 2500, 1e-6): U0 = sqrt(0.03 / (2 * 2500 * 10 * 5e-7))
+    assert float(assigned["U0"]) == pytest.approx(math.sqrt(0.03 / (2 * 2500 * 10 * 5e-7)), rel=1e-10)
+    assert "plugin" not in assigned and not (tmp_path / "r").exists()
+    # --fidelity physical on a deck without stiffness_scale sets nothing
+    argv = ["run", "collision", "--engine", "liggghts", "--fidelity", "physical", "--out", str(tmp_path / "c"),
+            "--dry-run"]  # fmt: skip
+    assert cli.main(argv) == 0 and "stiffness_scale" not in capsys.readouterr().out
+
+
+def test_the_liggghts_parser_reads_its_thermo_rows_and_the_decks_count_and_step():
+    progress = LIGGGHTS.output_parser()
+    lines = [
+        "adpack deposition (LIGGGHTS): N = 20, rp = 1e-6 m, L = 2e-05 m",
+        "adpack deposition (LIGGGHTS): dt = 2e-09 s, one particle every 856 steps",
+        "    Step    Atoms           vmax ",
+        "       0        1            0.5 ",
+        "     856        2     0.50012569 ",
+        "ERROR: adpack deposition (LIGGGHTS): step limit 3000 reached before the packing settled",
+    ]
+    rows = [progress.feed(line) for line in lines]
+    assert rows == [False, False, False, True, True, False]
+    assert progress.step == 856 and progress.sim_time == pytest.approx(856 * 2e-9) and progress.inserted == 2
+    assert progress.particle_steps == pytest.approx(1.5 * 856) and len(progress.errors) == 1
+    assert "2/20 inserted" in progress.summary("deposition")

@@ -139,22 +139,21 @@ def measure(scene: str, n: int, variants: list[Variant], args: argparse.Namespac
     per_atom_step = {v.key: [seconds(v.key, k) / (atoms * steps) * 1e6 for k in range(args.repeats)]
                      for v in variants}
     results = {"atoms": atoms, "steps": steps, "contacts_per_atom": 3 if scene == "pair" else 1,
-               "order": order, "variants": {}}
+               "first_of_each_repeat": [o[0] for o in order], "variants": {}}
     lammps = runs[variants[0].key][0].lammps_version
     for v in variants:
         times = per_atom_step[v.key]
         checks = [contact_check(scene, t) for t in runs[v.key]]
         entry = {"label": v.label, "kind": v.kind, "us_per_atom_step": times,
                  "median_us_per_atom_step": statistics.median(times),
-                 "loop_us_per_atom_step": [t.loop_seconds / (atoms * steps) * 1e6 for t in runs[v.key]],
+                 "median_loop_us_per_atom_step": statistics.median(t.loop_seconds / (atoms * steps) * 1e6
+                                                                   for t in runs[v.key]),
                  "contacts_ok": all(c["ok"] for c in checks),
                  "min_overlap_over_delta0": min(c["min_overlap_over_delta0"] for c in checks)}
         if v.flags is not None:
-            entry["effects"] = dict(zip(EFFECTS, map(bool, v.flags)))
+            entry["effects"] = effect_keywords(v.flags)
         if v.kind != "baseline":
             entry["ratio_to"] = {p: statistics.median(a / b for a, b in zip(times, per_atom_step[p])) for p in PEERS}
-            entry["ratio_range_to"] = {p: [min(a / b for a, b in zip(times, per_atom_step[p])),
-                                           max(a / b for a, b in zip(times, per_atom_step[p]))] for p in PEERS}
         results["variants"][v.key] = entry
     results["lammps"] = lammps
     return results

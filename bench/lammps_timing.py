@@ -201,12 +201,48 @@ def load_summary(meta: dict) -> str:
             f"during, {meta['load_after'][0]:.2f} after, on {meta['cpus']} cores")
 
 
+def _rounded(value: object, digits: int = 5) -> object:
+    """``value`` with every float rounded to ``digits`` significant digits (timings are not better)."""
+    if isinstance(value, float):
+        return float(f"{value:.{digits}g}")
+    if isinstance(value, dict):
+        return {k: _rounded(v, digits) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_rounded(v, digits) for v in value]
+    return value
+
+
+def _flat(value: object) -> bool:
+    """A scalar, or a list/dict holding only scalars and lists of scalars: printed on one line."""
+    if isinstance(value, (list, tuple)):
+        return all(not isinstance(v, (list, tuple, dict)) for v in value)
+    if isinstance(value, dict):
+        return all(not isinstance(v, dict) and _flat(v) for v in value.values())
+    return True
+
+
+def _dump(value: object, indent: int) -> str:
+    if _flat(value) and (not isinstance(value, dict) or len(json.dumps(value, ensure_ascii=False)) <= 110):
+        return json.dumps(value, ensure_ascii=False)
+    pad = " " * (indent + 1)
+    if isinstance(value, dict):
+        items = [f"{pad}{json.dumps(k, ensure_ascii=False)}: {_dump(v, indent + 1)}" for k, v in value.items()]
+        return "{\n" + ",\n".join(items) + "\n" + " " * indent + "}"
+    items = [pad + _dump(v, indent + 1) for v in value]
+    return "[\n" + ",\n".join(items) + "\n" + " " * indent + "]"
+
+
+def summary_json(data: object) -> str:
+    """Indented JSON, floats to 5 significant digits, short flat lists and objects on one line."""
+    return _dump(_rounded(data), 0)
+
+
 def write_json(path: Path, meta: dict, results: object) -> None:
-    """Write {"meta": ..., "results": ...} atomically."""
+    """Write {"meta": ..., "results": ...} atomically (see summary_json)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(".tmp")
-    tmp.write_text(json.dumps({"meta": meta, "results": results}, indent=1) + "\n")
+    tmp.write_text(summary_json({"meta": meta, "results": results}) + "\n")
     os.replace(tmp, path)
     shown = path.resolve()
     print(f"wrote {shown.relative_to(REPO) if shown.is_relative_to(REPO) else shown}")

@@ -9,7 +9,7 @@
 // loop, whose ~1000-instruction iterations leave little room to overlap one contact's chain with the next.
 // Reads plugin/core only; nothing here is used by the plugin.
 //
-//   g++ -O3 -DNDEBUG -std=c++17 -Iplugin bench/kernel_micro.cpp -o /tmp/kernel_micro && /tmp/kernel_micro
+//   .venv/bin/python bench/kernel_micro.py   (builds this file with the release flags, runs it, writes JSON)
 #include <algorithm>
 #include <chrono>
 #include <cmath>

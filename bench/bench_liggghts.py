@@ -9,7 +9,7 @@ and the tangential springs load and saturate: the run measures the contact loop 
 skin and `units box` everywhere (LIGGGHTS's SI default skin is 1 mm, which for a periodic micrometre box
 means millions of ghost images).
 
-    python3 scripts/bench_liggghts.py [--n 16] [--steps 1000] [--repeat 3]   (from the repository root,
+    python3 bench/bench_liggghts.py [--n 16] [--steps 1000] [--repeat 3]   (from the repository root,
                                                                              after scripts/setup.sh)
 Prints one line per case: ns per contact-step (the fastest of --repeat runs) and the ratio to
 jkr/marshall with every effect in LIGGGHTS.

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
+from engine_run import run_engine
 
 REPO = Path(__file__).resolve().parents[2]
 # ADPACK_BUILD_DIR: another build folder (scripts/test.sh: build-lammps<version>), relative to the checkout.
@@ -56,17 +57,11 @@ class Lammps:
             if mpirun is None:
                 pytest.fail("mpirun not found: install openmpi-bin (scripts/setup.sh does)")
             cmd = [mpirun, "--oversubscribe", "-np", str(np)] + cmd
-        env = dict(
-            os.environ,
-            OMPI_ALLOW_RUN_AS_ROOT="1",
-            OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-            OMPI_MCA_rmaps_base_oversubscribe="1",
-        )
-        proc = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=timeout)
-        result = LammpsResult(proc.returncode, proc.stdout + proc.stderr, workdir)
-        if check and proc.returncode != 0:
+        returncode, output = run_engine(cmd, workdir, timeout)
+        result = LammpsResult(returncode, output, workdir)
+        if check and returncode != 0:
             tail = "\n".join(result.output.splitlines()[-40:])
-            pytest.fail(f"lmp failed (exit {proc.returncode}) in {workdir}:\n{tail}")
+            pytest.fail(f"lmp failed (exit {returncode}) in {workdir}:\n{tail}")
         return result
 
 

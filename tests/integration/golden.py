@@ -12,6 +12,16 @@ from scene import header
 GOLDEN_FILE = Path(__file__).resolve().parents[1] / "golden" / "golden_forces.txt"
 BOX = 20e-6  # every case sits well inside [0, 20 um]^3, the wall at z = 0
 
+# every comparison: within 1e-10 of each quantity's largest magnitude in the case (tests/integration/test_golden.py)
+TOLERANCE = 1e-10
+QUANTITIES = {
+    "position": slice(1, 4),
+    "velocity": slice(4, 7),
+    "angular velocity": slice(7, 10),
+    "force": slice(10, 13),
+    "torque": slice(13, 16),
+}
+
 
 @dataclass
 class GoldenCase:
@@ -67,17 +77,28 @@ def read_golden(path: Path = GOLDEN_FILE) -> list[GoldenCase]:
     return cases
 
 
+def atom_lines(case: GoldenCase, units_box: bool = False, omega_components: bool = False) -> list[str]:
+    """create_atoms and set atom lines of a case's atoms; `units_box` appends "units box" to create_atoms,
+    `omega_components` states the spin as omegax/omegay/omegaz (LIGGGHTS) instead of omega x y z."""
+    suffix = " units box" if units_box else ""
+    lines = [f"create_atoms {int(atom[1])} single {atom[4]!r} {atom[5]!r} {atom[6]!r}{suffix}" for atom in case.atoms]
+    for atom in case.atoms:
+        k = int(atom[0])
+        if omega_components:
+            omega = f"omegax {atom[10]!r} omegay {atom[11]!r} omegaz {atom[12]!r}"
+        else:
+            omega = f"omega {atom[10]!r} {atom[11]!r} {atom[12]!r}"
+        lines.append(
+            f"set atom {k} diameter {2 * atom[2]!r} mass {atom[3]!r} vx {atom[7]!r} vy {atom[8]!r} "
+            f"vz {atom[9]!r} {omega}"
+        )
+    return lines
+
+
 def case_setup(case: GoldenCase, newton: str = "on") -> list[str]:
     """Box, atoms, pair style and wall of a case, before any run."""
     lines = [header((0.0, BOX, 0.0, BOX, 0.0, BOX), ntypes=case.ntypes, newton=newton).rstrip()]
-    for atom in case.atoms:
-        lines.append(f"create_atoms {int(atom[1])} single {atom[4]!r} {atom[5]!r} {atom[6]!r}")
-    for atom in case.atoms:
-        k = int(atom[0])
-        lines.append(
-            f"set atom {k} diameter {2 * atom[2]!r} mass {atom[3]!r} vx {atom[7]!r} vy {atom[8]!r} "
-            f"vz {atom[9]!r} omega {atom[10]!r} {atom[11]!r} {atom[12]!r}"
-        )
+    lines += atom_lines(case)
     lines.append(f"pair_style jkr/marshall {case.settings}")
     lines += [f"pair_coeff {coeff}" for coeff in case.coeffs]
     return lines
@@ -146,3 +167,17 @@ def read_contacts(workdir: Path) -> dict[tuple[int, int], np.ndarray]:
         i, j = int(values[0]), int(values[1])
         contacts[(min(i, j), max(i, j))] = np.array(values[2:9])
     return contacts
+
+
+def assert_final_matches(case: GoldenCase, final: np.ndarray) -> float:
+    """The final state (rows id x v omega force torque) against the recorded one, each quantity within
+    TOLERANCE of its scale; returns the largest deviation."""
+    assert final.shape == case.final.shape
+    assert np.array_equal(final[:, 0], case.final[:, 0])
+    worst = 0.0
+    for name, columns in QUANTITIES.items():
+        scale = max(np.abs(case.final[:, columns]).max(), 1e-300)
+        deviation = np.abs(final[:, columns] - case.final[:, columns]).max() / scale
+        worst = max(worst, deviation)
+        assert deviation <= TOLERANCE, f"{case.name}: {name} off by {deviation:.3g} of its scale"
+    return worst

@@ -28,6 +28,30 @@ class ImpactType:
     partner_type: int = 0  # type of the second sphere of a pair (0: the same type)
 
 
+def impact_grid(kinds: list[ImpactType], speeds: list[list[float]]) -> tuple[int, int]:
+    """(columns, rows) of the grid the pair impacts fill; one row holds all the wall impacts."""
+    count = sum(len(s) for s, k in zip(speeds, kinds) if not k.wall)
+    wall_count = sum(len(s) for s, k in zip(speeds, kinds) if k.wall)
+    columns = max(int(np.ceil(np.sqrt(max(count, 1)))), wall_count)
+    return columns, int(np.ceil(count / columns))
+
+
+def impact_places(kinds: list[ImpactType], speeds: list[list[float]], columns: int, zbase: float):
+    """(kind index, kind, speed, first atom id, y, z) of each impact in creation order: wall impacts one
+    atom each along y (z None), pair impacts two atoms each on the grid above zbase."""
+    atom_id = slot = wall_slot = 0
+    for kind_index, (kind, kind_speeds) in enumerate(zip(kinds, speeds)):
+        for v in kind_speeds:
+            if kind.wall:
+                yield kind_index, kind, v, atom_id + 1, wall_slot * SPACING, None
+                wall_slot += 1
+                atom_id += 1
+            else:
+                yield kind_index, kind, v, atom_id + 1, (slot % columns) * SPACING, zbase + (slot // columns) * SPACING
+                slot += 1
+                atom_id += 2
+
+
 def impact_script(
     kinds: list[ImpactType],
     speeds: list[list[float]],
@@ -43,42 +67,28 @@ def impact_script(
     `offset` shifts the second sphere of each pair by offset * radius along z (oblique impact);
     `dump_every` > 0 writes the trajectory to traj.dump."""
     # pair impacts fill a grid in the y-z plane above z = zbase; wall impacts one row at z ~ r
-    count = sum(len(s) for s, k in zip(speeds, kinds) if not k.wall)
-    wall_count = sum(len(s) for s, k in zip(speeds, kinds) if k.wall)
-    columns = max(int(np.ceil(np.sqrt(max(count, 1)))), wall_count)
-    rows = int(np.ceil(count / columns))
+    columns, rows = impact_grid(kinds, speeds)
     zbase = 4 * RADIUS  # lowest pair row; wall impacts start just above z = 0
     box = (-6 * RADIUS, 6 * RADIUS, -SPACING, columns * SPACING, 0.0, zbase + (rows + 1) * SPACING)
     lines = [header(box, ntypes=max(max(k.type, k.partner_type) for k in kinds))]
     impacts = []
-    atom_id = 0
-    slot = 0
-    wall_slot = 0
     settings = []
-    for kind_index, (kind, kind_speeds) in enumerate(zip(kinds, speeds)):
-        for v in kind_speeds:
-            if kind.wall:
-                y = wall_slot * SPACING
-                wall_slot += 1
-                atom_id += 1
-                lines.append(f"create_atoms {kind.type} single 0 {y!r} {kind.radius + START_GAP!r}")
-                settings.append(f"set atom {atom_id} vz {-v!r}")
-                impacts.append((kind_index, atom_id, 0, v))
-            else:
-                y = (slot % columns) * SPACING
-                z = zbase + (slot // columns) * SPACING
-                slot += 1
-                # centres 2r + START_GAP apart, the second one offset * r higher
-                half = 0.5 * np.sqrt((2 * kind.radius + START_GAP) ** 2 - (offset * kind.radius) ** 2)
-                lines.append(f"create_atoms {kind.type} single {-float(half)!r} {y!r} {z!r}")
-                lines.append(
-                    f"create_atoms {kind.partner_type or kind.type} single {float(half)!r} {y!r} "
-                    f"{z + offset * kind.radius!r}"
-                )
-                settings.append(f"set atom {atom_id + 1} vx {0.5 * v!r}")
-                settings.append(f"set atom {atom_id + 2} vx {-0.5 * v!r}")
-                impacts.append((kind_index, atom_id + 1, atom_id + 2, v))
-                atom_id += 2
+    for kind_index, kind, v, atom_id, y, z in impact_places(kinds, speeds, columns, zbase):
+        if kind.wall:
+            lines.append(f"create_atoms {kind.type} single 0 {y!r} {kind.radius + START_GAP!r}")
+            settings.append(f"set atom {atom_id} vz {-v!r}")
+            impacts.append((kind_index, atom_id, 0, v))
+        else:
+            # centres 2r + START_GAP apart, the second one offset * r higher
+            half = 0.5 * np.sqrt((2 * kind.radius + START_GAP) ** 2 - (offset * kind.radius) ** 2)
+            lines.append(f"create_atoms {kind.type} single {-float(half)!r} {y!r} {z!r}")
+            lines.append(
+                f"create_atoms {kind.partner_type or kind.type} single {float(half)!r} {y!r} "
+                f"{z + offset * kind.radius!r}"
+            )
+            settings.append(f"set atom {atom_id} vx {0.5 * v!r}")
+            settings.append(f"set atom {atom_id + 1} vx {-0.5 * v!r}")
+            impacts.append((kind_index, atom_id, atom_id + 1, v))
     for kind in kinds:
         for atom_type in {kind.type, kind.partner_type or kind.type}:
             lines.append(f"set type {atom_type} diameter {2 * kind.radius!r}")
@@ -144,3 +154,25 @@ def bisect_critical_speeds(run_round, brackets: list[tuple[float, float]], per_r
         stuck_lists = run_round(speed_lists)
         brackets = [bracket_from(s, f) for s, f in zip(speed_lists, stuck_lists)]
     return brackets
+
+
+def round_runner(
+    tmp_path: Path, engine, kinds: list[ImpactType], break_distances: list[float], make_script, flags_of=None
+):
+    """run_round for bisect_critical_speeds: each round in tmp_path/round<n>, make_script(speed lists) ->
+    (input text, impacts) run by engine.run(text, workdir), flags_of(workdir, impacts, kinds, break distances)
+    (default stuck_flags) grouped per kind."""
+    flags_of = flags_of or stuck_flags
+    counter = iter(range(100))
+
+    def run_round(speed_lists):
+        workdir = tmp_path / f"round{next(counter)}"
+        script, impacts = make_script(speed_lists)
+        engine.run(script, workdir)
+        flags = flags_of(workdir, impacts, kinds, break_distances)
+        per_kind = [[] for _ in kinds]
+        for (kind_index, *_), flag in zip(impacts, flags):
+            per_kind[kind_index].append(flag)
+        return per_kind
+
+    return run_round

@@ -16,25 +16,12 @@ import golden
 import numpy as np
 import pytest
 
-TOLERANCE = 1e-10
+TOLERANCE = golden.TOLERANCE
 CASES = golden.read_golden()
-QUANTITIES = {
-    "position": slice(1, 4),
-    "velocity": slice(4, 7),
-    "angular velocity": slice(7, 10),
-    "force": slice(10, 13),
-    "torque": slice(13, 16),
-}
 
 
 def assert_matches(case: golden.GoldenCase, workdir) -> None:
-    final = golden.read_final(workdir)
-    assert final.shape == case.final.shape
-    assert np.array_equal(final[:, 0], case.final[:, 0])
-    for name, columns in QUANTITIES.items():
-        scale = max(np.abs(case.final[:, columns]).max(), 1e-300)
-        deviation = np.abs(final[:, columns] - case.final[:, columns]).max() / scale
-        assert deviation <= TOLERANCE, f"{case.name}: {name} off by {deviation:.3g} of its scale"
+    golden.assert_final_matches(case, golden.read_final(workdir))
     contacts = golden.read_contacts(workdir)
     assert set(contacts) == set(case.contacts), f"{case.name}: contacts {sorted(contacts)} != {sorted(case.contacts)}"
     for pair, expected in case.contacts.items():

@@ -9,11 +9,11 @@ along the way, and single() (compute pair/local) against the force the pair styl
 
 import numpy as np
 import pytest
+from pulloff_checks import check_pulloff
 from scene import (
     EQUILIBRIUM_OVERLAP_RATIO,
     PULLOFF_OVERLAP_RATIO,
     RADIUS,
-    contact_radius_ratio,
     equal_spheres,
     header,
     material_words,
@@ -73,27 +73,8 @@ run {steps}
 def test_pulloff_force_and_break_point(lammps, tmp_path, break_rule, break_ratio):
     s, d = run_pulloff(lammps, tmp_path, break_rule)
     alive = d["state"] > 0
-    assert alive[0] and not alive[-1], "the contact must exist at the start and break by the end"
-    first_dead = int(np.argmin(alive))
-    assert alive[:first_dead].all() and not alive[first_dead:].any(), "broken contacts must stay broken"
-
-    # (9.8): the most tensile force is -F_C (load-controlled pull-off point)
-    min_force = d["force"].min()
-    print(f"{break_rule}: min F / F_C = {min_force / s.F_C:.7f}")
-    assert min_force / s.F_C == pytest.approx(-1.0, rel=1e-3)
-
-    # D1: the break happens between the last live and the first dead sample
-    last_live_ratio = d["overlap"][first_dead - 1] / s.delta_C
-    first_dead_ratio = d["overlap"][first_dead] / s.delta_C
-    print(f"{break_rule}: contact breaks between delta/delta_C = {last_live_ratio:.5f} and {first_dead_ratio:.5f}")
-    assert first_dead_ratio <= break_ratio < last_live_ratio
-    assert 0.5 * (last_live_ratio + first_dead_ratio) == pytest.approx(break_ratio, abs=0.01)
-
-    # §2: F(delta) on the JKR curve (2.1)+(2.2) and a(delta) = x a0 at every live sample; state 1/2 by sign of delta
-    ratios = d["overlap"][alive] / s.delta_C
-    x = np.array([contact_radius_ratio(ov) for ov in ratios])
-    expected_force = s.F_C * (4 * x**3 - 4 * x**1.5)
-    assert np.max(np.abs(d["force"][alive] - expected_force)) < 1e-7 * s.F_C
+    first_dead, ratios, x = check_pulloff(s, d, alive, break_ratio, break_rule, "contact breaks between")
+    # a(delta) = x a0 at every live sample; state 1/2 by sign of delta
     assert np.max(np.abs(d["radius"][alive] / (x * s.a0) - 1.0)) < 1e-7
     expected_state = np.where(d["overlap"][alive] >= 0, 1, 2)
     assert np.array_equal(d["state"][alive], expected_state)

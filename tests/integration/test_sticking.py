@@ -9,7 +9,7 @@ same speed as the wall impact.
 """
 
 import pytest
-from impacts import ImpactType, bisect_critical_speeds, impact_script, stuck_flags
+from impacts import ImpactType, bisect_critical_speeds, impact_script, round_runner
 from scene import (
     DENSITY,
     PULLOFF_OVERLAP_RATIO,
@@ -34,17 +34,13 @@ def _critical_speeds(lammps, tmp_path, kinds, scales, break_rule, coeffs, wall_f
     pair_style = f"pair_style jkr/marshall break {break_rule}"
     ratio = 1.0 if break_rule == "neck" else -PULLOFF_OVERLAP_RATIO
     break_distances = [ratio * s.delta_C for s in scales]
-    counter = iter(range(100))
-
-    def run_round(speed_lists):
-        workdir = tmp_path / f"round{next(counter)}"
-        script, impacts = impact_script(kinds, speed_lists, pair_style, coeffs, wall_fix, DT, steps)
-        lammps.run(script, workdir)
-        flags = stuck_flags(workdir, impacts, kinds, break_distances)
-        per_kind = [[] for _ in kinds]
-        for (kind_index, *_), flag in zip(impacts, flags):
-            per_kind[kind_index].append(flag)
-        return per_kind
+    run_round = round_runner(
+        tmp_path,
+        lammps,
+        kinds,
+        break_distances,
+        lambda speed_lists: impact_script(kinds, speed_lists, pair_style, coeffs, wall_fix, DT, steps),
+    )
 
     brackets = [(INITIAL_BRACKET[0] * s.v_star, INITIAL_BRACKET[1] * s.v_star) for s in scales]
     final = bisect_critical_speeds(run_round, brackets, PER_ROUND, ROUNDS)

@@ -18,6 +18,8 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "tests" / "integration"))
+from engine_run import run_engine  # noqa: E402 (found through the path above)
+
 BUILD = REPO / os.environ.get("ADPACK_BUILD_DIR", "build")
 
 
@@ -40,17 +42,11 @@ class Liggghts:
         cmd = [str(self.binary), "-in", "in.liggghts", "-echo", "none"]
         if np > 1:
             cmd = [shutil.which("mpirun") or "mpirun", "--oversubscribe", "-np", str(np)] + cmd
-        env = dict(
-            os.environ,
-            OMPI_ALLOW_RUN_AS_ROOT="1",
-            OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-            OMPI_MCA_rmaps_base_oversubscribe="1",
-        )
-        proc = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=timeout)
-        result = LiggghtsResult(proc.returncode, proc.stdout + proc.stderr, workdir)
-        if check and (proc.returncode != 0 or "ERROR" in result.output):
+        returncode, output = run_engine(cmd, workdir, timeout)
+        result = LiggghtsResult(returncode, output, workdir)
+        if check and (returncode != 0 or "ERROR" in result.output):
             tail = "\n".join(result.output.splitlines()[-40:])
-            pytest.fail(f"liggghts failed (exit {proc.returncode}) in {workdir}:\n{tail}")
+            pytest.fail(f"liggghts failed (exit {returncode}) in {workdir}:\n{tail}")
         return result
 
 

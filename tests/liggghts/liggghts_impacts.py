@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 from decks import header, materials, model
-from impacts import SPACING, START_GAP, ImpactType
+from impacts import SPACING, START_GAP, ImpactType, impact_grid, impact_places
 from scene import RADIUS, read_last_dump
 
 
@@ -24,10 +24,7 @@ def impact_script(
 ):
     """Input text and the impacts as (kind index, id 1, id 2 or 0 for the wall, speed). `material` holds the
     per-type / per-pair lists of decks.materials; each wall-hitting type meets a wall of its own type."""
-    count = sum(len(s) for s, k in zip(speeds, kinds) if not k.wall)
-    wall_count = sum(len(s) for s, k in zip(speeds, kinds) if k.wall)
-    columns = max(int(np.ceil(np.sqrt(max(count, 1)))), wall_count)
-    rows = int(np.ceil(count / columns))
+    columns, rows = impact_grid(kinds, speeds)
     zbase = 4 * RADIUS
     ntypes = max(k.type for k in kinds)
     box = (-6 * RADIUS, 6 * RADIUS, -SPACING, columns * SPACING, -RADIUS, zbase + (rows + 1) * SPACING)
@@ -38,27 +35,18 @@ def impact_script(
         "pair_coeff * *",
     ]
     impacts, sets = [], []
-    atom_id = slot = wall_slot = 0
-    for kind_index, (kind, kind_speeds) in enumerate(zip(kinds, speeds)):
-        for v in kind_speeds:
-            if kind.wall:
-                y = wall_slot * SPACING
-                wall_slot += 1
-                atom_id += 1
-                lines.append(f"create_atoms {kind.type} single 0 {y!r} {kind.radius + START_GAP!r} units box")
-                sets.append(f"set atom {atom_id} vz {-v!r}")
-                impacts.append((kind_index, atom_id, 0, v))
-            else:
-                y = (slot % columns) * SPACING
-                z = zbase + (slot // columns) * SPACING
-                slot += 1
-                half = 0.5 * (2 * kind.radius + START_GAP)
-                lines.append(f"create_atoms {kind.type} single {-half!r} {y!r} {z!r} units box")
-                lines.append(f"create_atoms {kind.type} single {half!r} {y!r} {z!r} units box")
-                sets.append(f"set atom {atom_id + 1} vx {0.5 * v!r}")
-                sets.append(f"set atom {atom_id + 2} vx {-0.5 * v!r}")
-                impacts.append((kind_index, atom_id + 1, atom_id + 2, v))
-                atom_id += 2
+    for kind_index, kind, v, atom_id, y, z in impact_places(kinds, speeds, columns, zbase):
+        if kind.wall:
+            lines.append(f"create_atoms {kind.type} single 0 {y!r} {kind.radius + START_GAP!r} units box")
+            sets.append(f"set atom {atom_id} vz {-v!r}")
+            impacts.append((kind_index, atom_id, 0, v))
+        else:
+            half = 0.5 * (2 * kind.radius + START_GAP)
+            lines.append(f"create_atoms {kind.type} single {-half!r} {y!r} {z!r} units box")
+            lines.append(f"create_atoms {kind.type} single {half!r} {y!r} {z!r} units box")
+            sets.append(f"set atom {atom_id} vx {0.5 * v!r}")
+            sets.append(f"set atom {atom_id + 1} vx {-0.5 * v!r}")
+            impacts.append((kind_index, atom_id, atom_id + 1, v))
     for kind in kinds:
         lines.append(f"set type {kind.type} diameter {2 * kind.radius!r} density {kind.density!r}")
     lines += sets

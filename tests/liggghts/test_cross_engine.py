@@ -15,6 +15,7 @@ from __future__ import annotations
 import os
 import subprocess
 
+import golden
 import numpy as np
 from conftest import BUILD
 from decks import header as liggghts_header
@@ -98,6 +99,17 @@ def run_lammps(workdir, text: str | None = None):
     assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
 
 
+def worst_deviations(a: np.ndarray, b: np.ndarray, names) -> dict[str, float]:
+    """Largest |a - b| over two trajectories (frames, atoms, id + golden.QUANTITIES columns) per quantity,
+    over the largest |a| of that quantity."""
+    worst = {}
+    for name in names:
+        cols = golden.QUANTITIES[name]
+        scale = np.abs(a[:, :, cols]).max()
+        worst[name] = np.abs(a[:, :, cols] - b[:, :, cols]).max() / scale
+    return worst
+
+
 def test_lammps_and_liggghts_give_the_same_trajectory(liggghts, tmp_path):
     assert (BUILD / "lmp").exists() and (BUILD / "adpackplugin.so").exists(), "run scripts/setup.sh (LAMMPS)"
     run_lammps(tmp_path / "lammps")
@@ -110,16 +122,7 @@ def test_lammps_and_liggghts_give_the_same_trajectory(liggghts, tmp_path):
     assert gap.min() < 0 and gap[-1] > 0, "the pair must collide and separate"
     assert a[:, 0, 3].min() < RADIUS, "sphere 1 must be pressed into the wall"
     assert np.abs(a[:, :, 13:16]).max() > 0, "torques (sliding, rolling, twisting) must act"
-    worst = {}
-    for name, cols in {
-        "position": slice(1, 4),
-        "velocity": slice(4, 7),
-        "angular velocity": slice(7, 10),
-        "force": slice(10, 13),
-        "torque": slice(13, 16),
-    }.items():
-        scale = np.abs(a[:, :, cols]).max()
-        worst[name] = np.abs(a[:, :, cols] - b[:, :, cols]).max() / scale
+    worst = worst_deviations(a, b, ("position", "velocity", "angular velocity", "force", "torque"))
     print(
         "LAMMPS vs LIGGGHTS, largest deviation over the trajectory / scale: "
         + ", ".join(f"{k} {v:.2e}" for k, v in worst.items())
@@ -213,14 +216,6 @@ def test_many_spheres_landing_agree_in_both_engines(liggghts, tmp_path):
     landed = a[-1, :, 3] < 20 * RADIUS
     assert landed.mean() > 0.9, "the spheres must have landed and piled up"
     assert np.abs(a[-1, landed, 6]).max() < 0.2, "and the landed ones be nearly at rest"
-    worst = {}
-    for name, cols in {
-        "position": slice(1, 4),
-        "velocity": slice(4, 7),
-        "force": slice(10, 13),
-        "torque": slice(13, 16),
-    }.items():
-        scale = np.abs(a[:, :, cols]).max()
-        worst[name] = np.abs(a[:, :, cols] - b[:, :, cols]).max() / scale
+    worst = worst_deviations(a, b, ("position", "velocity", "force", "torque"))
     print("150 spheres landing, LAMMPS vs LIGGGHTS / scale: " + ", ".join(f"{k} {v:.2e}" for k, v in worst.items()))
     assert max(worst.values()) < 1e-9

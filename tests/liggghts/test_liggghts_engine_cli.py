@@ -21,6 +21,13 @@ def _lammps_tools() -> list[str]:
     return ["--lmp", str((BUILD / "lmp").resolve()), "--plugin", str((BUILD / "adpackplugin.so").resolve())]
 
 
+def _run_deposition(liggghts, out, n: int, *options: str) -> int:
+    """``adpack run deposition --engine liggghts`` of n spheres at stiffness_scale 0.01 into out; its exit code."""
+    argv = ["run", "deposition", "--engine", "liggghts", "--N", str(n), "--stiffness_scale", "0.01", *options,
+            "--out", str(out), "--liggghts", str(liggghts.binary)]  # fmt: skip
+    return cli.main(argv)
+
+
 def test_collision_restitution_equals_the_lammps_engines(liggghts, tmp_path, capsys):
     # An adhesive head-on bounce through necking and break (w = 0.03, V = 1 m/s = 6.3 v*), undamped (e = 1):
     # both engines call the same core with the same velocity Verlet, so with LAMMPS's dt and gap the
@@ -53,9 +60,7 @@ def test_tiny_deposition_then_analyze_gives_a_finite_phi(liggghts, tmp_path, cap
     # 20 spheres at the reduced stiffness of the LAMMPS deck's auto rule (0.01) and a loose speed criterion:
     # a few seconds. The deck writes params.json and final_atoms.dump, and no contact dump.
     out = tmp_path / "deposition"
-    argv = ["run", "deposition", "--engine", "liggghts", "--N", "20", "--stiffness_scale", "0.01",
-            "--settle_speed", "0.5", "--out", str(out), "--liggghts", str(liggghts.binary)]  # fmt: skip
-    assert cli.main(argv) == 0
+    assert _run_deposition(liggghts, out, 20, "--settle_speed", "0.5") == 0
     printed = capsys.readouterr().out
     assert "adpack deposition (LIGGGHTS): settled" in printed
     params = json.loads((out / "params.json").read_text())
@@ -75,9 +80,7 @@ def test_tiny_deposition_then_analyze_gives_a_finite_phi(liggghts, tmp_path, cap
 def test_a_deck_error_fails_the_run_though_liggghts_exits_0(liggghts, tmp_path, capsys):
     # The step limit: the deck prints an ERROR line and still writes final_atoms.dump (LIGGGHTS has no quit N).
     out = tmp_path / "limit"
-    argv = ["run", "deposition", "--engine", "liggghts", "--N", "3", "--stiffness_scale", "0.01",
-            "--max_steps", "3000", "--out", str(out), "--liggghts", str(liggghts.binary)]  # fmt: skip
-    assert cli.main(argv) == 1
+    assert _run_deposition(liggghts, out, 3, "--max_steps", "3000") == 1
     err = capsys.readouterr().err
     assert "step limit 3000 reached" in err and "an ERROR line, exit 0" in err
     assert json.loads((out / "run.json").read_text())["returncode"] == 1

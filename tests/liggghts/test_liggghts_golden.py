@@ -22,18 +22,8 @@ from __future__ import annotations
 import math
 
 import golden
-import numpy as np
 import pytest
 from decks import header, materials, model
-
-TOLERANCE = 1e-10
-QUANTITIES = {
-    "position": slice(1, 4),
-    "velocity": slice(4, 7),
-    "angular velocity": slice(7, 10),
-    "force": slice(10, 13),
-    "torque": slice(13, 16),
-}
 
 
 def words_to_dict(text: str) -> dict[str, str]:
@@ -84,14 +74,7 @@ def script(case: golden.GoldenCase, processors: str = "") -> str:
         f"pair_style gran {model_string}",
         "pair_coeff * *",
     ]
-    for atom in case.atoms:
-        lines.append(f"create_atoms {int(atom[1])} single {atom[4]!r} {atom[5]!r} {atom[6]!r} units box")
-    for atom in case.atoms:
-        k = int(atom[0])
-        lines.append(
-            f"set atom {k} diameter {2 * atom[2]!r} mass {atom[3]!r} vx {atom[7]!r} vy {atom[8]!r} "
-            f"vz {atom[9]!r} omegax {atom[10]!r} omegay {atom[11]!r} omegaz {atom[12]!r}"
-        )
+    lines += golden.atom_lines(case, units_box=True, omega_components=True)
     if wall is not None:
         mstring, _, extra = model_string.partition(" rolling_friction ")
         rolling_word, _, settings = extra.partition(" ")
@@ -114,16 +97,7 @@ def script(case: golden.GoldenCase, processors: str = "") -> str:
 def assert_matches(case: golden.GoldenCase, workdir) -> float:
     from scene import read_last_dump
 
-    final = read_last_dump(workdir / "final.dump")
-    assert final.shape == case.final.shape
-    assert np.array_equal(final[:, 0], case.final[:, 0])
-    worst = 0.0
-    for name, columns in QUANTITIES.items():
-        scale = max(np.abs(case.final[:, columns]).max(), 1e-300)
-        deviation = np.abs(final[:, columns] - case.final[:, columns]).max() / scale
-        worst = max(worst, deviation)
-        assert deviation <= TOLERANCE, f"{case.name}: {name} off by {deviation:.3g} of its scale"
-    return worst
+    return golden.assert_final_matches(case, read_last_dump(workdir / "final.dump"))
 
 
 def test_the_cases_run_here_exercise_the_law():

@@ -9,7 +9,7 @@
 """
 
 import pytest
-from impacts import ImpactType, bisect_critical_speeds
+from impacts import ImpactType, bisect_critical_speeds, round_runner
 from liggghts_impacts import final_state, impact_script, stuck_flags
 from scene import DENSITY, RADIUS, equal_spheres
 
@@ -47,17 +47,14 @@ def test_sticking_velocities_of_the_table(liggghts, tmp_path):
     kinds = [ImpactType(1, RADIUS, DENSITY), ImpactType(2, RADIUS, DENSITY), ImpactType(3, RADIUS, DENSITY)]
     e = [[1.0, 1.0, 1.0], [1.0, 0.5, 1.0], [1.0, 1.0, 0.9]]  # the diagonal is what the impacts use
     steps = int(DURATION_T_STAR * pair.t_star / DT)
-    counter = iter(range(100))
-
-    def run_round(speed_lists):
-        workdir = tmp_path / f"round{next(counter)}"
-        script, impacts = impact_script(kinds, speed_lists, "break neck", {"e": e}, DT, steps)
-        liggghts.run(script, workdir)
-        flags = stuck_flags(workdir, impacts, kinds, [pair.delta_C] * 3)
-        per_kind = [[] for _ in kinds]
-        for (kind_index, *_), flag in zip(impacts, flags):
-            per_kind[kind_index].append(flag)
-        return per_kind
+    run_round = round_runner(
+        tmp_path,
+        liggghts,
+        kinds,
+        [pair.delta_C] * 3,
+        lambda speed_lists: impact_script(kinds, speed_lists, "break neck", {"e": e}, DT, steps),
+        stuck_flags,
+    )
 
     brackets = [(INITIAL_BRACKET[0] * pair.v_star, INITIAL_BRACKET[1] * pair.v_star)] * 3
     final = bisect_critical_speeds(run_round, brackets, PER_ROUND, ROUNDS)
@@ -82,17 +79,14 @@ def test_sticking_velocity_pulloff_rule_pair_and_wall(liggghts, tmp_path):
     kinds = [ImpactType(1, RADIUS, DENSITY), ImpactType(2, RADIUS, DENSITY, wall=True)]
     scales = [pair, wall]
     steps = int(DURATION_T_STAR * max(s.t_star for s in scales) / DT)
-    counter = iter(range(100))
-
-    def run_round(speed_lists):
-        workdir = tmp_path / f"round{next(counter)}"
-        script, impacts = impact_script(kinds, speed_lists, "break pulloff", {}, DT, steps)
-        liggghts.run(script, workdir)
-        flags = stuck_flags(workdir, impacts, kinds, [-PULLOFF_OVERLAP_RATIO * s.delta_C for s in scales])
-        per_kind = [[] for _ in kinds]
-        for (kind_index, *_), flag in zip(impacts, flags):
-            per_kind[kind_index].append(flag)
-        return per_kind
+    run_round = round_runner(
+        tmp_path,
+        liggghts,
+        kinds,
+        [-PULLOFF_OVERLAP_RATIO * s.delta_C for s in scales],
+        lambda speed_lists: impact_script(kinds, speed_lists, "break pulloff", {}, DT, steps),
+        stuck_flags,
+    )
 
     brackets = [(INITIAL_BRACKET[0] * s.v_star, INITIAL_BRACKET[1] * s.v_star) for s in scales]
     final = bisect_critical_speeds(run_round, brackets, PER_ROUND, ROUNDS)

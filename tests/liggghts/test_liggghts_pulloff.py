@@ -11,11 +11,11 @@ tensile value (-F_C), the overlap of the break (-delta_C with `break neck`, -3^(
 import numpy as np
 import pytest
 from decks import header, materials, model
+from pulloff_checks import check_pulloff
 from scene import (
     EQUILIBRIUM_OVERLAP_RATIO,
     PULLOFF_OVERLAP_RATIO,
     RADIUS,
-    contact_radius_ratio,
     equal_spheres,
     read_dump_frames,
 )
@@ -71,27 +71,7 @@ def run_pulloff(liggghts, workdir, break_rule, np_ranks=1):
 def test_pulloff_force_and_break_point(liggghts, tmp_path, break_rule, break_ratio):
     s, d = run_pulloff(liggghts, tmp_path, break_rule)
     alive = d["force"] != 0.0
-    assert alive[0] and not alive[-1], "the contact must exist at the start and break by the end"
-    first_dead = int(np.argmin(alive))
-    assert alive[:first_dead].all() and not alive[first_dead:].any(), "broken contacts must stay broken"
-
-    # (9.8): the most tensile force is -F_C
-    min_force = d["force"].min()
-    print(f"LIGGGHTS {break_rule}: min F / F_C = {min_force / s.F_C:.7f}")
-    assert min_force / s.F_C == pytest.approx(-1.0, rel=1e-3)
-
-    # D1: the break between the last live and the first dead sample
-    last_live = d["overlap"][first_dead - 1] / s.delta_C
-    first_dead_ratio = d["overlap"][first_dead] / s.delta_C
-    print(f"LIGGGHTS {break_rule}: breaks between delta/delta_C = {last_live:.5f} and {first_dead_ratio:.5f}")
-    assert first_dead_ratio <= break_ratio < last_live
-    assert 0.5 * (last_live + first_dead_ratio) == pytest.approx(break_ratio, abs=0.01)
-
-    # §2: F(delta) on the JKR curve at every live sample, the neck included
-    ratios = d["overlap"][alive] / s.delta_C
-    x = np.array([contact_radius_ratio(ov) for ov in ratios])
-    expected = s.F_C * (4 * x**3 - 4 * x**1.5)
-    assert np.max(np.abs(d["force"][alive] - expected)) < 1e-7 * s.F_C
+    _, ratios, _ = check_pulloff(s, d, alive, break_ratio, f"LIGGGHTS {break_rule}", "breaks between")
     assert (ratios < 0).sum() > 100, "the neck (delta < 0) must be crossed through surfacesClose"
     # Newton's third law on the pair
     assert np.max(np.abs(d["force"] + d["force_1"])) < 1e-12 * s.F_C

@@ -1,0 +1,20 @@
+"""Running an engine binary (LAMMPS or LIGGGHTS) under the test fixtures: the MPI environment and the
+subprocess call, shared by tests/integration/conftest.py and tests/liggghts/conftest.py."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+from pathlib import Path
+
+
+def run_engine(cmd: list[str], workdir: Path, timeout: float) -> tuple[int, str]:
+    """Runs cmd in workdir with Open MPI allowed as root and oversubscribed; (exit code, stdout + stderr)."""
+    env = dict(
+        os.environ,
+        OMPI_ALLOW_RUN_AS_ROOT="1",
+        OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+        OMPI_MCA_rmaps_base_oversubscribe="1",
+    )
+    proc = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=timeout)
+    return proc.returncode, proc.stdout + proc.stderr

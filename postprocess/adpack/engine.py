@@ -140,13 +140,24 @@ class EngineError(Exception):
     """An engine that cannot be used (unknown, not built, or missing a launcher); the message says why."""
 
 
+def _built_engine(name: str, label: str, binary: str, **fields) -> Engine:
+    """An engine whose executable scripts/setup*.sh puts at build/<binary>: labelled "<label> (<binary>)",
+    overridden by $ADPACK_<BINARY> or --<binary>."""
+    return Engine(
+        name=name,
+        label=f"{label} ({binary})",
+        executable_env=f"ADPACK_{binary.upper()}",
+        executable_default=scenes.REPO_ROOT / "build" / binary,
+        executable_option=binary,
+        **fields,
+    )
+
+
 #: LAMMPS with the adpack plugin (pair style jkr/marshall), the decks of inputs/
-LAMMPS = Engine(
-    name="lammps",
-    label="LAMMPS (lmp)",
-    executable_env="ADPACK_LMP",
-    executable_default=scenes.REPO_ROOT / "build" / "lmp",
-    executable_option="lmp",
+LAMMPS = _built_engine(
+    "lammps",
+    "LAMMPS",
+    "lmp",
     plugin_env="ADPACK_PLUGIN",
     plugin_default=scenes.REPO_ROOT / "build" / "adpackplugin.so",
     deck_folder=scenes.inputs_dir,
@@ -165,12 +176,10 @@ LAMMPS = Engine(
 
 #: LIGGGHTS 3.8.0 with the jkr/marshall models compiled in (scripts/setup_liggghts.sh), the decks of
 #: inputs/liggghts/ (plugin/liggghts/README.md)
-LIGGGHTS = Engine(
-    name="liggghts",
-    label="LIGGGHTS (liggghts)",
-    executable_env="ADPACK_LIGGGHTS",
-    executable_default=scenes.REPO_ROOT / "build" / "liggghts",
-    executable_option="liggghts",
+LIGGGHTS = _built_engine(
+    "liggghts",
+    "LIGGGHTS",
+    "liggghts",
     deck_folder=scenes.liggghts_inputs_dir,
     decks=scenes.LIGGGHTS_SCENE_DECKS,
     snippets=(scenes.LIGGGHTS_MATERIALS_SNIPPET,),

@@ -44,6 +44,18 @@ LAMMPS_CASES = {
 }
 
 
+def run_tail(side: float, steps: int) -> str:
+    """The end of both engines' inputs: neighbor list, the same initial velocity ramps, timestep and run."""
+    return f"""neighbor {0.2 * RADIUS!r} bin
+neigh_modify delay 0
+velocity all ramp vx -1e-3 1e-3 z 0 {side!r} sum yes units box
+velocity all ramp vy -1e-3 1e-3 x 0 {side!r} sum yes units box
+velocity all ramp vz -1e-3 1e-3 y 0 {side!r} sum yes units box
+timestep 1e-11
+run {steps}
+"""
+
+
 def liggghts_input(n: int, steps: int, model: str) -> str:
     m = MATERIAL
     side = n * SPACING
@@ -69,14 +81,7 @@ fix m7 all property/global coefficientRollingFriction peratomtypepair 1 0.1
 fix m8 all property/global cohesionEnergyDensity peratomtypepair 1 1e5
 pair_style gran {model}
 pair_coeff * *
-neighbor {0.2 * RADIUS!r} bin
-neigh_modify delay 0
-velocity all ramp vx -1e-3 1e-3 z 0 {side!r} sum yes units box
-velocity all ramp vy -1e-3 1e-3 x 0 {side!r} sum yes units box
-velocity all ramp vz -1e-3 1e-3 y 0 {side!r} sum yes units box
-timestep 1e-11
-run {steps}
-"""
+{run_tail(side, steps)}"""
 
 
 def lammps_input(n: int, steps: int, keywords: str) -> str:
@@ -98,14 +103,7 @@ set type 1 density 2500
 plugin load {REPO / 'build' / 'adpackplugin.so'}
 pair_style jkr/marshall {keywords}
 pair_coeff * * {words}
-neighbor {0.2 * RADIUS!r} bin
-neigh_modify delay 0
-velocity all ramp vx -1e-3 1e-3 z 0 {side!r} sum yes units box
-velocity all ramp vy -1e-3 1e-3 x 0 {side!r} sum yes units box
-velocity all ramp vz -1e-3 1e-3 y 0 {side!r} sum yes units box
-timestep 1e-11
-run {steps}
-"""
+{run_tail(side, steps)}"""
 
 
 def run(binary: Path, text: str, workdir: Path) -> str:

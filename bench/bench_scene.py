@@ -39,6 +39,7 @@ sys.path.insert(0, str(REPO / "postprocess"))
 
 from adpack.pipeline import AnalysisOptions, analyse_run  # noqa: E402
 from adpack.scenes import injection_speed_for  # noqa: E402
+from lammps_timing import git_revision, lammps_version  # noqa: E402
 
 BEGIN_MARK = "<!-- bench_scene:begin -->"
 END_MARK = "<!-- bench_scene:end -->"
@@ -173,25 +174,6 @@ def mean_se(values: list[float | None]) -> tuple[float, float, float]:
     return statistics.fmean(data), sd / math.sqrt(len(data)), sd
 
 
-def lammps_version() -> str:
-    lmp = REPO / "build" / "lmp"
-    try:
-        text = subprocess.run([str(lmp), "-h"], capture_output=True, text=True, timeout=60).stdout
-    except OSError:
-        return "unknown"
-    for line in text.splitlines():
-        if line.startswith("Large-scale Atomic/Molecular Massively Parallel Simulator"):
-            return line.split(" - ", 1)[-1].strip()
-    return "unknown"
-
-
-def git_revision() -> str:
-    proc = subprocess.run(["git", "-C", str(REPO), "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
-    dirty = subprocess.run(["git", "-C", str(REPO), "status", "--porcelain", "--untracked-files=no"],
-                           capture_output=True, text=True).stdout.strip()
-    return proc.stdout.strip() + ("+dirty" if dirty else "")
-
-
 def table(records: list[RunRecord], cases: list[Case], settings: list[Setting], N: int, n_seeds: int) -> str:
     """The markdown table of the report."""
     lines = [f"N = {N}, {n_seeds} seeds per row (mean ± standard error); wall = median wall time of one run "
@@ -314,7 +296,8 @@ def main() -> None:
         record.extra["N"] = args.N
         records.append(record)
     text = table(records, cases, settings, args.N, len(seeds))
-    meta = {"git": git_revision(), "host": platform.node(), "cpus": os.cpu_count(), "lammps": lammps_version(),
+    meta = {"git": git_revision(), "host": platform.node(), "cpus": os.cpu_count(),
+            "lammps": lammps_version(REPO / "build" / "lmp"),
             "load_before": load_before, "load_after": os.getloadavg(), "jobs": args.jobs, "N": args.N,
             # the command as typed, with the run folder written as OUT (no machine paths in reports)
             "command": " ".join([Path(sys.argv[0]).name, *sys.argv[1:]]).replace(str(args.out), "OUT"),

@@ -16,17 +16,12 @@ import argparse
 import statistics
 from pathlib import Path
 
-from lammps_timing import (REPO, finish_metadata, load_summary, metadata, rotated, run_lammps, sample_load,
-                           scrub_path, write_json)
+from lammps_timing import (LATTICE_EFFECTS, LATTICE_OURS, LATTICE_SCENE, REPO, finish_metadata, load_summary,
+                           metadata, rotated, run_lammps, sample_load, scrub_path, write_json)
 
-SCENE = REPO / "bench" / "lattice_box.lmp"
-OURS = REPO / "bench" / "pair_jkr_marshall.lmp"
-EFFECTS = {
-    "full": "adhesion on damping on sliding on rolling on twisting on",
-    "jkr-damping-sliding-rolling": "adhesion on damping on sliding on rolling on twisting off",
-    "jkr-damping": "adhesion on damping on sliding off rolling off twisting off",
-    "hertz": "adhesion off damping off sliding off rolling off twisting off",
-}
+SCENE = LATTICE_SCENE
+OURS = LATTICE_OURS
+EFFECTS = LATTICE_EFFECTS
 
 
 def main() -> None:

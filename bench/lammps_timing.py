@@ -24,6 +24,16 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 LMP = Path(os.environ.get("ADPACK_LMP", REPO / "build" / "lmp"))
+
+#: the lattice-box scene of compare_builds.py and profile_breakdown.py, its pair_style deck, and the effect sets
+LATTICE_SCENE = REPO / "bench" / "lattice_box.lmp"
+LATTICE_OURS = REPO / "bench" / "pair_jkr_marshall.lmp"
+LATTICE_EFFECTS = {
+    "full": "adhesion on damping on sliding on rolling on twisting on",
+    "jkr-damping-sliding-rolling": "adhesion on damping on sliding on rolling on twisting off",
+    "jkr-damping": "adhesion on damping on sliding off rolling off twisting off",
+    "hertz": "adhesion off damping off sliding off rolling off twisting off",
+}
 PLUGIN = Path(os.environ.get("ADPACK_PLUGIN", REPO / "build" / "adpackplugin.so"))
 
 _LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
@@ -118,10 +128,10 @@ def rotated(items: list, shift: int) -> list:
     return items[shift:] + items[:shift]
 
 
-def lammps_version() -> str:
+def lammps_version(lmp: Path = LMP) -> str:
     """The version string of ``lmp -h`` (for scripts whose runs do not keep the log)."""
     try:
-        text = subprocess.run([str(LMP), "-h"], capture_output=True, text=True, timeout=60).stdout
+        text = subprocess.run([str(lmp), "-h"], capture_output=True, text=True, timeout=60).stdout
     except OSError:
         return "unknown"
     for line in text.splitlines():

@@ -23,16 +23,12 @@ import subprocess
 import tempfile
 from pathlib import Path
 
-from lammps_timing import LMP, REPO, finish_metadata, load_summary, metadata, parse_log, write_json
+from lammps_timing import (LATTICE_EFFECTS, LATTICE_OURS, LATTICE_SCENE, LMP, REPO, finish_metadata, load_summary,
+                           metadata, parse_log, write_json)
 
-SCENE = REPO / "bench" / "lattice_box.lmp"
-OURS = REPO / "bench" / "pair_jkr_marshall.lmp"
-EFFECTS = {
-    "full": "adhesion on damping on sliding on rolling on twisting on",
-    "jkr-damping-sliding-rolling": "adhesion on damping on sliding on rolling on twisting off",
-    "jkr-damping": "adhesion on damping on sliding off rolling off twisting off",
-    "hertz": "adhesion off damping off sliding off rolling off twisting off",
-}
+SCENE = LATTICE_SCENE
+OURS = LATTICE_OURS
+EFFECTS = LATTICE_EFFECTS
 
 #: frames that only carry arithmetic for their caller: attribution goes to the next outer frame
 PASS_THROUGH = re.compile(r"(vec3\.hpp|stl_\w+\.h|cmath|math\.h|basic_string\.h|move\.h)$")

@@ -5,7 +5,21 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from scene import contact_radius_ratio
+from scene import EQUILIBRIUM_OVERLAP_RATIO, PULLOFF_OVERLAP_RATIO, contact_radius_ratio, equal_spheres
+
+PULL_SPEED = 1.0  # m/s; irrelevant for the force without damping
+STEP_OVERLAP_RATIO = 0.002  # overlap change per step in units of delta_C
+
+
+def pulloff_schedule(break_rule: str):
+    """(JkrScales of the pair, dt, start overlap, steps) of a pull at PULL_SPEED from the equilibrium overlap
+    to 0.2 delta_C past the break of ``break_rule``, STEP_OVERLAP_RATIO delta_C per step."""
+    s = equal_spheres()
+    dt = STEP_OVERLAP_RATIO * s.delta_C / PULL_SPEED
+    start_overlap = EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
+    end_ratio = -1.0 if break_rule == "neck" else PULLOFF_OVERLAP_RATIO
+    steps = int((EQUILIBRIUM_OVERLAP_RATIO - end_ratio + 0.2) / STEP_OVERLAP_RATIO)
+    return s, dt, start_overlap, steps
 
 
 def check_pulloff(s, d: dict, alive: np.ndarray, break_ratio: float, label: str, breaks: str):

@@ -9,27 +9,18 @@ along the way, and single() (compute pair/local) against the force the pair styl
 
 import numpy as np
 import pytest
-from pulloff_checks import check_pulloff
+from pulloff_checks import PULL_SPEED, check_pulloff, pulloff_schedule
 from scene import (
-    EQUILIBRIUM_OVERLAP_RATIO,
     PULLOFF_OVERLAP_RATIO,
     RADIUS,
-    equal_spheres,
     header,
     material_words,
     read_table,
 )
 
-PULL_SPEED = 1.0  # m/s; irrelevant for the force without damping
-STEP_OVERLAP_RATIO = 0.002  # overlap change per step in units of delta_C
-
 
 def run_pulloff(lammps, tmp_path, break_rule):
-    s = equal_spheres()
-    dt = STEP_OVERLAP_RATIO * s.delta_C / PULL_SPEED
-    start_overlap = EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
-    end_ratio = -1.0 if break_rule == "neck" else PULLOFF_OVERLAP_RATIO
-    steps = int((EQUILIBRIUM_OVERLAP_RATIO - end_ratio + 0.2) / STEP_OVERLAP_RATIO)
+    s, dt, start_overlap, steps = pulloff_schedule(break_rule)
     script = (
         header((-4 * RADIUS, 8 * RADIUS, -3 * RADIUS, 3 * RADIUS, -3 * RADIUS, 3 * RADIUS))
         + f"""

@@ -11,25 +11,16 @@ tensile value (-F_C), the overlap of the break (-delta_C with `break neck`, -3^(
 import numpy as np
 import pytest
 from decks import header, materials, model
-from pulloff_checks import check_pulloff
+from pulloff_checks import PULL_SPEED, check_pulloff, pulloff_schedule
 from scene import (
-    EQUILIBRIUM_OVERLAP_RATIO,
     PULLOFF_OVERLAP_RATIO,
     RADIUS,
-    equal_spheres,
     read_dump_frames,
 )
 
-PULL_SPEED = 1.0  # m/s
-STEP_OVERLAP_RATIO = 0.002  # overlap change per step in units of delta_C
-
 
 def pulloff_script(break_rule: str, processors: str = "") -> tuple[str, object]:
-    s = equal_spheres()
-    dt = STEP_OVERLAP_RATIO * s.delta_C / PULL_SPEED
-    start_overlap = EQUILIBRIUM_OVERLAP_RATIO * s.delta_C
-    end_ratio = -1.0 if break_rule == "neck" else PULLOFF_OVERLAP_RATIO
-    steps = int((EQUILIBRIUM_OVERLAP_RATIO - end_ratio + 0.2) / STEP_OVERLAP_RATIO)
+    s, dt, start_overlap, steps = pulloff_schedule(break_rule)
     # x from -3r to 5r: with processors 2 1 1 the ranks meet at x = r, between the two centres
     text = (
         header((-3 * RADIUS, 5 * RADIUS, -3 * RADIUS, 3 * RADIUS, -3 * RADIUS, 3 * RADIUS), processors=processors)

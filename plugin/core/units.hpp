@@ -28,7 +28,5 @@ inline UnitNames unit_names(const char* style) {
   return {"tau", "sigma", "sigma/tau", "epsilon/sigma", "epsilon", "epsilon/sigma^3"};  // lj (reduced units)
 }
 
-inline UnitNames si_units() { return unit_names("si"); }
-
 }  // namespace core
 }  // namespace adpack

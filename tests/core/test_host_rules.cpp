@@ -439,7 +439,7 @@ TEST(Units, WordsOfEachStyleAndReducedUnitsOtherwise) {
   EXPECT_STREQ(si.speed, "m/s");
   EXPECT_STREQ(si.force, "N");
   EXPECT_STREQ(si.torque, "N m");
-  EXPECT_STREQ(si_units().time, "s");
+  EXPECT_STREQ(si.pressure, "Pa");
   EXPECT_STREQ(unit_names("cgs").force, "dyne");
   EXPECT_STREQ(unit_names("micro").time, "us");
   EXPECT_STREQ(unit_names("nano").length, "nm");

@@ -16,12 +16,15 @@ struct Effects {
   static constexpr bool sliding = Sliding;    // §5
   static constexpr bool rolling = Rolling;    // §6
   static constexpr bool twisting = Twisting;  // §7
-  // The springs only: whether the contact is alive (§3) is the host's flag (ContactInput::was_touching,
-  // ContactOutput::touching), kept once, where the host keeps its neighbour data.
+  // The springs and the JKR root only: whether the contact is alive (§3) is the host's flag
+  // (ContactInput::was_touching, ContactOutput::touching), kept once, where the host keeps its neighbour data.
   static constexpr int sliding_slot = 0;                            // ξ_S, 3 doubles if Sliding
   static constexpr int rolling_slot = 3 * Sliding;                  // ξ_R, 3 doubles if Rolling
   static constexpr int twisting_slot = rolling_slot + 3 * Rolling;  // ξ_Q, 1 double if Twisting
-  static constexpr int history_size = twisting_slot + Twisting;
+  // u = sqrt(a) of the last step, 1 double if Adhesion: the start of the JKR inversion (2.8); 0 when the
+  // contact is new (the inversion then uses (2.7)). Not a spring: symmetric under i <-> j.
+  static constexpr int root_slot = twisting_slot + Twisting;
+  static constexpr int history_size = root_slot + Adhesion;
 };
 
 // The same choice at run time (from the host's keywords).
@@ -30,7 +33,7 @@ struct EffectFlags {
 };
 
 constexpr int history_size(EffectFlags f) {
-  return 3 * (f.sliding ? 1 : 0) + 3 * (f.rolling ? 1 : 0) + (f.twisting ? 1 : 0);
+  return 3 * (f.sliding ? 1 : 0) + 3 * (f.rolling ? 1 : 0) + (f.twisting ? 1 : 0) + (f.adhesion ? 1 : 0);
 }
 
 namespace detail {

@@ -81,6 +81,32 @@ inline double jkr_contact_radius(double delta, double delta_C_cubed, double R) {
   return six_pow_minus_two_thirds * (A + std::sqrt(inner > 0.0 ? inner : 0.0));  // a0 x
 }
 
+// (2.8), the contact loop's inversion of (2.4) for a contact that was alive last step. In u = sqrt(a),
+// δ = a²/R - sqrt(2π w a / E) is the quartic g(u) = u⁴ - cR u - Rδ = 0 with c = sqrt(2π w / E).
+// g is convex for u > 0 and increasing where g'(u) = 4u³ - cR > 0, which is exactly the physical branch
+// (dδ/dx > 0, §2): it has one root there, the root (2.7) gives, and Newton's method started anywhere on
+// that branch stays on it and converges to it (from the left the first step lands right of the root, from
+// the right it descends monotonically). Started from the previous step's root it needs 1-3 steps, which
+// replace the cube root, four square roots and two divisions of (2.7). It stops when the error Newton
+// predicts after its last step, (g''/2g') s² = 6u² s² / g', is below 1e-16 u, i.e. at rounding.
+// Returns 0, and the caller uses (2.7), for a start u <= 0 (a new contact), a slope that is not positive
+// (only next to the break point δ = -δ_C, where g' -> 0) or no convergence within the step limit.
+constexpr int jkr_newton_max_steps = 6;
+inline double jkr_root_from_previous(double delta, double c, double R, double u) {
+  if (!(u > 0.0)) return 0.0;
+  const double cR = c * R;
+  const double dR = delta * R;
+  for (int k = 0; k < jkr_newton_max_steps; ++k) {
+    const double u2 = u * u;
+    const double slope = 4.0 * u2 * u - cR;
+    if (!(slope > 0.0)) return 0.0;
+    const double step = (u2 * u2 - cR * u - dR) / slope;
+    u -= step;
+    if (6.0 * u2 * step * step <= 1e-16 * u * slope) return u;
+  }
+  return 0.0;
+}
+
 // (2.1) in the dimensional form (2.4): F_ne = 4E a³/(3R) - sqrt(8π w E a³). The adhesive term equals
 // 4 F_C x^{3/2}, which is also the rolling stiffness k_R of (6.4).
 inline double jkr_adhesive_force(double E_eff, double w, double contact_radius) {

@@ -230,8 +230,10 @@ inline std::string check_material(const MaterialInput& input) {
 
 // The pair style's settings as doubles, for a host's restart file: a layout version first, then every
 // setting. decode() returns false (and leaves `settings` alone) for a record of another layout.
+// Version 2: the history gained the JKR root of (2.8) (effects.hpp), so a restart file of version 1
+// holds per-contact histories of the old length, which must not be read as the new layout.
 constexpr int settings_record_size = 12;
-constexpr double settings_record_version = 1.0;
+constexpr double settings_record_version = 2.0;
 
 inline std::array<double, settings_record_size> encode(const PairStyleSettings& s) {
   const ModelSettings& m = s.model;

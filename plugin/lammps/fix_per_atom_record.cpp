@@ -2,6 +2,7 @@
 #include "fix_per_atom_record.h"
 
 #include "atom.h"
+#include "error.h"
 #include "memory.h"
 
 using namespace LAMMPS_NS;
@@ -79,6 +80,12 @@ void FixPerAtomRecord::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  const int stored = static_cast<int>(extra[nlocal][m]) - 1;
+  if (stored != width)
+    error->one(FLERR,
+               "fix {} {}: the restart file holds {} values per atom, this fix needs {}: it was written with other "
+               "effect keywords or by another adpack version",
+               style, id, stored, width);
   m++;
   for (int k = 0; k < width; k++) record[nlocal][k] = extra[nlocal][m++];
 }

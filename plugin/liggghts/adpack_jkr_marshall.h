@@ -7,7 +7,7 @@
      Setting, so values and messages are the core's;
    - materials: youngsModulus, poissonsRatio (peratomtype), coefficientRestitution, coefficientFriction,
      workOfAdhesion, criticalRollingAngle (peratomtypepair) from fix property/global, mixed by D9;
-   - history: the springs of the chosen effects (core layout) plus the touch flag, which LIGGGHTS does not
+   - history: the core's (the springs of the chosen effects and the JKR root, core layout) plus the touch flag, which LIGGGHTS does not
      keep for primitive walls (contact_flags is NULL there), so the adapter keeps it as one more history
      value; for sphere pairs the CONTACT_NORMAL_MODEL bit of contact_flags mirrors it so that LIGGGHTS
      keeps the history of a touching (also necked) pair across re-neighbouring;
@@ -148,19 +148,23 @@ class JkrMarshall {
     settings.effects.rolling = marked(cmb, rolling_marker);
     // twisting has no LIGGGHTS slot: it rides with rolling_friction jkr/marshall (physics.md §7)
     settings.effects.twisting = settings.effects.twisting && settings.effects.rolling;
-    // the springs in core order, then the touch flag; the sliding spring flips sign for the partner
-    // (core::history_seen_from_partner), which is LIGGGHTS's newton flag "1"
-    const int n_springs = core::history_size(settings.effects);
-    const int sliding_end = settings.effects.sliding ? 3 : 0;
-    static const char* names[7] = {"jkrm_slide_x", "jkrm_slide_y", "jkrm_slide_z", "jkrm_roll_x",
-                                   "jkrm_roll_y",  "jkrm_roll_z",  "jkrm_twist"};
-    const int first_name = settings.effects.sliding ? 0 : 3;
+    // the core's history in its order (springs, then the JKR root of (2.8)), then the touch flag; the
+    // sliding spring flips sign for the partner (core::history_seen_from_partner), which is LIGGGHTS's
+    // newton flag "1"
+    std::vector<const char*> names;
+    if (settings.effects.sliding) names.insert(names.end(), {"jkrm_slide_x", "jkrm_slide_y", "jkrm_slide_z"});
+    if (settings.effects.rolling) names.insert(names.end(), {"jkrm_roll_x", "jkrm_roll_y", "jkrm_roll_z"});
+    if (settings.effects.twisting) names.push_back("jkrm_twist");
+    if (settings.effects.adhesion) names.push_back("jkrm_root");
+    if (static_cast<int>(names.size()) != core::history_size(settings.effects))
+      lmp->error->all(FLERR, "jkr/marshall: history names do not match the core's layout");
+    const std::size_t sliding_end = settings.effects.sliding ? 3 : 0;
     spring_offset_ = -1;
-    for (int k = 0; k < n_springs; ++k) {
-      const int offset = hsetup->add_history_value(names[first_name + k], k < sliding_end ? "1" : "0");
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const int offset = hsetup->add_history_value(names[k], k < sliding_end ? "1" : "0");
       if (k == 0)
         spring_offset_ = offset;
-      else if (offset != spring_offset_ + k)
+      else if (offset != spring_offset_ + static_cast<int>(k))
         lmp->error->all(FLERR, "jkr/marshall: history values are not contiguous");
     }
     touch_offset_ = hsetup->add_history_value("jkrm_touching", "0");

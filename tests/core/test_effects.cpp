@@ -144,15 +144,25 @@ TEST(EffectsOff, SlidingOffEqualsZeroFriction) {
 }
 
 TEST(EffectsOff, OffEffectsHaveNoHistorySlot) {
-  // The history holds the springs only (the touch flag is the host's): nothing for the normal law.
-  EXPECT_EQ((Effects<true, true, false, false, false>::history_size), 0);
-  EXPECT_EQ((Effects<true, true, true, false, false>::history_size), 3);
+  // The history holds the springs and, with adhesion, the JKR root u of (2.8); the touch flag is the
+  // host's: the Hertz normal law keeps nothing.
+  EXPECT_EQ((Effects<false, true, false, false, false>::history_size), 0);
+  EXPECT_EQ((Effects<true, true, false, false, false>::history_size), 1);
+  EXPECT_EQ((Effects<true, true, false, false, false>::root_slot), 0);
+  EXPECT_EQ((Effects<false, true, true, false, false>::history_size), 3);
+  EXPECT_EQ((Effects<true, true, true, false, false>::history_size), 4);
   EXPECT_EQ((Effects<true, true, true, false, false>::sliding_slot), 0);
   EXPECT_EQ((Effects<true, true, false, true, false>::rolling_slot), 0);
   EXPECT_EQ((Effects<true, true, false, false, true>::twisting_slot), 0);
   EXPECT_EQ((Effects<true, true, true, true, true>::rolling_slot), 3);
   EXPECT_EQ((Effects<true, true, true, true, true>::twisting_slot), 6);
-  EXPECT_EQ((Effects<true, true, true, true, true>::history_size), 7);
+  EXPECT_EQ((Effects<true, true, true, true, true>::root_slot), 7);
+  EXPECT_EQ((Effects<true, true, true, true, true>::history_size), 8);
+  EXPECT_EQ((Effects<false, true, true, true, true>::history_size), 7);
+  for (int bits = 0; bits < 32; ++bits) {
+    const EffectFlags f{(bits & 1) != 0, (bits & 2) != 0, (bits & 4) != 0, (bits & 8) != 0, (bits & 16) != 0};
+    EXPECT_EQ(history_size(f), dispatch_effects(f, [](auto fx) { return decltype(fx)::history_size; })) << bits;
+  }
 }
 
 TEST(Dispatch, PicksTheMatchingInstantiationForAll32Flags) {

@@ -127,6 +127,116 @@ TEST(JkrInversion, DimensionalFormUsedByTheContactLoopAgrees) {
   EXPECT_NEAR(jkr_contact_radius(1e-9, 0.0, 5e-7) / std::sqrt(5e-7 * 1e-9), 1.0, 1e-15);
 }
 
+TEST(JkrNewton, AgreesWithTheClosedFormFromStartsOnTheBranch) {
+  // (2.8) from a start u0 = (1 + eps) u* (u* = sqrt of (2.7)) over the whole range of δ: it returns the
+  // root to rounding, or 0 (then the loop uses (2.7)); it may give up only next to the break point or from
+  // a start far from the root.
+  for (double w : {1e-6, 0.03, 0.5}) {
+    const double E = 5.4945e8, R = 5e-7;
+    const JkrScales s = jkr_scales(E, w, R);
+    const double dC3 = critical_overlap_cubed(E, w, R);
+    const double c = std::sqrt(2.0 * pi * w / E);
+    double worst = 0.0;
+    int gave_up_near = 0;
+    for (int k = 0; k <= 2000; ++k) {
+      const double ov =
+          k < 500 ? -1.0 + std::pow(10.0, -12.0 + 12.0 * k / 500.0) : std::pow(10.0, -6.0 + 12.0 * (k - 500) / 1500.0);
+      const double delta = ov * s.delta_C;
+      const double u_star = std::sqrt(jkr_contact_radius(delta, dC3, R));
+      for (double eps : {0.0, 1e-12, -1e-8, 1e-5, -1e-3, 3e-2, 0.3, 2.0}) {
+        const double u = jkr_root_from_previous(delta, c, R, u_star * (1.0 + eps));
+        if (u == 0.0) {
+          EXPECT_TRUE(ov < -0.99 || std::fabs(eps) > 1e-2) << "ov " << ov << " eps " << eps;
+          gave_up_near += ov < -0.99;
+          continue;
+        }
+        // the closed form itself is accurate to ~3e-15 in a; in u that is half
+        worst = std::max(worst, std::fabs(u / u_star - 1.0));
+        ASSERT_LT(std::fabs(u / u_star - 1.0), ov > -0.9 ? 4e-15 : 1e-9) << "ov " << ov << " eps " << eps;
+      }
+    }
+    EXPECT_GT(worst, 0.0);  // not the same arithmetic as (2.7): this test compares two methods
+    EXPECT_GT(gave_up_near, 0) << "next to ov = -1 the slope test or the step limit must hand over to (2.7)";
+  }
+}
+
+TEST(JkrNewton, ResidualOfTheQuarticAtRounding) {
+  // (2.4) at the returned root: δ - (a²/R - sqrt(2π w a/E)) against the size of the terms, at most a few
+  // ulps, and never worse than the closed form's.
+  const double E = 5.4945e8, w = 0.03, R = 5e-7;
+  const JkrScales s = jkr_scales(E, w, R);
+  const double dC3 = critical_overlap_cubed(E, w, R);
+  const double c = std::sqrt(2.0 * pi * w / E);
+  auto residual = [&](double delta, double u) {
+    const double t1 = u * u * u * u / R, t2 = c * u;
+    return std::fabs(delta - (t1 - t2)) / (t1 + t2 + std::fabs(delta));
+  };
+  double worst_newton = 0.0, worst_closed = 0.0;
+  for (int k = 0; k <= 1000; ++k) {
+    const double delta = s.delta_C * (-0.9 + 1e3 * std::pow(k / 1000.0, 3));
+    const double u_closed = std::sqrt(jkr_contact_radius(delta, dC3, R));
+    const double u = jkr_root_from_previous(delta, c, R, u_closed * (1.0 + 1e-3));
+    ASSERT_GT(u, 0.0) << delta / s.delta_C;
+    worst_newton = std::max(worst_newton, residual(delta, u));
+    worst_closed = std::max(worst_closed, residual(delta, u_closed));
+  }
+  EXPECT_LT(worst_newton, 1e-15);
+  EXPECT_LE(worst_newton, worst_closed);
+}
+
+TEST(JkrNewton, HandsOverToTheClosedFormWhenItCannotVouch) {
+  const double E = 5.4945e8, w = 0.03, R = 5e-7;
+  const JkrScales s = jkr_scales(E, w, R);
+  const double c = std::sqrt(2.0 * pi * w / E);
+  const double delta = 0.5 * s.delta_C;
+  EXPECT_EQ(jkr_root_from_previous(delta, c, R, 0.0), 0.0);  // a new contact
+  EXPECT_EQ(jkr_root_from_previous(delta, c, R, -1e-4), 0.0);
+  EXPECT_EQ(jkr_root_from_previous(delta, c, R, std::numeric_limits<double>::quiet_NaN()), 0.0);
+  // a start on the unstable branch (g' = 4u³ - cR < 0): u³ < cR/4
+  EXPECT_EQ(jkr_root_from_previous(delta, c, R, 0.5 * std::cbrt(c * R / 4.0)), 0.0);
+  // a start a million times too large needs more than the step limit
+  const double u_star = std::sqrt(jkr_contact_radius(delta, critical_overlap_cubed(E, w, R), R));
+  EXPECT_EQ(jkr_root_from_previous(delta, c, R, 1e6 * u_star), 0.0);
+}
+
+TEST(JkrNewton, ContactLoopFollowsTheClosedFormThroughACollision) {
+  // An adhesive head-on collision with damping, in the loop: the history's root (2.8) against the same
+  // run with the root slot cleared before every step (so that each step uses (2.7)); forces agree to
+  // rounding and the stored root is sqrt(a).
+  using Fx = Effects<true, true, false, false, false>;
+  const PairParameters p = same_material(worked_example_material(0.5), DampingRule::exact);
+  const double R = 0.5 * worked_example_radius;
+  const JkrScales s = jkr_scales(p.E_eff, p.w, R);
+  double h_newton[Fx::history_size] = {}, h_closed[Fx::history_size] = {};
+  bool touching = false;
+  const double v = 0.05, dt = 2e-10;
+  double worst = 0.0, F_scale = 0.0;
+  int steps_alive = 0;
+  for (int k = 0; k < 4000; ++k) {
+    // δ(t): in at v, out at v after 2000 steps (a triangle through compression to the neck)
+    const double t = k * dt;
+    const double delta = -0.2 * s.delta_C + v * (k < 2000 ? t : (4000 - k) * dt) -
+                         (k >= 2000 ? 0.5 * s.delta_C * (k - 2000) / 2000.0 : 0.0);
+    ContactInput in = resting_pair({0, 0, 1}, delta, worked_example_radius, 1e-14, dt);
+    in.relative_velocity = {0.0, 0.0, k < 2000 ? v : -v};
+    in.was_touching = touching;
+    h_closed[Fx::root_slot] = 0.0;
+    const ContactOutput a = compute_contact<Fx>(in, p, ContactRules{}, h_newton);
+    const ContactOutput b = compute_contact<Fx>(in, p, ContactRules{}, h_closed);
+    ASSERT_EQ(a.touching, b.touching) << k;
+    touching = a.touching;
+    if (!a.touching) continue;
+    ++steps_alive;
+    F_scale = std::max(F_scale, std::fabs(b.normal_force));
+    worst = std::max(worst, std::fabs(a.normal_force - b.normal_force));
+    EXPECT_NEAR(a.contact_radius / b.contact_radius, 1.0, 1e-14) << k;
+    EXPECT_EQ(h_newton[Fx::root_slot] * h_newton[Fx::root_slot], a.contact_radius) << k;
+  }
+  EXPECT_GT(steps_alive, 3000);
+  EXPECT_LT(worst, 1e-13 * F_scale);
+  EXPECT_GT(F_scale, 0.5 * s.F_C);
+}
+
 TEST(JkrInversion, LargeOverlapsReachTheHertzLimit) {
   // For ov -> infinity (2.2) becomes δ/δ_C = 6^{1/3} 2 x²; x must stay finite up to the overflow region.
   for (double ov : {1e8, 1e12, 1e20, 1e29, 1e31, 1e100, 1e200, 1e300}) {

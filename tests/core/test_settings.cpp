@@ -544,7 +544,7 @@ TEST(RestartRecord, OtherLayoutVersionIsRejectedAndLeavesTheSettings) {
   PairStyleSettings s;
   s.model.effects.rolling = false;
   s.impact_speed = 5.0;
-  for (double version : {0.0, 2.0, settings_record_version + 1.0, -1.0, nan_value}) {
+  for (double version : {0.0, 1.0, settings_record_version + 1.0, -1.0, nan_value}) {
     std::array<double, settings_record_size> record = encode(PairStyleSettings{});
     record[0] = version;
     PairStyleSettings target = s;

@@ -148,7 +148,7 @@ TEST(Walls, RigidCoRotationLoadsNoSpring) {
   EXPECT_LT(out.tangential_force, scale);
   EXPECT_LT(out.rolling_torque, scale * r);
   EXPECT_LT(out.twisting_torque, scale * r);
-  for (int k = 0; k < All::history_size; ++k) EXPECT_LT(std::fabs(h[k]), 1e-9 * r) << "spring slot " << k;
+  for (int k = 0; k < All::root_slot; ++k) EXPECT_LT(std::fabs(h[k]), 1e-9 * r) << "spring slot " << k;
   // the same sphere with the wall's rotation ignored in the rolling and twisting rates
   double h0[All::history_size] = {};
   for (int step = 0; step < 1000; ++step)

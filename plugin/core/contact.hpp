@@ -105,15 +105,14 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
       alive = delta > (rules.break_rule == BreakRule::neck ? -delta_C : -three_pow_minus_two_thirds * delta_C);
     }
     if (alive) {  // here δ > -δ_C: the clamp ov >= -1 of (2.7) holds
-      // u = sqrt(a) by (2.8) from last step's root, else (2.7); sqrt(2π w E) gives both c = sqrt(2π w/E)
-      // of (2.8) and sqrt(8π w E) of the adhesive term, which in u is sqrt(8π w E) u³ (no square root).
-      const double root_2piwE = std::sqrt(2.0 * pi * p.w * p.E_eff);
-      double u = jkr_root_from_previous(delta, root_2piwE / p.E_eff, R, history[Fx::root_slot]);
+      // u = sqrt(a) by (2.8) from last step's root, else (2.7); the adhesive term in u is
+      // 2 sqrt(2π w E) u³ (no square root; both constants are the pair's, derive_constants)
+      double u = jkr_root_from_previous(delta, p.jkr_c, R, history[Fx::root_slot]);
       if (!(u > 0.0)) u = std::sqrt(jkr_contact_radius(delta, delta_C_cubed, R));
       if (update_history) history[Fx::root_slot] = u;
       a = u * u;
       const double u3 = a * u;
-      F_adhesive = 2.0 * root_2piwE * u3;                       // sqrt(8π w E a³) = 4 F_C x^{3/2}
+      F_adhesive = 2.0 * p.root_2piwE * u3;                     // sqrt(8π w E a³) = 4 F_C x^{3/2}
       F_ne = (4.0 / 3.0) * p.E_eff * u3 * u3 / R - F_adhesive;  // (2.1) as (2.4)
       F_C = 1.5 * pi * p.w * R;                                 // (2.3)
       F_crit = critical_sliding_force(p.mu, F_ne, F_C);         // (5.5)

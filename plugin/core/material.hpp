@@ -33,7 +33,17 @@ struct PairParameters {
   double alpha;  // damping ratio alpha(e) of (4.2), by the DampingRule
   double mu;     // sliding friction coefficient
   double theta;  // critical rolling angle
+  // Derived by derive_constants() (mix() calls it): per-pair constants the contact loop would otherwise
+  // compute per contact. Whoever changes E_eff or w afterwards calls it again.
+  double root_2piwE;  // sqrt(2π w E): sqrt(8π w E a³) = 2 sqrt(2π w E) u³ in (2.4) with u = sqrt(a)
+  double jkr_c;       // sqrt(2π w / E), the c of (2.8)
 };
+
+inline PairParameters& derive_constants(PairParameters& p) {
+  p.root_2piwE = std::sqrt(2.0 * pi * p.w * p.E_eff);
+  p.jkr_c = p.root_2piwE / p.E_eff;
+  return p;
+}
 
 // (4.4), D2 default: the alpha for which a damped Hertz collision with m* returns exactly e.
 // e == 1 gives exactly 0 (no damping).
@@ -66,7 +76,7 @@ inline PairParameters mix(const Material& i, const Material& j, DampingRule rule
   p.mu = std::sqrt(i.mu * j.mu);
   p.theta = std::sqrt(i.theta * j.theta);
   p.alpha = damping_ratio(p.e, rule);
-  return p;
+  return derive_constants(p);
 }
 
 // A pair of one material (pair_coeff I J given explicitly, or a particle against a wall of its own material).

@@ -30,7 +30,7 @@ class TypePairTable {
     const int size = (n_ + 1) * (n_ + 1);
     given_.assign(size, Material{0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
     explicit_.assign(size, false);
-    parameters_.assign(size, PairParameters{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
+    parameters_.assign(size, PairParameters{});
   }
   int ntypes() const { return n_; }
 

@@ -355,11 +355,13 @@ template <class Fx> void PairJkrMarshall::compute_contacts(int evflag_here)
       // tracked without a branch, checked below (core/guards.hpp)
       deepest = std::max(deepest, core::overlap_beyond_smaller_radius(out.overlap, radius[i], radius[j]));
 
+      // a law without sliding, rolling and twisting has no torque: its loop does not touch the torques
+      constexpr bool has_torque = Fx::sliding || Fx::rolling || Fx::twisting;
       add_to(f[i], out.force_i);
-      add_to(torque[i], out.torque_i);
+      if constexpr (has_torque) add_to(torque[i], out.torque_i);
       if (newton_pair || j < nlocal) {
         add_to(f[j], -out.force_i);
-        add_to(torque[j], out.torque_j);
+        if constexpr (has_torque) add_to(torque[j], out.torque_j);
       }
       if (evflag_here)
         ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, out.force_i.x, out.force_i.y, out.force_i.z, delx, dely,

@@ -296,6 +296,7 @@ TEST(HertzLimit, VanishingAdhesionApproachesTheHertzBranch) {
   const double a_H = hertz.contact_radius;
   for (double w : {1e-6, 1e-8, 1e-10, 1e-12}) {
     p.w = w;
+    derive_constants(p);
     HistoryBuffer<NormalOnly> h{};
     bool touching = false;
     const ContactOutput jkr = host_step<NormalOnly>(in, p, ContactRules{}, h.data(), touching);

@@ -455,6 +455,7 @@ TEST(EdgeValues, VanishinglySmallAdhesionIsHertz) {
     for (double delta : {0.0, 1e-12, 1e-9}) {
       RandomContact c = edge_contact(0.03, 0.5);
       c.pair.w = w;  // directly: mix() would square w and underflow to w = 0 itself
+      derive_constants(c.pair);
       c.delta_C = 0.0;
       c.history = overloaded_history();
       c.input.overlap = delta;

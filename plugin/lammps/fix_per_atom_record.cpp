@@ -82,10 +82,8 @@ void FixPerAtomRecord::unpack_restart(int nlocal, int nth)
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   const int stored = static_cast<int>(extra[nlocal][m]) - 1;
   if (stored != width)
-    error->one(FLERR,
-               "fix {} {}: the restart file holds {} values per atom, this fix needs {}: it was written with other "
-               "effect keywords or by another adpack version",
-               style, id, stored, width);
+    error->one(FLERR, "fix {} {}: the restart file holds {} values per atom, this fix needs {}: {}", style, id, stored,
+               width, restart_width_causes());
   m++;
   for (int k = 0; k < width; k++) record[nlocal][k] = extra[nlocal][m++];
 }

@@ -5,6 +5,8 @@
 
 #include "fix.h"
 
+#include <string>
+
 namespace LAMMPS_NS {
 
 class FixPerAtomRecord : public Fix {
@@ -32,6 +34,11 @@ class FixPerAtomRecord : public Fix {
   void allocate_records(int record_width);
   // Called by pack_restart just before atom i's record is written (e.g. to fill it from the atom's state).
   virtual void before_restart_write(int /*i*/) {}
+  // What may differ from the run that wrote a restart whose records have another width (for the error).
+  virtual std::string restart_width_causes() const
+  {
+    return "it was written with other effect keywords or by another adpack version";
+  }
 
  private:
   const char *array_name;

@@ -231,18 +231,9 @@ void FixWallJkrMarshallRegion::restart(char *buf)
   if (!region->restart(buf, n)) motion_reset = true;
 }
 
-void FixWallJkrMarshallRegion::unpack_restart(int nlocal, int nth)
+std::string FixWallJkrMarshallRegion::restart_width_causes() const
 {
-  double **extra = atom->extra;
-  int m = 0;
-  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
-  const int stored = static_cast<int>(extra[nlocal][m]) - 1;
-  if (stored != width)
-    error->one(FLERR,
-               "{}: the restart file holds {} values of wall history per atom, this fix needs {}: region {} or "
-               "the effect keywords differ from the run that wrote it",
-               command, stored, width, region_id);
-  FixPerAtomRecord::unpack_restart(nlocal, nth);
+  return fmt::format("region {} or the effect keywords differ from the run that wrote it", region_id);
 }
 
 /* ----------------------------------------------------------------------

@@ -33,9 +33,9 @@ class FixWallJkrMarshallRegion : public FixWallJkrMarshallBase {
   void post_force(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
-  void unpack_restart(int, int) override;
 
  private:
+  std::string restart_width_causes() const override;
   std::string region_id;
   class Region *region;
   bool motion_reset;    // the restart file's region motion did not match the region: reset it at init

@@ -92,7 +92,7 @@ run 10
     result = lammps.run(script, tmp_path, check=False)
     assert result.returncode != 0
     line = error_line(result.output)
-    assert re.search(r"the restart file holds \d+ values of wall history per atom, this fix needs \d+", line), line
+    assert re.search(r"the restart file holds \d+ values per atom, this fix needs \d+: region vessel or", line), line
     # the same keywords as the run that wrote it continue
     result = lammps.run(script.replace(" rolling off twisting off", ""), tmp_path)
     assert "ERROR" not in result.output

@@ -60,3 +60,26 @@ def test_sound_wall_contact_runs(lammps, tmp_path):
     """The same scene with a sound time step: the sphere lands and the guards stay silent."""
     result = lammps.run(wall_scene(z0=1.01 * RADIUS, vz=-0.1, dt=1e-10, steps=2000), tmp_path)
     assert "ERROR" not in result.output
+
+
+def test_restart_with_another_history_width_stops(lammps, tmp_path):
+    # The wall's per-atom record (touch flag, springs, JKR root) must have the width the fix needs: a restart
+    # written with other effect keywords stops, naming the fix, instead of reading its values misaligned.
+    written = wall_scene(z0=0.999 * RADIUS, vz=-0.05, dt=1e-10, steps=100) + "write_restart wall.restart\n"
+    lammps.run(written, tmp_path)
+    script = f"""plugin load ${{plugin}}
+read_restart wall.restart
+comm_modify vel yes
+neighbor {0.2 * RADIUS!r} bin
+fix wall all wall/jkr/marshall zplane 0.0 NULL {material_words(e=0.7)} rolling off twisting off
+fix integrate all nve/sphere
+run 10
+"""
+    result = lammps.run(script, tmp_path, check=False)
+    assert result.returncode != 0
+    line = error_line(result.output)
+    assert re.search(r"fix wall/jkr/marshall wall: the restart file holds 9 values per atom, this fix needs 5", line), (
+        line
+    )
+    # the keywords of the run that wrote it continue
+    lammps.run(script.replace(" rolling off twisting off", ""), tmp_path)

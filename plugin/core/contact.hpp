@@ -25,17 +25,21 @@ struct ContactRules {
   // rolling and twisting springs back their physical stiffness; exactly 1 for the physical material.
   double rolling_stiffness_factor = 1.0;
   double twisting_stiffness_factor = 1.0;
+  // (6.8): damping ratio ζ_R of the rolling spring (keyword rolling_damping); 0 = none, D4's default.
+  // Read only where Fx::rolling_damping is compiled in.
+  double rolling_damping_ratio = 0.0;
 };
 
 struct ContactInput {
-  Vec3 normal;                // unit, from i to j (1.1)
-  double overlap;             // δ (1.2), > 0 compressed
-  double radius_i, radius_j;  // lever arms are radius - δ/2 (D6); wall: radius_j any finite value (Ω_j = 0)
-  double effective_radius;    // R (1.3); wall: r_i
-  double effective_mass;      // m* (1.6); wall: m_i
-  Vec3 relative_velocity;     // v_i - v_j
-  Vec3 omega_i, omega_j;      // wall: omega_j = 0
-  bool was_touching = false;  // the host's flag: the contact was alive after the last step (§3)
+  Vec3 normal;                     // unit, from i to j (1.1)
+  double overlap;                  // δ (1.2), > 0 compressed
+  double radius_i, radius_j;       // lever arms are radius - δ/2 (D6); wall: radius_j any finite value (Ω_j = 0)
+  double effective_radius;         // R (1.3); wall: r_i
+  double effective_mass;           // m* (1.6); wall: m_i
+  double effective_inertia = 0.0;  // I* = I_i I_j / (I_i + I_j), I = (2/5) m r^2 (6.8); wall: I_i
+  Vec3 relative_velocity;          // v_i - v_j
+  Vec3 omega_i, omega_j;           // wall: omega_j = 0
+  bool was_touching = false;       // the host's flag: the contact was alive after the last step (§3)
   double dt;
 };
 
@@ -161,8 +165,15 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
   if constexpr (Fx::rolling) {
     const double k_R = F_adhesive * rules.rolling_stiffness_factor;  // (6.4): 4 F_C x^{3/2}; 0 in the Hertz branch
     Vec3 spring = detail::load_vec3(history + Fx::rolling_slot);
-    const RollingTorque rolling = rolling_torque(spring, rolling_velocity(R, in.omega_i, in.omega_j, n), n, k_R,
-                                                 critical_rolling_displacement(p.theta, R), dt);
+    const Vec3 v_L = rolling_velocity(R, in.omega_i, in.omega_j, n);
+    const double xi_crit = critical_rolling_displacement(p.theta, R);
+    RollingTorque rolling;
+    if constexpr (Fx::rolling_damping) {
+      const double eta_R = rolling_damping_coefficient(rules.rolling_damping_ratio, k_R, in.effective_inertia, R);
+      rolling = damped_rolling_torque(spring, v_L, n, k_R, eta_R, xi_crit, dt);
+    } else {
+      rolling = rolling_torque(spring, v_L, n, k_R, xi_crit, dt);
+    }
     const Vec3& M_R = rolling.torque_i;
     if (update_history) detail::store_vec3(history + Fx::rolling_slot, spring);
     torque_i += M_R;  // (6.7): M_R,j = -M_R,i

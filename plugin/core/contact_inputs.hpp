@@ -15,6 +15,11 @@ struct SphereState {
   double radius, mass;
 };
 
+// (6.8): the moment of inertia of a solid sphere about its centre, (2/5) m r^2, and the reduced inertia
+// of two. Hosts that integrate spheres (LAMMPS's fix nve/sphere, LIGGGHTS) use the same (2/5).
+inline double solid_sphere_inertia(const SphereState& s) { return 0.4 * s.mass * s.radius * s.radius; }
+inline double reduced_inertia(double I_i, double I_j) { return I_i * I_j / (I_i + I_j); }
+
 // Sphere i against sphere j; `was_touching` is the host's flag of this pair from the last step.
 inline ContactInput sphere_pair_input(const SphereState& i, const SphereState& j, bool was_touching, double dt) {
   ContactInput in;
@@ -24,8 +29,9 @@ inline ContactInput sphere_pair_input(const SphereState& i, const SphereState& j
   in.overlap = i.radius + j.radius - distance;  // (1.2)
   in.radius_i = i.radius;
   in.radius_j = j.radius;
-  in.effective_radius = i.radius * j.radius / (i.radius + j.radius);  // (1.3)
-  in.effective_mass = i.mass * j.mass / (i.mass + j.mass);            // (1.6)
+  in.effective_radius = i.radius * j.radius / (i.radius + j.radius);                         // (1.3)
+  in.effective_mass = i.mass * j.mass / (i.mass + j.mass);                                   // (1.6)
+  in.effective_inertia = reduced_inertia(solid_sphere_inertia(i), solid_sphere_inertia(j));  // (6.8)
   in.relative_velocity = i.velocity - j.velocity;
   in.omega_i = i.omega;
   in.omega_j = j.omega;
@@ -47,6 +53,7 @@ inline ContactInput wall_input(const SphereState& i, const Vec3& normal, double 
   in.radius_j = i.radius;  // any finite value: with Omega_j = 0 the wall's lever arm multiplies nothing
   in.effective_radius = i.radius;
   in.effective_mass = i.mass;
+  in.effective_inertia = solid_sphere_inertia(i);  // the wall does not rotate
   in.relative_velocity = i.velocity - wall_velocity;
   in.omega_i = i.omega;
   in.omega_j = Vec3{0.0, 0.0, 0.0};

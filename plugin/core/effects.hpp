@@ -9,13 +9,16 @@ namespace core {
 
 // Which parts of the law are compiled in. An effect that is off has no history slot and no code in
 // the contact loop (`if constexpr` on these flags in compute_contact).
-template <bool Adhesion, bool Damping, bool Sliding, bool Rolling, bool Twisting>
+// RollingDamping (the viscous term of (6.8), keyword rolling_damping) is a refinement of rolling: it
+// has no history of its own and is compiled in only together with Rolling.
+template <bool Adhesion, bool Damping, bool Sliding, bool Rolling, bool Twisting, bool RollingDamping = false>
 struct Effects {
-  static constexpr bool adhesion = Adhesion;  // JKR (§2) vs Hertz only (D7)
-  static constexpr bool damping = Damping;    // §4
-  static constexpr bool sliding = Sliding;    // §5
-  static constexpr bool rolling = Rolling;    // §6
-  static constexpr bool twisting = Twisting;  // §7
+  static constexpr bool adhesion = Adhesion;                          // JKR (§2) vs Hertz only (D7)
+  static constexpr bool damping = Damping;                            // §4
+  static constexpr bool sliding = Sliding;                            // §5
+  static constexpr bool rolling = Rolling;                            // §6
+  static constexpr bool twisting = Twisting;                          // §7
+  static constexpr bool rolling_damping = Rolling && RollingDamping;  // (6.8); off by default (D4)
   // The springs and the JKR root only: whether the contact is alive (§3) is the host's flag
   // (ContactInput::was_touching, ContactOutput::touching), kept once, where the host keeps its neighbour data.
   static constexpr int sliding_slot = 0;                            // ξ_S, 3 doubles if Sliding
@@ -30,6 +33,7 @@ struct Effects {
 // The same choice at run time (from the host's keywords).
 struct EffectFlags {
   bool adhesion, damping, sliding, rolling, twisting;
+  bool rolling_damping = false;  // (6.8); used only where rolling is on
 };
 
 constexpr int history_size(EffectFlags f) {
@@ -39,9 +43,14 @@ constexpr int history_size(EffectFlags f) {
 namespace detail {
 // Chooses one flag per recursion level, in the order of Effects' parameters.
 template <bool... Chosen, class F>
-decltype(auto) dispatch_effects_from(const bool (&flags)[5], F&& f) {
-  if constexpr (sizeof...(Chosen) == 5) {
+decltype(auto) dispatch_effects_from(const bool (&flags)[6], F&& f) {
+  if constexpr (sizeof...(Chosen) == 6) {
     return std::forward<F>(f)(Effects<Chosen...>{});
+  } else if constexpr (sizeof...(Chosen) == 5) {
+    // rolling damping exists only with rolling: 48 instantiations rather than 64
+    constexpr bool rolling = Effects<Chosen...>::rolling;
+    if (rolling && flags[5]) return dispatch_effects_from<Chosen..., rolling>(flags, std::forward<F>(f));
+    return dispatch_effects_from<Chosen..., false>(flags, std::forward<F>(f));
   } else {
     if (flags[sizeof...(Chosen)]) return dispatch_effects_from<Chosen..., true>(flags, std::forward<F>(f));
     return dispatch_effects_from<Chosen..., false>(flags, std::forward<F>(f));
@@ -49,11 +58,12 @@ decltype(auto) dispatch_effects_from(const bool (&flags)[5], F&& f) {
 }
 }  // namespace detail
 
-// Calls f(Effects<...>{}) with the instantiation that matches `flags` (one of 32). Do this once per
+// Calls f(Effects<...>{}) with the instantiation that matches `flags` (one of 48). Do this once per
 // force computation, outside the neighbour loop; f must return the same type for every instantiation.
 template <class F>
 decltype(auto) dispatch_effects(EffectFlags flags, F&& f) {
-  const bool ordered[5] = {flags.adhesion, flags.damping, flags.sliding, flags.rolling, flags.twisting};
+  const bool ordered[6] = {flags.adhesion, flags.damping,  flags.sliding,
+                           flags.rolling,  flags.twisting, flags.rolling_damping};
   return detail::dispatch_effects_from<>(ordered, std::forward<F>(f));
 }
 

@@ -1,4 +1,4 @@
-// adpack core: rolling resistance, physics.md §6 with D4, D5, D8 (vector form (6.7)).
+// adpack core: rolling resistance, physics.md §6 with D4, D5, D8 (vector form (6.7)); the optional damping (6.8).
 #pragma once
 
 #include <cmath>
@@ -38,6 +38,31 @@ inline RollingTorque rolling_torque(Vec3& spring, const Vec3& rolling_vel, const
     length = xi_crit;
   }
   return {cross(normal, spring) * k_R, k_R * length};
+}
+
+// (6.8): η_R = 2 ζ_R sqrt(k_R I* / R) [N s]. The rolling spring alone, acting on the relative rotation
+// of two spheres whose centres are held, is an oscillator ξ'' = -(R/I*)(k_R ξ + η_R ξ') (from (6.1),
+// (6.7) and I* dΩ_rel/dt = M_R,i), of angular frequency sqrt(R k_R / I*); ζ_R is its damping ratio,
+// 1 = critical. 0 in the Hertz branch, where k_R = 0.
+inline double rolling_damping_coefficient(double zeta, double k_R, double effective_inertia, double R) {
+  return 2.0 * zeta * std::sqrt(k_R * effective_inertia / R);
+}
+
+// One step of the damped rolling spring (6.8): the spring exactly as rolling_torque (rotated, v_L dt
+// added, truncated to ξ_crit by (6.5)), then the torque n × (k_R ξ_R + η_R v_L) capped at the limit
+// k_R ξ_crit of (6.5). The spring is not reset by the cap (unlike sliding's (5.6)): a viscous part
+// larger than the limit would otherwise push the stored spring past ξ_crit against its own direction
+// and reverse the static torque once the rolling stops. So the spring obeys (6.5) whatever the damping,
+// a contact rolling at its limit dissipates k_R ξ_crit |v_L| as without damping, and η_R = 0 gives
+// rolling_torque's torque and spring.
+inline RollingTorque damped_rolling_torque(Vec3& spring, const Vec3& rolling_vel, const Vec3& normal, double k_R,
+                                           double eta_R, double xi_crit, double dt) {
+  const RollingTorque elastic = rolling_torque(spring, rolling_vel, normal, k_R, xi_crit, dt);
+  const Vec3 torque = elastic.torque_i + cross(normal, rolling_vel) * eta_R;
+  const double length = norm_scaled(torque);
+  const double limit = k_R * xi_crit;
+  if (length <= limit) return {torque, length};
+  return {torque * (limit / length), limit};  // length > limit >= 0: the direction is defined
 }
 
 }  // namespace core

@@ -5,6 +5,7 @@
 //
 //   effects and rules:  adhesion on|off  damping on|off|marshall  sliding on|off  rolling on|off
 //                       twisting on|off  break neck|pulloff  twist_limit <c_t>  stiffness_scale <lambda>
+//                       rolling_damping <zeta_R>   (damping ratio of the rolling spring, (6.8); 0 = none, D4)
 //   pair style only:    impact_speed <V>   (the speed of the Hertz contact time in the timestep advice)
 //   material:           E <Pa> nu <-> w <J/m^2> e <-> mu <-> theta <rad>, any order, all six required
 #pragma once
@@ -78,8 +79,9 @@ inline bool parse_on_off(const char* value, bool& flag) {
 
 // --- effects and rules ---------------------------------------------------------------------------------
 
-inline constexpr std::array<const char*, 8> model_keywords = {"adhesion", "damping", "sliding",     "rolling",
-                                                              "twisting", "break",   "twist_limit", "stiffness_scale"};
+inline constexpr std::array<const char*, 9> model_keywords = {"adhesion",    "damping",         "sliding",
+                                                              "rolling",     "twisting",        "break",
+                                                              "twist_limit", "stiffness_scale", "rolling_damping"};
 
 inline bool is_model_keyword(const char* keyword) {
   for (const char* name : model_keywords)
@@ -129,6 +131,14 @@ inline KeywordResult parse_model_keyword(const char* keyword, const char* value,
     if (validate_stiffness_scale(number))
       return bad_keyword("stiffness_scale = " + typed + " must be in (0, 1] (1 = the physical material)");
     settings.stiffness_scale = number;
+    return detail::used_keyword();
+  }
+  if (same(keyword, "rolling_damping")) {
+    if (!(number >= 0.0) || !std::isfinite(number))
+      return bad_keyword("rolling_damping = " + typed +
+                         " must be >= 0 (the damping ratio of the rolling spring; 1 = critical)");
+    settings.rules.rolling_damping_ratio = number;
+    settings.effects.rolling_damping = number > 0.0;  // 0 compiles the undamped spring (D4)
     return detail::used_keyword();
   }
   // twist_limit: c_t of D3
@@ -231,7 +241,8 @@ inline std::string check_material(const MaterialInput& input) {
 // The pair style's settings as doubles, for a host's restart file: a layout version first, then every
 // setting. decode() returns false (and leaves `settings` alone) for a record of another layout.
 // Version 2: the history gained the JKR root of (2.8) (effects.hpp), so a restart file of version 1
-// holds per-contact histories of the old length, which must not be read as the new layout.
+// holds per-contact histories of the old length, which must not be read as the new layout. The last
+// slot, reserved (0) when version 2 began, holds rolling_damping: 0 there is the undamped spring.
 constexpr int settings_record_size = 12;
 constexpr double settings_record_version = 2.0;
 
@@ -248,7 +259,7 @@ inline std::array<double, settings_record_size> encode(const PairStyleSettings& 
           m.rules.twist_coeff,
           m.stiffness_scale,
           s.impact_speed,
-          0.0 /* reserved */};
+          m.rules.rolling_damping_ratio};
 }
 
 inline bool decode(const std::array<double, settings_record_size>& r, PairStyleSettings& s) {
@@ -260,6 +271,8 @@ inline bool decode(const std::array<double, settings_record_size>& r, PairStyleS
   d.model.rules.twist_coeff = r[8];
   d.model.stiffness_scale = r[9];
   d.impact_speed = r[10];
+  d.model.rules.rolling_damping_ratio = r[11];  // 0 in a record written before rolling_damping existed
+  d.model.effects.rolling_damping = r[11] > 0.0;
   s = d;
   return true;
 }

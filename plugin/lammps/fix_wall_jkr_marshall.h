@@ -9,6 +9,7 @@
        material: E <Pa> nu <-> w <J/m^2> e <-> mu <-> theta <rad>
        keywords: [adhesion on|off] [damping on|off|marshall] [sliding on|off] [rolling on|off]
                  [twisting on|off] [break neck|pulloff] [twist_limit c_t] [stiffness_scale lambda]
+                 [rolling_damping zeta_R]
                  [curvature on|off]
 
    Each atom carries its touch flag and the history of its one wall contact (with the nearer plane); it

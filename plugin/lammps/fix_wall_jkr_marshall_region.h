@@ -9,6 +9,7 @@
        material: E <Pa> nu <-> w <J/m^2> e <-> mu <-> theta <rad>
        keywords: [adhesion on|off] [damping on|off|marshall] [sliding on|off] [rolling on|off]
                  [twisting on|off] [break neck|pulloff] [twist_limit c_t] [stiffness_scale lambda]
+                 [rolling_damping zeta_R]
                  [curvature on|off]
 
    Each atom carries a fixed number of contact slots (the region's most touching contacts, Region::tmax),

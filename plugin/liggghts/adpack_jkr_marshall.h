@@ -3,7 +3,7 @@
    LIGGGHTS's data into core inputs and core outputs into LIGGGHTS's force data:
 
    - settings: the core's model keywords (damping on|off|marshall, break neck|pulloff, twisting on|off,
-     adhesion, twist_limit, stiffness_scale) are offered to core::parse_model_keyword through a LIGGGHTS
+     adhesion, twist_limit, stiffness_scale, rolling_damping) are offered to core::parse_model_keyword through a LIGGGHTS
      Setting, so values and messages are the core's;
    - materials: youngsModulus, poissonsRatio (peratomtype), coefficientRestitution, coefficientFriction,
      workOfAdhesion, criticalRollingAngle (peratomtypepair) from fix property/global, mixed by D9;

@@ -154,6 +154,7 @@ RULES: dict[str, Rule] = {
     **MATERIAL_RULES,
     # model rules and numerics (model.lmp)
     "twist_limit": _nonnegative(),
+    "rolling_damping": _nonnegative(),
     "adhesion": _ON_OFF,
     "sliding": _ON_OFF,
     "rolling": _ON_OFF,

@@ -184,7 +184,7 @@ inline void run(Case& c) {
       r.normal_force = out.normal_force, r.tangential_force = out.tangential_force;
       r.rolling_torque = out.rolling_torque, r.twisting_torque = out.twisting_torque;
       r.contact_radius = out.contact_radius, r.overlap = out.overlap, r.state = out.state;
-      r.history = h;
+      r.history = std::vector<double>(h.begin(), h.end());  // (a copy-assignment trips GCC 12 -Wnonnull)
       c.contacts.push_back(r);
     };
     for (std::size_t i = 0; i < n; ++i)

@@ -30,6 +30,8 @@ void expect_same(const ModelSettings& a, const ModelSettings& b, const std::stri
   EXPECT_EQ(a.effects.sliding, b.effects.sliding) << what;
   EXPECT_EQ(a.effects.rolling, b.effects.rolling) << what;
   EXPECT_EQ(a.effects.twisting, b.effects.twisting) << what;
+  EXPECT_EQ(a.effects.rolling_damping, b.effects.rolling_damping) << what;
+  EXPECT_EQ(a.rules.rolling_damping_ratio, b.rules.rolling_damping_ratio) << what;
   EXPECT_EQ(a.damping_rule, b.damping_rule) << what;
   EXPECT_EQ(a.rules.break_rule, b.rules.break_rule) << what;
   EXPECT_EQ(a.rules.twist_coeff, b.rules.twist_coeff) << what;
@@ -124,6 +126,8 @@ TEST(ModelKeywords, DefaultsAreTheFullPhysicalLaw) {
   EXPECT_EQ(s.rules.break_rule, BreakRule::neck);
   EXPECT_EQ(s.rules.twist_coeff, 3.0 * pi / 16.0);
   EXPECT_EQ(s.stiffness_scale, 1.0);
+  EXPECT_FALSE(s.effects.rolling_damping);  // D4: no rolling damping by default
+  EXPECT_EQ(s.rules.rolling_damping_ratio, 0.0);
   const PairStyleSettings p;
   EXPECT_EQ(p.impact_speed, 1.0);
   expect_same(p.model, s, "pair style defaults");
@@ -247,6 +251,10 @@ TEST(ModelKeywords, RejectsBadValuesNamingTheKeywordAndEchoingTheValue) {
       {"twist_limit", "inf", "twist_limit = inf must be >= 0"},
       {"twist_limit", "0.5x", "keyword twist_limit expects a number, not '0.5x'"},
       {"twist_limit", "", "keyword twist_limit expects a number, not ''"},
+      {"rolling_damping", "-0.1", "rolling_damping = -0.1 must be >= 0"},
+      {"rolling_damping", "nan", "rolling_damping = nan must be >= 0"},
+      {"rolling_damping", "inf", "rolling_damping = inf must be >= 0"},
+      {"rolling_damping", "critical", "keyword rolling_damping expects a number, not 'critical'"},
   };
   for (const Bad& b : bad) {
     ModelSettings s;
@@ -266,6 +274,19 @@ TEST(ModelKeywords, RejectsBadValuesNamingTheKeywordAndEchoingTheValue) {
   ModelSettings s;
   EXPECT_EQ(parse_model_keyword("stiffness_scale", "0", s).error,
             "stiffness_scale = 0 must be in (0, 1] (1 = the physical material)");
+}
+
+TEST(ModelKeywords, RollingDampingSetsTheRatioAndCompilesTheTermOnlyWhenPositive) {
+  ModelSettings s;
+  accept("rolling_damping", "0.7", s);
+  EXPECT_EQ(s.rules.rolling_damping_ratio, 0.7);
+  EXPECT_TRUE(s.effects.rolling_damping);
+  EXPECT_EQ(s.contact_rules().rolling_damping_ratio, 0.7);  // a ratio: the reduced model keeps it
+  accept("stiffness_scale", "0.01", s);
+  EXPECT_EQ(s.contact_rules().rolling_damping_ratio, 0.7);
+  accept("rolling_damping", "0", s);  // 0 = D4's undamped spring, compiled without the term
+  EXPECT_EQ(s.rules.rolling_damping_ratio, 0.0);
+  EXPECT_FALSE(s.effects.rolling_damping);
 }
 
 TEST(ModelKeywords, MissingValueIsAnError) {
@@ -298,7 +319,7 @@ TEST(ModelKeywords, OtherWordsAreNotUsed) {
     EXPECT_FALSE(is_model_keyword(word)) << word;
   }
   for (const char* keyword : model_keywords) EXPECT_TRUE(is_model_keyword(keyword)) << keyword;
-  EXPECT_EQ(model_keywords.size(), 8u);
+  EXPECT_EQ(model_keywords.size(), 9u);
 }
 
 TEST(PairStyleKeywords, ImpactSpeedAndTheModelKeywords) {
@@ -515,6 +536,8 @@ TEST(RestartRecord, SettingsRoundTrip) {
     s.model.effects = EffectFlags{true, false, true, false, true};
     s.model.rules.twist_coeff = 0.0;
     s.model.stiffness_scale = 0.123456789012345;
+    s.model.effects.rolling_damping = true;
+    s.model.rules.rolling_damping_ratio = 0.3;
     s.impact_speed = 1e-3;
   }
   {  // [3]: the other mix, through the keywords
@@ -526,6 +549,7 @@ TEST(RestartRecord, SettingsRoundTrip) {
                                                                                {"break", "pulloff"},
                                                                                {"twist_limit", "0.1"},
                                                                                {"stiffness_scale", "0.5"},
+                                                                               {"rolling_damping", "1.25"},
                                                                                {"impact_speed", "12"}})
       EXPECT_TRUE(parse_pair_style_keyword(k, v, s).ok()) << k;
   }

@@ -65,6 +65,14 @@ CASES = {
         ["fix wall/jkr/marshall", "stiffness_scale = -1"],
     ),
     "bad break rule": (dict(pair_style="pair_style jkr/marshall break never"), ["break", "'never'"]),
+    "negative rolling damping": (
+        dict(pair_style="pair_style jkr/marshall rolling_damping -0.5"),
+        ["rolling_damping = -0.5", ">= 0"],
+    ),
+    "wall rolling damping": (
+        dict(wall=f"fix wall all wall/jkr/marshall zplane 0 NULL {material_words()} rolling_damping x"),
+        ["fix wall/jkr/marshall", "rolling_damping", "'x'"],
+    ),
     "bad impact speed": (dict(pair_style="pair_style jkr/marshall impact_speed -1"), ["impact_speed = -1"]),
     # LAMMPS's own message; 4 Jul 2026 adds the pair ("2 2: is not set"), 4 Feb 2025 does not
     "missing type pair": (

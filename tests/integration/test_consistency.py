@@ -94,10 +94,10 @@ def test_restart_continues_the_trajectory(lammps, tmp_path, ranks):
     assert deviation < 1e-10
 
 
-def test_restart_keeps_the_stiffness_scale(lammps, tmp_path):
-    """stiffness_scale is a pair style setting written to the restart file: the continued reduced-stiffness
-    run retraces its uninterrupted self, which differs from the physical one (so a lost setting would show)."""
-    keywords = "stiffness_scale 0.01"
+@pytest.mark.parametrize("keywords", ["stiffness_scale 0.01", "rolling_damping 1"])
+def test_restart_keeps_the_model_setting(lammps, tmp_path, keywords):
+    """stiffness_scale and rolling_damping are pair style settings written to the restart file: the continued
+    run retraces its uninterrupted self, which differs from the default one (so a lost setting would show)."""
     reduced = tmp_path / "reduced"
     lammps.run(packing_script("on", STEPS, e=1.0, model_keywords=keywords), reduced)
     physical = uninterrupted(lammps, tmp_path / "physical", e=1.0)
@@ -108,7 +108,7 @@ def test_restart_keeps_the_stiffness_scale(lammps, tmp_path):
     lammps.run(continuation_script("on", STEPS // 2, "half.restart", e=1.0, wall_keywords=keywords), tmp_path / "first")
     difference = np.abs(final_positions(reduced) - physical).max() / DIAMETER
     deviation = np.abs(final_positions(tmp_path / "first") - final_positions(reduced)).max() / DIAMETER
-    print(f"reduced vs physical: {difference:.3e} d; restarted reduced vs uninterrupted: {deviation:.3e} d")
+    print(f"{keywords} vs default: {difference:.3e} d; restarted vs uninterrupted: {deviation:.3e} d")
     assert difference > 1e-6
     assert deviation < 1e-10
 

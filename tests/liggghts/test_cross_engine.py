@@ -61,26 +61,26 @@ def tail_lines(dump_format: str) -> list[str]:
     ]
 
 
-def lammps_script() -> str:
+def lammps_script(settings: str = "") -> str:
     words = f"E {YOUNG!r} nu {POISSON!r} w {WORK_OF_ADHESION!r} e {E_REST!r} mu {MU!r} theta {THETA!r}"
     lines = [lammps_header(BOX, newton="off").rstrip()] + atom_lines(lambda w: f"omega {w[0]!r} {w[1]!r} {w[2]!r}")
     lines += [
-        "pair_style jkr/marshall",
+        f"pair_style jkr/marshall {settings}".rstrip(),
         f"pair_coeff * * {words}",
-        f"fix wall all wall/jkr/marshall zplane 0 NULL {words}",
+        f"fix wall all wall/jkr/marshall zplane 0 NULL {words} {settings}".rstrip(),
     ]
     return "\n".join(lines + tail_lines("format float %.17g")) + "\n"
 
 
-def liggghts_script() -> str:
+def liggghts_script(settings: str = "") -> str:
     lines = [
         liggghts_header(BOX).rstrip(),
         materials(1, e=E_REST).rstrip(),
-        f"pair_style gran {model()}",
+        f"pair_style gran {model(settings=settings)}",
         "pair_coeff * *",
     ]
     lines += atom_lines(lambda w: f"omegax {w[0]!r} omegay {w[1]!r} omegaz {w[2]!r}")
-    lines.append(f"fix wall all wall/gran {model()} primitive type 1 zplane 0.0")
+    lines.append(f"fix wall all wall/gran {model()} primitive type 1 zplane 0.0 {settings}".rstrip())
     return "\n".join(lines + tail_lines('format "%d' + " %.17g" * 15 + '"')) + "\n"
 
 
@@ -128,6 +128,28 @@ def test_lammps_and_liggghts_give_the_same_trajectory(liggghts, tmp_path):
         + ", ".join(f"{k} {v:.2e}" for k, v in worst.items())
     )
     assert max(worst.values()) < 1e-9
+
+
+def test_rolling_damping_is_the_same_in_both_engines(liggghts, tmp_path):
+    """rolling_damping (physics.md (6.8)) is a core keyword both hosts pass on: the collision above with
+    zeta_R = 1 agrees across the engines as closely, and differs from the undamped one (so a keyword one
+    engine dropped would show)."""
+    run_lammps(tmp_path / "lammps", lammps_script("rolling_damping 1"))
+    run_lammps(tmp_path / "undamped")
+    liggghts.run(liggghts_script("rolling_damping 1"), tmp_path / "liggghts")
+    a = read_dump_frames(tmp_path / "lammps" / "traj.dump")
+    b = read_dump_frames(tmp_path / "liggghts" / "traj.dump")
+    plain = read_dump_frames(tmp_path / "undamped" / "traj.dump")
+    worst = worst_deviations(a, b, ("position", "velocity", "angular velocity", "force", "torque"))
+    effect = worst_deviations(a, plain, ("angular velocity", "torque"))
+    print(
+        "rolling_damping 1, LAMMPS vs LIGGGHTS: "
+        + ", ".join(f"{k} {v:.2e}" for k, v in worst.items())
+        + "; against undamped: "
+        + ", ".join(f"{k} {v:.2e}" for k, v in effect.items())
+    )
+    assert max(worst.values()) < 1e-9
+    assert min(effect.values()) > 1e-4
 
 
 # --- many contacts: 150 spheres fall onto the adhesive wall under gravity and pile up (periodic in x, y) ---

@@ -80,7 +80,8 @@ def test_both_engines_cover_the_same_scenes_and_name_themselves_for_another():
 def test_liggghts_parameters_are_its_decks_and_materials_variables():
     deposition = scenes.deck_variables("deposition", LIGGGHTS)
     assert {"N", "rp", "rho", "U0", "g", "seed", "insertion", "E", "w", "theta", "settings"} <= set(deposition)
-    assert deposition["stiffness_scale"] == "1" and deposition["settings"] == "damping on break neck twisting on"
+    assert deposition["stiffness_scale"] == "1"
+    assert deposition["settings"] == "damping on break neck twisting on rolling_damping 1"  # the calibrated set
     collision = scenes.deck_variables("collision", "liggghts")
     assert {"r", "V", "b", "dt", "steps", "E", "nu", "e", "mu", "w", "theta"} <= set(collision)
     assert "inputs" not in collision  # set by the runner

@@ -22,7 +22,7 @@ def run_cli(*argv: str) -> int:
 # --- the decks are the source of the parameters and defaults -----------------------------------------
 
 
-def test_deposition_defaults_are_the_seed_table_ii_values():
+def test_deposition_defaults_are_the_seed_table_ii_values_and_the_calibrated_set():
     defaults = scenes.deck_variables("deposition")
     seed_table = {
         "N": 1000,
@@ -33,13 +33,21 @@ def test_deposition_defaults_are_the_seed_table_ii_values():
         "H_L": 4,
         "w": 0.03,
         "mu": 0.3,
-        "theta": 0.01,
     }
     for name, value in seed_table.items():
         assert float(defaults[name]) == pytest.approx(value, rel=1e-12), name
-    # assumptions (physics.md §10), named in the README
-    assert (float(defaults["E"]), float(defaults["nu"]), float(defaults["e"])) == (1e9, 0.3, 0.7)
+    # fitted on Table I (docs/reproduction.md, finding 10), and the assumptions of physics.md §10
+    calibrated = {"E": 3e8, "theta": 0.1, "rolling_damping": 1.0, "nu": 0.3, "e": 0.7}
+    assert {name: float(defaults[name]) for name in calibrated} == calibrated
     assert "inputs" not in defaults and "plugin" not in defaults  # set by the runner itself
+    # the two-sphere scenes keep the worked-example material their oracles are written for
+    for scene in ("collision", "pulloff"):
+        other = scenes.deck_variables(scene)
+        assert (float(other["E"]), float(other["theta"]), float(other["rolling_damping"])) == (1e9, 0.01, 0.0), scene
+    # and the LIGGGHTS twin of the deposition deck has the same calibrated set
+    liggghts = scenes.deck_variables("deposition", "liggghts")
+    assert (float(liggghts["E"]), float(liggghts["theta"])) == (3e8, 0.1)
+    assert "rolling_damping 1" in liggghts["settings"]
 
 
 def test_every_scene_has_the_shared_model_parameters():

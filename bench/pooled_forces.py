@@ -17,7 +17,6 @@ import sys
 from pathlib import Path
 
 import numpy as np
-
 from adpack.analysis.forces import fit_exponents
 from adpack.readers.contacts import read_last_contact_frame
 

@@ -150,8 +150,24 @@ def _case_from_ad(label: str, Ad: float, rp: float, w: float, rho: float) -> Cas
     return Case(label, rp, scenes.injection_speed_for(Ad, w, rho, rp), w)
 
 
-def fig3_case(Ad: float, rp: float = 1e-6, w: float = 0.03, rho: float = SEED_RHO, min_U0: float = FIG3_MIN_U0) -> Case:
-    """The fig3 rule: rp and w fixed, U0 from Ad; where that U0 is below ``min_U0``, U0 = ``min_U0`` and w from Ad.
+#: the fig3 preset's highest injection speed is the base case's speed at this Ad: below it w is lowered instead
+#: (at r_p = 1 um and w = 30 mJ/m^2 raising U0 would reach 110 m/s at Ad = 1e-3, where the Hertz estimate of the
+#: largest overlap at E = 0.3 GPa is 0.75 r_p; at 3.46 m/s, the Ad = 1 speed, it is 0.05 r_p)
+FIG3_MAX_U0_AD = 1.0
+
+
+def fig3_case(
+    Ad: float,
+    rp: float = 1e-6,
+    w: float = 0.03,
+    rho: float = SEED_RHO,
+    min_U0: float = FIG3_MIN_U0,
+    max_U0_Ad: float = FIG3_MAX_U0_AD,
+) -> Case:
+    """The fig3 rule: rp and w fixed, U0 from Ad, within [min_U0, U0(max_U0_Ad)]; outside it w from Ad.
+
+    Where Ad's U0 would be below ``min_U0`` (high Ad), U0 = ``min_U0``; where it would be above the base case's
+    speed at ``max_U0_Ad`` (low Ad), U0 is that speed. In both cases w = 2 rho U0^2 R Ad.
 
     Parameters
     ----------
@@ -161,10 +177,13 @@ def fig3_case(Ad: float, rp: float = 1e-6, w: float = 0.03, rho: float = SEED_RH
         Radius [m], work of adhesion [J/m²] and density [kg/m³] of the base case.
     min_U0 : float
         Lowest admitted injection speed [m/s].
+    max_U0_Ad : float
+        The adhesion number whose base-case speed is the highest admitted injection speed.
     """
     U0 = scenes.injection_speed_for(Ad, w, rho, rp)
-    if U0 < min_U0:
-        U0 = min_U0
+    max_U0 = scenes.injection_speed_for(max_U0_Ad, w, rho, rp)
+    if U0 < min_U0 or U0 > max_U0:
+        U0 = min_U0 if U0 < min_U0 else max_U0
         w = formulas.work_of_adhesion(Ad, rho, U0, rp)
     return Case(_ad_label(Ad), rp, U0, w)
 
@@ -202,7 +221,8 @@ PRESETS: dict[str, Preset] = {
             "fig3",
             "phi(Ad) and Z(Ad) over Ad = 1e-3 ... 500 (12 values): rp = 1 um, w = 30 mJ/m^2, "
             "U0 = sqrt(w / (2 rho Ad R)); where that is below 0.2 m/s (Ad > 300), U0 = 0.2 m/s and "
-            "w = 2 rho U0^2 R Ad (the seed: w = 50-250 mJ/m^2 at 0.2 m/s)",
+            "w = 2 rho U0^2 R Ad (the seed: w = 50-250 mJ/m^2 at 0.2 m/s); where it is above the Ad = 1 "
+            "speed 3.46 m/s (Ad < 1), U0 = 3.46 m/s and w from Ad (so that impacts stay small-strain)",
             tuple(fig3_case(Ad) for Ad in FIG3_AD),
         ),
     )

@@ -107,17 +107,25 @@ def test_table3_preset_has_cases_a_to_e_with_the_tables_ad():
     assert "U0" in preset.description and "d and e" in preset.description
 
 
-def test_fig3_preset_spans_the_adhesion_numbers_with_U0_at_least_0p2():
+def test_fig3_preset_spans_the_adhesion_numbers_with_U0_between_0p2_and_the_ad1_speed():
     cases = study.PRESETS["fig3"].cases
     ads = sorted(c.adhesion_number(2500.0) for c in cases)
     assert len(ads) >= 8 and ads[0] <= 1e-3 * (1 + 1e-9) and ads[-1] >= 500 * (1 - 1e-9)
     assert ads == [pytest.approx(a, rel=1e-9) for a in sorted(study.FIG3_AD)]
-    assert all(c.U0 >= 0.2 * (1 - 1e-12) for c in cases)
+    speed_at_ad1 = math.sqrt(0.03 / (2500.0 * 1e-6))  # Ad = w / (rho U0^2 rp): 3.4641 m/s
+    assert all(0.2 * (1 - 1e-12) <= c.U0 <= speed_at_ad1 * (1 + 1e-12) for c in cases)
     assert all(c.rp == 1e-6 for c in cases)
-    raised = [c for c in cases if c.w != 0.03]
-    # only where w = 30 mJ/m^2 would need U0 < 0.2 m/s (Ad > 300): there U0 = 0.2 and w from Ad
-    assert raised and all(c.adhesion_number(2500.0) > 300 and c.U0 == 0.2 and c.w > 0.03 for c in raised)
+    changed = [c for c in cases if c.w != 0.03]
+    # w = 30 mJ/m^2 where its U0 lies in [0.2, 3.46] m/s; above Ad = 300 U0 = 0.2 and w raised, below Ad = 1
+    # U0 = 3.46 m/s and w lowered
+    raised = [c for c in changed if c.w > 0.03]
+    lowered = [c for c in changed if c.w < 0.03]
+    assert raised and all(c.adhesion_number(2500.0) > 300 and c.U0 == 0.2 for c in raised)
+    assert lowered and all(c.adhesion_number(2500.0) < 1 and c.U0 == pytest.approx(speed_at_ad1) for c in lowered)
+    assert len(raised) + len(lowered) == len(changed)
     assert study.fig3_case(500.0).w == pytest.approx(0.05, rel=1e-12)
+    assert study.fig3_case(1e-3).w == pytest.approx(3e-5, rel=1e-9)  # w = Ad * 30 mJ/m^2 at the Ad = 1 speed
+    assert study.fig3_case(1.0).w == 0.03
 
 
 def test_shipped_table_iii_is_the_analysis_reference():

@@ -79,8 +79,12 @@ def test_tiny_deposition_then_analyze_gives_a_finite_phi(liggghts, tmp_path, cap
 
 def test_a_deck_error_fails_the_run_though_liggghts_exits_0(liggghts, tmp_path, capsys):
     # The step limit: the deck prints an ERROR line and still writes final_atoms.dump (LIGGGHTS has no quit N).
+    # With the worked-example material (E = 1 GPa, theta = 0.01, no rolling damping) the three spheres bounce
+    # off the wall and are still moving when the first settling window ends, past the limit of 3000 steps, so
+    # the run stops there. (At the calibrated defaults they stick at once and settle in the first window.)
     out = tmp_path / "limit"
-    assert _run_deposition(liggghts, out, 3, "--max_steps", "3000") == 1
+    never = ("--E", "1e9", "--theta", "0.01", "--settings", "damping on break neck twisting on")
+    assert _run_deposition(liggghts, out, 3, "--max_steps", "3000", *never) == 1
     err = capsys.readouterr().err
     assert "step limit 3000 reached" in err and "an ERROR line, exit 0" in err
     assert json.loads((out / "run.json").read_text())["returncode"] == 1

@@ -17,10 +17,8 @@ from scene import EQUILIBRIUM_OVERLAP_RATIO, RADIUS, equal_spheres, header, mate
 SPIN = 1e4  # initial spin of sphere 2 [rad/s]
 
 
-def rocking(
-    lammps, workdir, zeta: float, periods: float = 4.5, steps_per_period: int = 2000
-) -> tuple[np.ndarray, float]:
-    """The relative spin (omega_2 - omega_1) . x every 5 steps, and the undamped period."""
+def rocking(lammps, workdir, zeta: float, periods: float = 4.5, steps_per_period: int = 2000) -> np.ndarray:
+    """The relative spin (omega_2 - omega_1) . x every 5 steps."""
     s = equal_spheres()
     m = sphere_mass(RADIUS, 2500.0)
     inertia_reduced = 0.5 * 0.4 * m * RADIUS**2
@@ -56,7 +54,7 @@ run {steps}
     )
     lammps.run(script, workdir)
     table = read_table(workdir / "spin.txt")
-    return table[:, 1], period
+    return table[:, 1]
 
 
 def maxima(signal: np.ndarray) -> np.ndarray:
@@ -71,7 +69,7 @@ def reversals(signal: np.ndarray, floor: float) -> int:
 
 @pytest.mark.parametrize("zeta", [0.1, 0.3])
 def test_ratio_is_the_logarithmic_decrement(lammps, tmp_path, zeta):
-    spin, _ = rocking(lammps, tmp_path, zeta)
+    spin = rocking(lammps, tmp_path, zeta)
     peaks = maxima(spin)
     assert len(peaks) >= 3
     expected = math.exp(-2 * math.pi * zeta / math.sqrt(1 - zeta**2))
@@ -80,12 +78,12 @@ def test_ratio_is_the_logarithmic_decrement(lammps, tmp_path, zeta):
 
 
 def test_default_keeps_and_critical_stops_the_rocking(lammps, tmp_path):
-    undamped, _ = rocking(lammps, tmp_path / "none", 0.0)
+    undamped = rocking(lammps, tmp_path / "none", 0.0)
     peaks = maxima(undamped)
     print(f"undamped: {len(peaks)} maxima, last/first {peaks[-1] / peaks[0]:.5f}")
     assert len(peaks) >= 4
     assert peaks[-1] / peaks[0] == pytest.approx(1.0, abs=2e-3)  # D4: no rolling damping by default
-    critical, _ = rocking(lammps, tmp_path / "critical", 1.0)
+    critical = rocking(lammps, tmp_path / "critical", 1.0)
     print(f"critical: {reversals(critical, 1e-12 * SPIN)} reversal(s), last |spin| {abs(critical[-1]):.3e} rad/s")
     assert reversals(critical, 1e-12 * SPIN) == 1
     assert abs(critical[-1]) < 1e-6 * SPIN

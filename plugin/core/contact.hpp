@@ -56,6 +56,12 @@ struct ContactOutput {
   double contact_radius;        // a (0 if not touching)
   double overlap;               // δ
   int state;                    // 0 no contact, 1 compressed (δ >= 0), 2 necked (δ < 0)
+  // The limits of the three springs this step, for mobilisation() (0 where an effect is off): F_crit
+  // (5.5), k_R ξ_crit (6.5) with the rolling spring's own torque k_R |ξ_R|, and M_t,crit (7.4).
+  double sliding_limit;
+  double rolling_limit;
+  double rolling_spring_torque;
+  double twisting_limit;
 };
 
 namespace detail {
@@ -160,6 +166,7 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
     torque_i += n_cross_F * lever_i;
     torque_j += n_cross_F * lever_j;
     out.tangential_force = sliding.magnitude;
+    out.sliding_limit = F_crit;
   }
 
   if constexpr (Fx::rolling) {
@@ -179,18 +186,22 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
     torque_i += M_R;  // (6.7): M_R,j = -M_R,i
     torque_j -= M_R;
     out.rolling_torque = rolling.magnitude;
+    out.rolling_limit = k_R * xi_crit;
+    out.rolling_spring_torque = rolling.spring_torque;
   }
 
   if constexpr (Fx::twisting) {
     const double eta_Q = twisting_damping_coefficient(tangential_damping_coefficient(eta_N), a);  // (7.3)
     double spring = history[Fx::twisting_slot];
-    const double M_t = twisting_torque(spring, twisting_rate(in.omega_i, in.omega_j, n),
-                                       twisting_stiffness(p.G_eff, a) * rules.twisting_stiffness_factor, eta_Q,
-                                       critical_twisting_torque(rules.twist_coeff, a, F_crit), dt);
+    const double M_t_crit = critical_twisting_torque(rules.twist_coeff, a, F_crit);
+    const double M_t =
+        twisting_torque(spring, twisting_rate(in.omega_i, in.omega_j, n),
+                        twisting_stiffness(p.G_eff, a) * rules.twisting_stiffness_factor, eta_Q, M_t_crit, dt);
     if (update_history) history[Fx::twisting_slot] = spring;
     torque_i += n * M_t;  // (7.2): torque on i = M_t n, on j = -M_t n
     torque_j -= n * M_t;
     out.twisting_torque = std::fabs(M_t);
+    out.twisting_limit = M_t_crit;
   }
 
   out.touching = true;
@@ -203,6 +214,20 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
   out.overlap = delta;
   out.state = delta >= 0.0 ? 1 : 2;
   return out;
+}
+
+// How close a contact is to slipping (physics.md (8.1)): the largest of |F_S| / F_crit (5.5),
+// k_R |ξ_R| / (k_R ξ_crit) (6.5) and |M_t| / M_t,crit (7.4) over the springs that are on and have a
+// non-zero limit; 1 = at least one spring is at its limit, i.e. the contact slides, rolls or twists
+// plastically; 0 for no contact. Granular physics calls this the mobilisation of friction. Not used
+// by the force loop (the stores above are dead there and the compiler drops them); for single().
+inline double mobilisation(const ContactOutput& out) {
+  if (!out.touching) return 0.0;
+  double m = 0.0;
+  if (out.sliding_limit > 0.0) m = std::fmax(m, out.tangential_force / out.sliding_limit);
+  if (out.rolling_limit > 0.0) m = std::fmax(m, out.rolling_spring_torque / out.rolling_limit);
+  if (out.twisting_limit > 0.0) m = std::fmax(m, out.twisting_torque / out.twisting_limit);
+  return std::fmin(m, 1.0);
 }
 
 }  // namespace core

@@ -21,8 +21,10 @@ inline double rolling_stiffness(double F_C, double x_pow_three_halves) { return 
 inline double critical_rolling_displacement(double theta, double R) { return theta * R; }
 
 struct RollingTorque {
-  Vec3 torque_i;     // M_R,i; the torque on j is -M_R,i
-  double magnitude;  // |M_R|
+  Vec3 torque_i;         // M_R,i; the torque on j is -M_R,i
+  double magnitude;      // |M_R|
+  double spring_torque;  // k_R |ξ_R|, the spring's part alone (= magnitude without damping); k_R ξ_crit
+                         // when the spring sits at its limit (6.5), i.e. the contact rolls plastically
 };
 
 // One step of the rolling spring: rotate ξ_R into the current tangent plane (D5), add v_L dt (6.2),
@@ -37,7 +39,8 @@ inline RollingTorque rolling_torque(Vec3& spring, const Vec3& rolling_vel, const
     spring = spring * (xi_crit / length);
     length = xi_crit;
   }
-  return {cross(normal, spring) * k_R, k_R * length};
+  const double spring_torque = k_R * length;
+  return {cross(normal, spring) * k_R, spring_torque, spring_torque};
 }
 
 // (6.8): η_R = 2 ζ_R sqrt(k_R I* / R) [N s]. The rolling spring alone, acting on the relative rotation
@@ -61,8 +64,8 @@ inline RollingTorque damped_rolling_torque(Vec3& spring, const Vec3& rolling_vel
   const Vec3 torque = elastic.torque_i + cross(normal, rolling_vel) * eta_R;
   const double length = norm_scaled(torque);
   const double limit = k_R * xi_crit;
-  if (length <= limit) return {torque, length};
-  return {torque * (limit / length), limit};  // length > limit >= 0: the direction is defined
+  if (length <= limit) return {torque, length, elastic.spring_torque};
+  return {torque * (limit / length), limit, elastic.spring_torque};  // length > limit >= 0: direction defined
 }
 
 }  // namespace core

@@ -32,7 +32,7 @@ namespace keywords = adpack::lammps_adapter;
 
 namespace {
 
-constexpr int single_quantity_count = 7;    // p1..p7 of compute pair/local, see the header
+constexpr int single_quantity_count = 8;    // p1..p8 of compute pair/local, see the header
 // one restart-forces fix serves every instance of the pair style
 constexpr const char *restart_forces_id = "ADPACK_RESTART_FORCES";
 constexpr const char *style_name = "jkr/marshall";
@@ -525,6 +525,7 @@ double PairJkrMarshall::single(int i, int j, int /*itype*/, int /*jtype*/, doubl
   svector[4] = out.contact_radius;
   svector[5] = out.overlap;
   svector[6] = out.state;
+  svector[7] = core::mobilisation(out);    // (8.1): 1 = a spring at its limit (plastic slip)
   return 0.0;
 }
 

@@ -12,7 +12,8 @@
 
    single() feeds compute pair/local with p1 = signed normal force F_N (positive = repulsive,
    negative = attractive, physics.md D10), p2 = |F_S|, p3 = |M_R|, p4 = |M_t|, p5 = contact radius a,
-   p6 = overlap delta (negative while necked), p7 = contact state (0 none, 1 compressed, 2 necked). */
+   p6 = overlap delta (negative while necked), p7 = contact state (0 none, 1 compressed, 2 necked),
+   p8 = mobilisation (physics.md (8.1); 1 = a spring at its limit). */
 #pragma once
 
 #include "pair.h"

@@ -177,6 +177,8 @@ RULES: dict[str, Rule] = {
     "settle_speed": _positive(),
     "settle_periods": _positive(),
     "settle_disp": _positive(),
+    "settle_network": _nonnegative("int"),  # windows of the network criterion; 0 = off
+    "settle_mobilisation": Rule("float", low=0.0, high=1.0, low_open=True),
     "max_steps": _nonnegative("int"),
     "thermo_every": _nonnegative("int"),
     "dump_every": _nonnegative("int"),

@@ -194,7 +194,7 @@ def held_pairs_script(
     """Three pairs held at centre distance `gap` with prescribed, constant kinematics (no integrator, so the
     geometry stays fixed while the springs load): sphere 2 is dragged along x at `drag_speed`, sphere 4
     rolled (Omega along y) and sphere 6 twisted (Omega along the normal z) at `spin`, each on its partner.
-    `pair_lines` holds the pair_style and pair_coeff lines; pair/local (ids, p1..p7) is dumped every `every`
+    `pair_lines` holds the pair_style and pair_coeff lines; pair/local (ids, p1..p8) is dumped every `every`
     steps to contacts.dump."""
     return (
         header((-4 * RADIUS, 28 * RADIUS, -4 * RADIUS, 4 * RADIUS, -4 * RADIUS, 6 * RADIUS))
@@ -213,7 +213,7 @@ set atom 6 omega 0 0 {spin!r}
 {pair_lines}
 neighbor {0.2 * RADIUS!r} bin
 timestep {dt!r}
-compute pl all pair/local p1 p2 p3 p4 p5 p6 p7
+compute pl all pair/local p1 p2 p3 p4 p5 p6 p7 p8
 compute ids all property/local patom1 patom2
 dump contacts all local {every} contacts.dump c_ids[1] c_ids[2] c_pl[*]
 dump_modify contacts format float %.17g

@@ -128,17 +128,31 @@ def test_small_deposition_met_its_settle_criterion(small_deposition):
     log = (out / "log.lammps").read_text()
     assert f"adpack deposition: all {N_SMALL} particles injected" in log
     settled = re.search(
-        r"settled \((speed|displacement) criterion\) at step (\d+), t = (\S+) s: "
+        r"settled \((speed|displacement|network) criterion\) at step (\d+), t = (\S+) s: "
+        r"(?:contact network frozen and no contact mobilised above \S+ \(largest (\S+)\) at \d+ checks; )?"
         r"max speed (\S+) m/s(, largest window-mean move (\S+) rp)?",
         log,
     )
     assert settled, log[-2000:]
-    if settled.group(1) == "displacement":
-        assert float(settled.group(6)) < p["settle_disp"]
+    reason, t_settled = settled.group(1), float(settled.group(3))
+    if reason == "displacement":
+        assert float(settled.group(7)) < p["settle_disp"]
+    elif reason == "speed":
+        assert float(settled.group(5)) < p["settle_speed"] * p["U0"]
     else:
-        assert float(settled.group(4)) < p["settle_speed"] * p["U0"]
+        # the network criterion's claims, checked on the final dumps (they are written at the settling check):
+        # no contact at a limit, and every particle touches another one or the wall
+        assert float(settled.group(4)) < p["settle_mobilisation"]
+        contacts = read_last_contact_frame(out / "final_contacts.dump")
+        assert np.max(contacts.columns["mobilisation"]) < p["settle_mobilisation"]
+        atoms = read_last_atom_frame(out / "final_atoms.dump")
+        alive = contacts.alive()
+        touched = np.zeros(N_SMALL + 1, dtype=bool)
+        touched[contacts.id_i[alive]] = touched[contacts.id_j[alive]] = True
+        on_wall = atoms.positions[:, 2] <= p["rp"] + p["delta_C"]
+        assert np.all(touched[atoms.ids.astype(int)] | on_wall)
     # it cannot settle before the last particle has landed
-    assert float(settled.group(3)) > (N_SMALL - 1) * p["dt_insert"] + p["t_fall"]
+    assert t_settled > (N_SMALL - 1) * p["dt_insert"] + p["t_fall"]
 
 
 def test_deck_variables_reach_lammps(lammps, tmp_path, capsys):

@@ -5,7 +5,8 @@ Limits: three pairs at the JKR equilibrium overlap (F_ne = 0, x = 1) with prescr
 (no integrator, so the geometry stays fixed while the springs load): sphere 2 is dragged (v along x),
 rolled (Omega along y) and twisted (Omega along the normal z) on sphere 1. Once loaded, each spring is
 clamped: |F_S| = mu |F_ne + 2 F_C| (5.5), |M_R| = 4 F_C x^{3/2} theta R (6.4)-(6.5),
-|M_t| = (3 pi / 16) a F_crit (7.4); at equilibrium 2 mu F_C, 4 F_C theta R and (3 pi/16) a0 2 mu F_C.
+|M_t| = (3 pi / 16) a F_crit (7.4); at equilibrium 2 mu F_C, 4 F_C theta R and (3 pi/16) a0 2 mu F_C. The
+pair/local mobilisation p8 (8.1) is each spring's value over its limit, 1 at the limit.
 """
 
 import math
@@ -52,7 +53,7 @@ def test_sliding_rolling_twisting_limits(lammps, tmp_path, twist_coeff):
             out.append(match[0, column])
         return np.array(out)
 
-    # columns: atom ids, then p1..p7 (F_N, |F_S|, |M_R|, |M_t|, a, delta, state)
+    # columns: atom ids, then p1..p8 (F_N, |F_S|, |M_R|, |M_t|, a, delta, state, mobilisation)
     for name, atom, column in (("sliding", 1, 3), ("rolling", 3, 4), ("twisting", 5, 5)):
         F_ne = series(atom, 2)  # no normal motion: F_N = F_ne
         radius = series(atom, 6)
@@ -78,6 +79,15 @@ def test_sliding_rolling_twisting_limits(lammps, tmp_path, twist_coeff):
         assert np.max(np.abs(value[late] / limit[late] - 1.0)) < 1e-6, f"{name} must sit at its limit"
         assert value[-1] == pytest.approx(equilibrium_limit, rel=1e-3)
         assert np.all(value <= limit * (1 + 1e-9)), f"{name} must never exceed its limit"
+        # p8, the mobilisation (8.1), the largest spring-over-limit ratio: for the dragged and the twisted pair
+        # the other springs are unloaded, so it is this spring's ratio; the rolled pair also slips at its
+        # contact point (Omega x n != 0), so its sliding spring is at the limit at once
+        mobilisation = series(atom, 9)
+        if name == "rolling":
+            assert np.all(mobilisation[1:] > 1 - 1e-9), "the rolled pair slides too: p8 must be 1"
+        else:
+            assert np.max(np.abs(mobilisation[1:] - value[1:] / limit[1:])) < 1e-9, f"{name}: p8 is not value/limit"
+        assert np.all(mobilisation[late] > 1 - 1e-6) and np.all(mobilisation <= 1.0)
         # the geometry stayed at equilibrium: F_N = 0, compressed state
         assert np.max(np.abs(F_ne)) < 1e-3 * s.F_C
         assert np.all(series(atom, 8) == 1)

@@ -12,10 +12,6 @@ using namespace adpack::core::testing;
 
 namespace {
 
-const Vec3 n_ref = Vec3{1.0, 2.0, 2.0} / 3.0;   // unit
-const Vec3 t_ref = Vec3{2.0, 1.0, -2.0} / 3.0;  // unit, ⊥ n_ref
-const Vec3 b_ref = cross(n_ref, t_ref);         // unit, ⊥ both
-
 double rel_diff(const Vec3& a, const Vec3& b) { return norm(a - b) / norm(b); }
 
 struct Scene {

@@ -24,18 +24,18 @@ using TwistingOnly = Effects<true, true, false, false, true>;
 
 const double R = 0.5 * worked_example_radius;
 const double m_eff = 0.5 * sphere_mass(worked_example_radius, worked_example_density);
-const Vec3 n_ref{0.0, 0.0, 1.0};
-const Vec3 t_ref{1.0, 0.0, 0.0};
+const Vec3 z_normal{0.0, 0.0, 1.0};
+const Vec3 x_tangent{1.0, 0.0, 0.0};
 
 // Head-on impact at speed V from first touch; true if the pair ends up stuck. Velocity Verlet.
 bool sticks(const PairParameters& p, double V) {
   const double t_star = characteristic_time(p.E_eff, p.w, R, m_eff);
   const double dt = 2e-4 * t_star;
-  ContactInput in = resting_pair(n_ref, 0.0, worked_example_radius, 2.0 * m_eff, dt);
+  ContactInput in = resting_pair(z_normal, 0.0, worked_example_radius, 2.0 * m_eff, dt);
   HistoryBuffer<NormalJkr> history{};
   bool touching = false;  // the host's flag
   double delta = 0.0, rate = V;
-  in.relative_velocity = n_ref * rate;
+  in.relative_velocity = z_normal * rate;
   ContactOutput out = host_step<NormalJkr>(in, p, ContactRules{}, history.data(), touching);
   double accel = -out.normal_force / m_eff;
   bool receding = false;
@@ -43,7 +43,7 @@ bool sticks(const PairParameters& p, double V) {
     const double half_rate = rate + 0.5 * dt * accel;
     delta += dt * half_rate;
     in.overlap = delta;
-    in.relative_velocity = n_ref * half_rate;
+    in.relative_velocity = z_normal * half_rate;
     out = host_step<NormalJkr>(in, p, ContactRules{}, history.data(), touching);
     accel = -out.normal_force / m_eff;
     rate = half_rate + 0.5 * dt * accel;
@@ -73,7 +73,7 @@ double stick_pulloff_loss(const PairParameters& p) {
   const JkrScales s = jkr_scales(p.E_eff, p.w, R);
   HistoryBuffer<NormalUndamped> history{};
   bool touching = false;  // the host's flag
-  ContactInput in = resting_pair(n_ref, 1e-3 * s.delta_C, worked_example_radius, 2.0 * m_eff, 1e-12);
+  ContactInput in = resting_pair(z_normal, 1e-3 * s.delta_C, worked_example_radius, 2.0 * m_eff, 1e-12);
   host_step<NormalUndamped>(in, p, ContactRules{}, history.data(), touching);  // forms the contact
   const int steps = 200000;
   const double d_delta = s.delta_C / steps;
@@ -148,9 +148,9 @@ TEST(ReducedStiffness, SlidingLimitAtPulloffKept) {
   auto limit = [](const PairParameters& p) {
     const JkrScales s = jkr_scales(p.E_eff, p.w, R);
     ContactInput in =
-        resting_pair(n_ref, -three_pow_minus_two_thirds * s.delta_C, worked_example_radius, 2.0 * m_eff, 1e-9);
-    in.relative_velocity = t_ref * 100.0;  // slides in one step
-    in.was_touching = true;                // a necked contact
+        resting_pair(z_normal, -three_pow_minus_two_thirds * s.delta_C, worked_example_radius, 2.0 * m_eff, 1e-9);
+    in.relative_velocity = x_tangent * 100.0;  // slides in one step
+    in.was_touching = true;                    // a necked contact
     double h[SlidingOnly::history_size] = {};
     return compute_contact<SlidingOnly>(in, p, ContactRules{}, h).tangential_force;
   };
@@ -167,12 +167,12 @@ TEST(ReducedStiffness, RollingAndTwistingSpringsAndLimitsKept) {
   for (double ov : {equilibrium_overlap_ratio, -0.9}) {
     auto torques = [ov](const PairParameters& p, const ContactRules& rules, double omega, double dt) {
       const JkrScales s = jkr_scales(p.E_eff, p.w, R);
-      ContactInput in = resting_pair(n_ref, ov * s.delta_C, worked_example_radius, 2.0 * m_eff, dt);
-      in.omega_i = t_ref * omega;
+      ContactInput in = resting_pair(z_normal, ov * s.delta_C, worked_example_radius, 2.0 * m_eff, dt);
+      in.omega_i = x_tangent * omega;
       in.was_touching = true;  // the host's flag: a touching (for ov < 0 necked) pair
       double hr[RollingOnly::history_size] = {};
       const double rolling = compute_contact<RollingOnly>(in, p, rules, hr).rolling_torque;
-      in.omega_i = n_ref * omega;
+      in.omega_i = z_normal * omega;
       double ht[TwistingOnly::history_size] = {};
       const double twisting = compute_contact<TwistingOnly>(in, p, rules, ht).twisting_torque;
       return std::make_pair(rolling, twisting);

@@ -25,6 +25,12 @@ inline double sphere_mass(double r, double rho) { return 4.0 / 3.0 * pi * r * r 
 // Overlap of the JKR equilibrium F_ne = 0 (x = 1): δ/δ_C = (2/3) 6^{1/3}, table of §2.
 constexpr double equilibrium_overlap_ratio = 2.0 / 3.0 * cbrt_6;
 
+// An oblique orthonormal frame (no component zero, so that no axis is special): a contact normal and two
+// tangents.
+const Vec3 n_ref = Vec3{1.0, 2.0, 2.0} / 3.0;   // unit
+const Vec3 t_ref = Vec3{2.0, 1.0, -2.0} / 3.0;  // unit, ⊥ n_ref
+const Vec3 b_ref = cross(n_ref, t_ref);         // unit, ⊥ both
+
 // A contact of two equal spheres along n with everything else at rest.
 inline ContactInput resting_pair(const Vec3& n, double overlap, double r, double m, double dt) {
   ContactInput in;

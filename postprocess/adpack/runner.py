@@ -231,8 +231,10 @@ def run(args: argparse.Namespace) -> int:
     values = parse_scene_parameters(list(getattr(args, "extra", []) or []))
     if args.list_params:
         notes = scenes.deck_variable_notes(args.scene, engine)
-        for name, default in scenes.deck_variables(args.scene, engine).items():
-            print(f"--{name:<17} {default:<20} {notes[name]}".rstrip())
+        defaults = scenes.deck_variables(args.scene, engine)
+        width = max(17, *(len(name) for name in defaults))  # one column for the values, whatever the names
+        for name, default in defaults.items():
+            print(f"--{name:<{width}} {default:<20} {notes[name]}".rstrip())
         return 0
     assignments = resolve_parameters(args.scene, values, args.Ad, engine)
     defaults = scenes.deck_variables(args.scene, engine)

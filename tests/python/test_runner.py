@@ -230,3 +230,13 @@ def test_fidelity_physical_runs_the_unscaled_material(capsys, tmp_path):
     )
     command = shlex.split(capsys.readouterr().out.splitlines()[0])
     assert command[command.index("g") + 1] == command[command.index("stiffness_scale") + 1] == "-1"
+
+
+@pytest.mark.parametrize("scene", ["deposition", "collision", "pulloff"])
+def test_list_params_puts_every_default_in_one_column(scene, capsys):
+    assert run_cli(scene, "--list-params") == 0
+    lines = [line for line in capsys.readouterr().out.splitlines() if line.startswith("--")]
+    assert len(lines) == len(scenes.deck_variables(scene))
+    # the default of each parameter starts at the same column, also after the longest name
+    starts = {len(line) - len(line[len(line.split()[0]) :].lstrip()) for line in lines}
+    assert len(starts) == 1, lines

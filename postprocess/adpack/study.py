@@ -181,10 +181,9 @@ def fig3_case(
         The adhesion number whose base-case speed is the highest admitted injection speed.
     """
     U0 = scenes.injection_speed_for(Ad, w, rho, rp)
-    max_U0 = scenes.injection_speed_for(max_U0_Ad, w, rho, rp)
-    if U0 < min_U0 or U0 > max_U0:
-        U0 = min_U0 if U0 < min_U0 else max_U0
-        w = formulas.work_of_adhesion(Ad, rho, U0, rp)
+    clamped = min(max(U0, min_U0), scenes.injection_speed_for(max_U0_Ad, w, rho, rp))
+    if clamped != U0:
+        U0, w = clamped, formulas.work_of_adhesion(Ad, rho, clamped, rp)
     return Case(_ad_label(Ad), rp, U0, w)
 
 

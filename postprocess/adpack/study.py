@@ -14,7 +14,8 @@ pass-through deck parameters for every run.  Every (case, seed) pair is a :class
 4. analyses each finished run (:func:`adpack.pipeline.analyse_run`, :func:`adpack.report.write_analysis`
    -> ``analysis.json``);
 5. writes ``study_runs.csv`` (one row per run), ``study.csv`` (one row per case: mean and standard error over
-   the seeds) and the figure ``study_phi_Z_vs_Ad.png``, all atomically.
+   the seeds) and the figure ``study_phi_Z_vs_Ad.png``, all atomically; where one Ad is reached by several
+   (rp, U0, w), also the collapse table and figure (:mod:`adpack.analysis.collapse`).
 
 The adhesion number is Ad = w / (2 rho U0^2 R), R = rp / 2 (:func:`adpack.formulas.adhesion_number`).
 """
@@ -52,6 +53,8 @@ STUDY_FILE = "study.json"
 RUNS_CSV = "study_runs.csv"
 CASES_CSV = "study.csv"
 FIGURE_FILE = "study_phi_Z_vs_Ad.png"
+COLLAPSE_CSV = "study_collapse.csv"
+COLLAPSE_FIGURE = "study_collapse.png"
 COLLECT_FILE = "collected.json"
 
 #: the seed paper's density (Table II), used to turn the presets' Ad into (rp, U0, w)
@@ -760,19 +763,39 @@ def analyse_folder(folder: Path, options: AnalysisOptions | None = None) -> dict
     return run.summary
 
 
-def write_outputs(out: Path, records: Sequence[RunRecord], title: str, figure: bool = True) -> list[CaseSummary]:
-    """Write ``study_runs.csv``, ``study.csv`` and (``figure``) ``study_phi_Z_vs_Ad.png`` into ``out``."""
+def write_outputs(
+    out: Path, records: Sequence[RunRecord], title: str, figure: bool = True, stream: TextIO | None = None
+) -> list[CaseSummary]:
+    """Write ``study_runs.csv``, ``study.csv`` and (``figure``) ``study_phi_Z_vs_Ad.png`` into ``out``.
+
+    When some Ad is reached by two or more different (rp, U0, w), the study is also a test of the seed's Ad
+    collapse (:mod:`adpack.analysis.collapse`): ``study_collapse.csv`` and (``figure``) ``study_collapse.png``
+    are written too, and one line per such Ad goes to ``stream`` (default stdout).
+    """
+    from .analysis.collapse import collapse_groups, collapse_rows, describe
+
     cases = summarise_cases(records)
-    figure_object = None
+    groups = collapse_groups(cases)
+    figures = {}
     if figure:
-        from .plotting import save_png_atomic
         from .plotting.adhesion_map import study_figure
 
-        figure_object = study_figure(cases, seed_table(3), title=title)
+        figures[FIGURE_FILE] = study_figure(cases, seed_table(3), title=title)
+        if groups:
+            from .plotting.collapse import collapse_figure
+
+            figures[COLLAPSE_FIGURE] = collapse_figure(groups, title=f"Ad collapse: {title}")
     write_csv_atomic(out / RUNS_CSV, RunRecord.COLUMNS, [r.row() for r in records])
     write_csv_atomic(out / CASES_CSV, CaseSummary.columns(), [c.row() for c in cases])
-    if figure_object is not None:
-        save_png_atomic(figure_object, out / FIGURE_FILE)
+    if groups:
+        write_csv_atomic(out / COLLAPSE_CSV, *collapse_rows(groups))
+        for group in groups:
+            print(describe(group), file=stream or sys.stdout, flush=True)
+    if figures:
+        from .plotting import save_png_atomic
+
+        for name, figure_object in figures.items():
+            save_png_atomic(figure_object, out / name)
     return cases
 
 
@@ -962,7 +985,7 @@ def run_study(
                 raise
     outcome.records = [records[job] for job in all_jobs]
     outcome.cases = write_outputs(
-        out, outcome.records, f"study {spec.name}: {len(spec.cases)} cases × {spec.seeds} seeds", figure
+        out, outcome.records, f"study {spec.name}: {len(spec.cases)} cases × {spec.seeds} seeds", figure, stream
     )
     return outcome
 
@@ -1053,7 +1076,7 @@ def collect(
     out = Path(out).absolute()
     out.mkdir(parents=True, exist_ok=True)
     write_json_atomic(out / COLLECT_FILE, {"adpack_version": __version__, "folders": [str(f) for f in folders]})
-    cases = write_outputs(out, records, f"{len(records)} collected runs", figure)
+    cases = write_outputs(out, records, f"{len(records)} collected runs", figure, stream)
     outcome = StudyOutcome(records, cases, skipped=len(folders) - analysed, analysed_only=analysed)
     outcome.failed = sum(1 for r in records if r.status != "ok")
     return outcome

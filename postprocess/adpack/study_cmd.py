@@ -75,7 +75,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="N",
         help="bootstrap resamples of the P(f) fits in each run's analysis (default 100)",
     )
-    parser.add_argument("--no-figure", action="store_true", help="skip study_phi_Z_vs_Ad.png")
+    parser.add_argument("--no-figure", action="store_true", help="skip study_phi_Z_vs_Ad.png (and study_collapse.png)")
     parser.epilog = "Deck parameters: --NAME VALUE for any deposition variable (adpack run deposition --list-params)."
 
 

@@ -30,10 +30,11 @@ struct Effects {
   static constexpr int history_size = root_slot + Adhesion;
 };
 
-// The same choice at run time (from the host's keywords).
+// The same choice at run time: the five effects a user switches on or off (the host's keywords).
+// Whether rolling is damped is not a sixth switch but follows from the damping ratio of (6.8)
+// (ContactRules::rolling_damping_ratio > 0), so it is passed to dispatch_effects beside the flags.
 struct EffectFlags {
   bool adhesion, damping, sliding, rolling, twisting;
-  bool rolling_damping = false;  // (6.8); used only where rolling is on
 };
 
 constexpr int history_size(EffectFlags f) {
@@ -58,13 +59,21 @@ decltype(auto) dispatch_effects_from(const bool (&flags)[6], F&& f) {
 }
 }  // namespace detail
 
-// Calls f(Effects<...>{}) with the instantiation that matches `flags` (one of 48). Do this once per
-// force computation, outside the neighbour loop; f must return the same type for every instantiation.
+// Calls f(Effects<...>{}) with the instantiation that matches `flags` and `rolling_damping` (one of
+// 48; rolling_damping counts only where rolling is on). Do this once per force computation, outside the
+// neighbour loop; f must return the same type for every instantiation. A host passes its model
+// settings instead (settings.hpp), which derive rolling_damping from the damping ratio.
+template <class F>
+decltype(auto) dispatch_effects(EffectFlags flags, bool rolling_damping, F&& f) {
+  const bool ordered[6] = {flags.adhesion, flags.damping,  flags.sliding,
+                           flags.rolling,  flags.twisting, rolling_damping};
+  return detail::dispatch_effects_from<>(ordered, std::forward<F>(f));
+}
+
+// The undamped rolling spring of D4.
 template <class F>
 decltype(auto) dispatch_effects(EffectFlags flags, F&& f) {
-  const bool ordered[6] = {flags.adhesion, flags.damping,  flags.sliding,
-                           flags.rolling,  flags.twisting, flags.rolling_damping};
-  return detail::dispatch_effects_from<>(ordered, std::forward<F>(f));
+  return dispatch_effects(flags, false, std::forward<F>(f));
 }
 
 }  // namespace core

@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <utility>
 
 #include "core/contact.hpp"
 #include "core/effects.hpp"
@@ -35,10 +36,18 @@ struct ModelSettings {
   ContactRules rules{};                           // D1, D3
   double stiffness_scale = 1.0;                   // lambda in (0, 1]
   ContactRules contact_rules() const { return reduced_stiffness_rules(rules, stiffness_scale); }
+  // (6.8) is compiled in where its ratio is non-zero: the ratio is the one home of that choice
+  bool rolling_damped() const { return effects.rolling && rules.rolling_damping_ratio > 0.0; }
   Material model_material(const Material& physical) const {
     return reduced_stiffness_material(physical, stiffness_scale);
   }
 };
+
+// Calls f(Effects<...>{}) with the instantiation of these settings (effects.hpp), once per force computation.
+template <class F>
+decltype(auto) dispatch_effects(const ModelSettings& model, F&& f) {
+  return dispatch_effects(model.effects, model.rolling_damped(), std::forward<F>(f));
+}
 
 // The pair style's settings: the model plus what only the timestep advice needs.
 struct PairStyleSettings {
@@ -137,8 +146,7 @@ inline KeywordResult parse_model_keyword(const char* keyword, const char* value,
     if (!(number >= 0.0) || !std::isfinite(number))
       return bad_keyword("rolling_damping = " + typed +
                          " must be >= 0 (the damping ratio of the rolling spring; 1 = critical)");
-    settings.rules.rolling_damping_ratio = number;
-    settings.effects.rolling_damping = number > 0.0;  // 0 compiles the undamped spring (D4)
+    settings.rules.rolling_damping_ratio = number;  // 0 compiles the undamped spring (D4)
     return detail::used_keyword();
   }
   // twist_limit: c_t of D3
@@ -272,7 +280,6 @@ inline bool decode(const std::array<double, settings_record_size>& r, PairStyleS
   d.model.stiffness_scale = r[9];
   d.impact_speed = r[10];
   d.model.rules.rolling_damping_ratio = r[11];  // 0 in a record written before rolling_damping existed
-  d.model.effects.rolling_damping = r[11] > 0.0;
   s = d;
   return true;
 }

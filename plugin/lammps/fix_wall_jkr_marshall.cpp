@@ -71,7 +71,7 @@ void FixWallJkrMarshall::post_force(int /*vflag*/)
 {
   tally.clear();
   // one instantiation per effect combination, chosen once per force computation
-  core::dispatch_effects(law.model.effects, [this](auto effects) { this->apply_walls<decltype(effects)>(); });
+  core::dispatch_effects(law.model, [this](auto effects) { this->apply_walls<decltype(effects)>(); });
 }
 
 template <class Fx> void FixWallJkrMarshall::apply_walls()

@@ -97,7 +97,7 @@ void FixWallJkrMarshallRegion::post_force(int /*vflag*/)
     region->prematch();
     region->set_velocity();
   }
-  core::dispatch_effects(law.model.effects, [this](auto effects) { this->apply_wall<decltype(effects)>(); });
+  core::dispatch_effects(law.model, [this](auto effects) { this->apply_wall<decltype(effects)>(); });
 }
 
 template <class Fx> void FixWallJkrMarshallRegion::apply_wall()

@@ -300,8 +300,7 @@ void PairJkrMarshall::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   // one instantiation per effect combination, chosen once per force computation
-  core::dispatch_effects(style.model.effects,
-                         [this](auto effects) { this->compute_contacts<decltype(effects)>(evflag); });
+  core::dispatch_effects(style.model, [this](auto effects) { this->compute_contacts<decltype(effects)>(evflag); });
 }
 
 template <class Fx> void PairJkrMarshall::compute_contacts(int evflag_here)
@@ -510,7 +509,7 @@ double PairJkrMarshall::single(int i, int j, int /*itype*/, int /*jtype*/, doubl
     for (int k = 0; k < core::history_size(style.model.effects); k++) history[k] = stored[k];
   }
 
-  const core::ContactOutput out = core::dispatch_effects(style.model.effects, [&](auto effects) {
+  const core::ContactOutput out = core::dispatch_effects(style.model, [&](auto effects) {
     using Fx = decltype(effects);
     return slot.swapped ? contact_of<Fx>(j, i, history, was_touching, false)
                         : contact_of<Fx>(i, j, history, was_touching, false);
@@ -535,7 +534,7 @@ double PairJkrMarshall::single(int i, int j, int /*itype*/, int /*jtype*/, doubl
 
 void PairJkrMarshall::transfer_history(double *source, double *target, int, int)
 {
-  core::dispatch_effects(style.model.effects,
+  core::dispatch_effects(style.model,
                          [&](auto effects) { core::history_seen_from_partner<decltype(effects)>(source, target); });
 }
 

@@ -169,8 +169,8 @@ class JkrMarshall {
     }
     touch_offset_ = hsetup->add_history_value("jkrm_touching", "0");
     if (spring_offset_ < 0) spring_offset_ = touch_offset_;  // no springs: core reads nothing
-    compute_ = core::dispatch_effects(settings.effects,
-                                      [](auto fx) -> ComputeFn { return &core::compute_contact<decltype(fx)>; });
+    compute_ =
+        core::dispatch_effects(settings, [](auto fx) -> ComputeFn { return &core::compute_contact<decltype(fx)>; });
     rules_ = settings.contact_rules();
   }
 

@@ -117,7 +117,7 @@ inline void run(Case& c) {
   };
 
   const auto forces = [&](bool update) {
-    core::dispatch_effects(model.effects, [&](auto effects) {
+    core::dispatch_effects(model, [&](auto effects) {
       using Fx = decltype(effects);
       for (std::size_t i = 0; i < n; ++i) f[i] = t[i] = Vec3{0, 0, 0};
       for (std::size_t i = 0; i < n; ++i)
@@ -176,7 +176,7 @@ inline void run(Case& c) {
 
   // the contacts at the end, evaluated without advancing their history
   c.contacts.clear();
-  core::dispatch_effects(model.effects, [&](auto effects) {
+  core::dispatch_effects(model, [&](auto effects) {
     using Fx = decltype(effects);
     const auto record = [&](int id_i, int id_j, const core::ContactOutput& out, const std::vector<double>& h) {
       ContactRecord r;

@@ -184,12 +184,12 @@ TEST(RollingDamping, LimitBoundsTheWholeTorqueAndLeavesTheSpringToItsOwnLimit) {
 
 TEST(RollingDamping, DispatchCompilesTheTermOnlyWithRolling) {
   EffectFlags flags{true, true, true, true, true};
-  flags.rolling_damping = true;
-  EXPECT_TRUE(dispatch_effects(flags, [](auto fx) { return decltype(fx)::rolling_damping; }));
+  EXPECT_TRUE(dispatch_effects(flags, true, [](auto fx) { return decltype(fx)::rolling_damping; }));
   flags.rolling = false;  // damping of a spring that is not there: not compiled in
-  EXPECT_FALSE(dispatch_effects(flags, [](auto fx) { return decltype(fx)::rolling_damping; }));
+  EXPECT_FALSE(dispatch_effects(flags, true, [](auto fx) { return decltype(fx)::rolling_damping; }));
   flags = EffectFlags{true, true, true, true, true};
-  EXPECT_FALSE(dispatch_effects(flags, [](auto fx) { return decltype(fx)::rolling_damping; }));
+  EXPECT_FALSE(dispatch_effects(flags, false, [](auto fx) { return decltype(fx)::rolling_damping; }));
+  EXPECT_FALSE(dispatch_effects(flags, [](auto fx) { return decltype(fx)::rolling_damping; }));  // D4
   // no history of its own
   EXPECT_EQ(Damped::history_size, Undamped::history_size);
 }

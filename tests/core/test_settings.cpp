@@ -30,7 +30,6 @@ void expect_same(const ModelSettings& a, const ModelSettings& b, const std::stri
   EXPECT_EQ(a.effects.sliding, b.effects.sliding) << what;
   EXPECT_EQ(a.effects.rolling, b.effects.rolling) << what;
   EXPECT_EQ(a.effects.twisting, b.effects.twisting) << what;
-  EXPECT_EQ(a.effects.rolling_damping, b.effects.rolling_damping) << what;
   EXPECT_EQ(a.rules.rolling_damping_ratio, b.rules.rolling_damping_ratio) << what;
   EXPECT_EQ(a.damping_rule, b.damping_rule) << what;
   EXPECT_EQ(a.rules.break_rule, b.rules.break_rule) << what;
@@ -126,7 +125,7 @@ TEST(ModelKeywords, DefaultsAreTheFullPhysicalLaw) {
   EXPECT_EQ(s.rules.break_rule, BreakRule::neck);
   EXPECT_EQ(s.rules.twist_coeff, 3.0 * pi / 16.0);
   EXPECT_EQ(s.stiffness_scale, 1.0);
-  EXPECT_FALSE(s.effects.rolling_damping);  // D4: no rolling damping by default
+  EXPECT_FALSE(s.rolling_damped());  // D4: no rolling damping by default
   EXPECT_EQ(s.rules.rolling_damping_ratio, 0.0);
   const PairStyleSettings p;
   EXPECT_EQ(p.impact_speed, 1.0);
@@ -280,13 +279,19 @@ TEST(ModelKeywords, RollingDampingSetsTheRatioAndCompilesTheTermOnlyWhenPositive
   ModelSettings s;
   accept("rolling_damping", "0.7", s);
   EXPECT_EQ(s.rules.rolling_damping_ratio, 0.7);
-  EXPECT_TRUE(s.effects.rolling_damping);
+  EXPECT_TRUE(s.rolling_damped());
+  EXPECT_TRUE(dispatch_effects(s, [](auto fx) { return decltype(fx)::rolling_damping; }));
   EXPECT_EQ(s.contact_rules().rolling_damping_ratio, 0.7);  // a ratio: the reduced model keeps it
   accept("stiffness_scale", "0.01", s);
   EXPECT_EQ(s.contact_rules().rolling_damping_ratio, 0.7);
   accept("rolling_damping", "0", s);  // 0 = D4's undamped spring, compiled without the term
   EXPECT_EQ(s.rules.rolling_damping_ratio, 0.0);
-  EXPECT_FALSE(s.effects.rolling_damping);
+  EXPECT_FALSE(s.rolling_damped());
+  EXPECT_FALSE(dispatch_effects(s, [](auto fx) { return decltype(fx)::rolling_damping; }));
+  accept("rolling_damping", "0.7", s);
+  accept("rolling", "off", s);  // a ratio without the spring it damps compiles nothing
+  EXPECT_FALSE(s.rolling_damped());
+  EXPECT_FALSE(dispatch_effects(s, [](auto fx) { return decltype(fx)::rolling_damping; }));
 }
 
 TEST(ModelKeywords, MissingValueIsAnError) {
@@ -536,7 +541,6 @@ TEST(RestartRecord, SettingsRoundTrip) {
     s.model.effects = EffectFlags{true, false, true, false, true};
     s.model.rules.twist_coeff = 0.0;
     s.model.stiffness_scale = 0.123456789012345;
-    s.model.effects.rolling_damping = true;
     s.model.rules.rolling_damping_ratio = 0.3;
     s.impact_speed = 1e-3;
   }

@@ -1043,6 +1043,55 @@ def collected_label(folder: Path) -> str:
     return triple_label(value("rp"), value("U0"), value("w"))
 
 
+#: deck parameters that decide when a run stops, what it writes or how fast it runs, not the packing's physics:
+#: collected runs that differ only in these (or in the seed) are the same experiment
+NOT_PHYSICS = frozenset(
+    {
+        "seed",
+        "max_steps",
+        "thermo_every",
+        "dump_every",
+        "restart_every",
+        "skin_factor",
+        "settle_periods",
+        "settle_speed",
+        "settle_disp",
+        "settle_network",
+        "settle_mobilisation",
+    }
+)
+
+
+def _parameter_text(value) -> str:
+    if value is None:
+        return "unset"
+    number = _finite_or_none(value)
+    return f"{number:.6g}" if number is not None else str(value)
+
+
+def collected_labels(folders: Sequence[Path]) -> list[str]:
+    """Case labels of collected run folders, never putting runs of different physics into one case.
+
+    Each folder's base label is :func:`collected_label`'s. Among the folders of one base label, every deck
+    parameter of the physics (any deposition variable but rp, U0, w, which the base label holds, and
+    :data:`NOT_PHYSICS`) whose value in params.json differs between them is appended as ``_<name><value>``;
+    e.g. runs of one (rp, U0, w) with E = 1.5e8 and 6e8 become ``..._E1.5e+08`` and ``..._E6e+08``. A
+    parameter missing from a params.json reads ``unset``.
+    """
+    names = [n for n in scenes.deck_variables(SCENE) if n not in NOT_PHYSICS and n not in ("rp", "U0", "w")]
+    bases = [collected_label(folder) for folder in folders]
+    values = []
+    for folder in folders:
+        params = _read_json(folder / "params.json") or {}
+        values.append({name: _parameter_text(params.get(name)) for name in names})
+    labels = []
+    for base, own in zip(bases, values):
+        group = [v for b, v in zip(bases, values) if b == base]
+        varying = [name for name in names if len({v[name] for v in group}) > 1]
+        labels.append(base + "".join(f"_{name}{own[name]}" for name in varying))
+    return labels
+
+
 def collect(
     folders: Sequence[Path],
     out: Path,
@@ -1054,7 +1103,7 @@ def collect(
 
     Every folder is checked first (:func:`check_run_folder`); a bad one stops everything before anything is
     written.  Folders without analysis.json are analysed (written into the run folder).  Runs are grouped into
-    cases by :func:`collected_label`, in order of first appearance.
+    cases by :func:`collected_labels`, in order of first appearance.
     """
     stream = stream or sys.stdout
     folders = [Path(f).absolute() for f in folders]
@@ -1062,8 +1111,7 @@ def collect(
         check_run_folder(folder)
     records = []
     analysed = 0
-    for folder in folders:
-        label = collected_label(folder)
+    for folder, label in zip(folders, collected_labels(folders)):
         status = None
         if not (folder / ANALYSIS_FILE).is_file():
             try:

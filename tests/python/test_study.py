@@ -462,6 +462,45 @@ def test_collect_of_a_studys_run_folders_gives_the_studys_case_table(tmp_path, c
     assert [line.split(",")[0] for line in collected[1:]] == ["Ad48", "Ad2.4"]
 
 
+def test_collect_never_averages_runs_of_different_physics(tmp_path, capsys):
+    """One (rp, U0, w) run with two moduli is two cases; a stopping rule or output interval splits nothing."""
+    base = {"rp": "1e-06", "U0": "0.5", "w": "0.03", "N": "12"}
+    folders = []
+    for k, extra in enumerate(
+        [
+            {"E": "1.5e8", "settle_speed": "1e-3"},
+            {"E": "1.5e8", "settle_speed": "1e-4", "thermo_every": "50"},
+            {"E": "6e8", "settle_speed": "1e-3"},
+            {"E": "6e8", "settle_speed": "1e-3"},
+        ]
+    ):
+        folder = tmp_path / "runs" / f"run{k}"
+        write_fake_run(folder, {**base, **extra, "seed": str(k + 1)}, seed=k + 1)
+        folders.append(folder)
+    other = tmp_path / "runs" / "other-triple"  # another triple, another E: its label alone tells it apart
+    write_fake_run(other, {**base, "rp": "2e-06", "E": "1e9", "seed": "9"}, seed=9)
+    assert study.collected_labels(folders + [other]) == [
+        "rp1e-06_U00.5_w0.03_E1.5e+08",
+        "rp1e-06_U00.5_w0.03_E1.5e+08",
+        "rp1e-06_U00.5_w0.03_E6e+08",
+        "rp1e-06_U00.5_w0.03_E6e+08",
+        "rp2e-06_U00.5_w0.03",
+    ]
+    out = tmp_path / "summary"
+    assert run_cli("--collect", *map(str, folders), "--out", str(out), "--bootstrap", "0", "--no-figure") == 0
+    cases = (out / "study.csv").read_text().splitlines()
+    header = cases[0].split(",")
+    assert [(line.split(",")[0], line.split(",")[header.index("n_ok")]) for line in cases[1:]] == [
+        ("rp1e-06_U00.5_w0.03_E1.5e+08", "2"),
+        ("rp1e-06_U00.5_w0.03_E6e+08", "2"),
+    ]
+    # a run whose params.json predates a parameter reads it as unset, and is kept apart
+    old = json.loads((folders[3] / "params.json").read_text())
+    del old["E"]
+    (folders[3] / "params.json").write_text(json.dumps(old))
+    assert study.collected_labels(folders[2:]) == ["rp1e-06_U00.5_w0.03_E6e+08", "rp1e-06_U00.5_w0.03_Eunset"]
+
+
 @pytest.mark.parametrize("breakage", ["no_params", "no_run_json", "failed", "no_dumps", "not_a_folder"])
 def test_collect_stops_at_a_folder_that_is_not_a_run(tmp_path, capsys, breakage):
     job = study.make_jobs(small_spec(), tmp_path / "x")[0]

@@ -1084,12 +1084,12 @@ def collected_labels(folders: Sequence[Path]) -> list[str]:
     for folder in folders:
         params = _read_json(folder / "params.json") or {}
         values.append({name: _parameter_text(params.get(name)) for name in names})
-    labels = []
+    seen: dict[str, dict[str, set[str]]] = {}
     for base, own in zip(bases, values):
-        group = [v for b, v in zip(bases, values) if b == base]
-        varying = [name for name in names if len({v[name] for v in group}) > 1]
-        labels.append(base + "".join(f"_{name}{own[name]}" for name in varying))
-    return labels
+        for name in names:
+            seen.setdefault(base, {}).setdefault(name, set()).add(own[name])
+    varying = {base: [name for name in names if len(found[name]) > 1] for base, found in seen.items()}
+    return [base + "".join(f"_{name}{own[name]}" for name in varying[base]) for base, own in zip(bases, values)]
 
 
 def collect(

@@ -206,7 +206,9 @@ void PairJkrMarshall::follow_insertions()
   gather_particle_sizes();
   advice = core::advise_timestep(pairs, style.model, style.impact_speed, sizes);
   const bool news = advice.available && (!before.available || advice.advised < before.advised);
-  if (!news || comm->me != 0) return;
+  if (!news) return;
+  reported_advised = advice.advised, reported_dt = update->dt;
+  if (comm->me != 0) return;
   const core::UnitNames units = core::unit_names(update->unit_style);
   utils::logmesg(lmp, fmt::format("jkr/marshall: at step {}, {} particles:\n", update->ntimestep, atom->natoms) +
                           core::describe(advice, style.impact_speed, update->dt, style_name, units));
@@ -251,6 +253,9 @@ void PairJkrMarshall::gather_particle_sizes()
 void PairJkrMarshall::report_time_scales()
 {
   advice = core::advise_timestep(pairs, style.model, style.impact_speed, sizes);
+  const double advised = advice.available ? advice.advised : 0.0;
+  if (advised == reported_advised && update->dt == reported_dt) return;
+  reported_advised = advised, reported_dt = update->dt;
   if (comm->me != 0) return;
   const core::UnitNames units = core::unit_names(update->unit_style);
   utils::logmesg(lmp, core::describe(advice, style.impact_speed, update->dt, style_name, units));

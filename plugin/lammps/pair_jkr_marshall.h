@@ -50,6 +50,9 @@ class PairJkrMarshall : public Pair {
   adpack::core::TypePairTable pairs;           // pair_coeff materials and the constants of every type pair
   adpack::core::TimestepAdvice advice;         // physics.md 12.5, from the particles present
   bigint sized_natoms;                         // atom count when the sizes were last gathered
+  // what the last report said: a deck of many `run` commands re-inits the style at each, and the report
+  // and its warning are repeated only when the advice or the timestep changed
+  double reported_advised = -1.0, reported_dt = -1.0;
   // per type: largest radius (present or announced by fix pour/deposit), smallest radius and mass present
   std::vector<double> max_radius;
   adpack::core::TypeSizes sizes;

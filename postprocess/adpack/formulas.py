@@ -1,4 +1,4 @@
-r"""The adhesion number: the one Python source of a rule that the decks share (issue 13 item 5).
+r"""The adhesion number and the time-step factor: the one Python source of rules the decks share (issue 13).
 
 .. math::  Ad = \frac{w}{2 \rho_p U_0^2 R}, \qquad R = \frac{r_p}{2}
 
@@ -48,3 +48,27 @@ def work_of_adhesion(Ad: float, rho: float, U0: float, rp: float) -> float:
     """The w of adhesion number ``Ad``: w = 2 ρ U0² R Ad, R = rp / 2; ValueError unless all are > 0."""
     _check_positive("work of adhesion", Ad=Ad, rho=rho, U0=U0, rp=rp)
     return Ad * 2.0 * rho * U0**2 * 0.5 * rp
+
+
+#: dt_factor of the physics.md 12.5 rule (t_c/50, T0/50, T_R/5), kept with the reduced-stiffness model
+RESOLVED_DT_FACTOR = 0.02
+#: dt_factor of the physical material in a deposition (impacts bounce): inside the physical model's
+#: seed-to-seed spread at the packing scale (docs/accuracy_cost.md), 2.5x fewer steps
+BOUNCING_DT_FACTOR = 0.05
+
+
+def auto_dt_factor(stiffness_scale: float) -> float:
+    """The decks' ``dt_factor auto``: 0.02 with a reduced-stiffness model (λ < 1), 0.05 with λ = 1.
+
+    One approximation per scene: the reduced model already lengthens the step where impacts stick, and where
+    they bounce it is not safe but the coarser step is (docs/accuracy_cost.md). The deck's copy is in
+    ``inputs/model.lmp``; ``tests/integration/test_rules_decks.py`` ties the two together.
+
+    Raises
+    ------
+    ValueError
+        If ``stiffness_scale`` is not in (0, 1].
+    """
+    if not (math.isfinite(stiffness_scale) and 0.0 < stiffness_scale <= 1.0):
+        raise ValueError(f"dt_factor auto: stiffness_scale must be in (0, 1], got {stiffness_scale!r}")
+    return RESOLVED_DT_FACTOR if stiffness_scale < 1.0 else BOUNCING_DT_FACTOR

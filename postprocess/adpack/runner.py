@@ -78,12 +78,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--fidelity",
         choices=("fast", "physical"),
         default="fast",
-        help="fast (default): the decks' validated fast setting (deposition: stiffness_scale auto, "
-        "docs/accuracy_cost.md); physical: the unscaled material (stiffness_scale 1)",
+        help="fast (default): the decks' validated fast setting (deposition: stiffness_scale auto and "
+        "dt_factor auto, docs/accuracy_cost.md); physical: the unscaled material at the time step of "
+        "physics.md 12.5 (stiffness_scale 1, dt_factor 0.02)",
     )
     parser.add_argument("--dry-run", action="store_true", help="check the arguments, print the command, run nothing")
     parser.add_argument("--list-params", action="store_true", help="list the scene's parameters and defaults")
     parser.epilog = "Scene parameters: --NAME VALUE for any deck variable (see --list-params)."
+
+
+#: what ``--fidelity physical`` fixes: the unscaled material at the time step of physics.md 12.5
+PHYSICAL_FIDELITY = {"stiffness_scale": "1", "dt_factor": "0.02"}
 
 
 class RunError(Exception):
@@ -238,12 +243,13 @@ def run(args: argparse.Namespace) -> int:
         return 0
     assignments = resolve_parameters(args.scene, values, args.Ad, engine)
     defaults = scenes.deck_variables(args.scene, engine)
-    if getattr(args, "fidelity", "fast") == "physical" and "stiffness_scale" in defaults:
-        if "stiffness_scale" in values and values["stiffness_scale"] not in ("1", "1.0"):
-            raise RunError(
-                f"--fidelity physical runs stiffness_scale 1, not --stiffness_scale {values['stiffness_scale']}"
-            )
-        assignments["stiffness_scale"] = "1"
+    if getattr(args, "fidelity", "fast") == "physical":
+        for name, value in PHYSICAL_FIDELITY.items():
+            if name not in defaults:
+                continue
+            if name in values and float(scenes.deck_value(values[name])) != float(value):
+                raise RunError(f"--fidelity physical runs {name} {value}, not --{name} {values[name]}")
+            assignments[name] = value
     if args.np < 1:
         raise RunError(f"--np {args.np}: must be >= 1")
     executable, plugin = _tools(engine, args)
@@ -263,10 +269,11 @@ def run(args: argparse.Namespace) -> int:
     # (or if LAMMPS fails first) it records what was asked for.
     (folder / "params.json").write_text(json.dumps({"scene": args.scene, **assignments}, indent=2) + "\n")
 
-    scale = assignments.get("stiffness_scale", defaults.get("stiffness_scale", "1"))
+    shown = {name: assignments.get(name, defaults.get(name)) for name in PHYSICAL_FIDELITY if name in defaults}
+    setting = ", ".join(f"{name} {'auto' if value == scenes.AUTO_VALUE else value}" for name, value in shown.items())
     print(
-        f"adpack run {args.scene}: fidelity {getattr(args, 'fidelity', 'fast')}: stiffness_scale {scale} "
-        "(the value used is in params.json and the log)"
+        f"adpack run {args.scene}: fidelity {getattr(args, 'fidelity', 'fast')}: {setting} "
+        "(the values used are in params.json and the log)"
     )
     started = time.monotonic()
     exit_status, progress, summaries = _stream(engine, command, folder, args.scene)

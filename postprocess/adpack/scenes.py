@@ -161,7 +161,7 @@ RULES: dict[str, Rule] = {
     "twisting": _ON_OFF,
     "damping": Rule("choice", choices=("on", "off", "marshall")),
     "break": Rule("choice", choices=("neck", "pulloff")),
-    "dt_factor": _positive(),
+    "dt_factor": Rule("float", low=0.0, low_open=True, words=("auto", AUTO_VALUE)),
     "skin_factor": _positive(),
     "stiffness_scale": Rule("float", low=0.0, high=1.0, low_open=True, words=("auto", AUTO_VALUE)),
     # deposition
@@ -214,6 +214,7 @@ LIGGGHTS_RULES: dict[str, Rule] = {
     "delta0": Rule("float"),  # start overlap [m]; negative = a gap
     "v_pull": _positive(),  # no automatic speed in this deck: 0 would never break the contact
     "stiffness_scale": Rule("float", low=0.0, high=1.0, low_open=True),  # no auto in the LIGGGHTS decks
+    "dt_factor": _positive(),  # no auto in the LIGGGHTS decks
     "seed": Rule("int", low=10001, prime=True),  # LIGGGHTS stops without a readable message otherwise
     "insertion": Rule("choice", choices=("create", "rate")),
     "model": Rule("text"),

@@ -66,6 +66,42 @@ def test_timestep_advice_and_warning(lammps, tmp_path, dt_factor, warns):
         assert float(warning.group(2)) == pytest.approx(oracle.advised_timestep(), rel=1e-4, abs=0)
 
 
+
+def test_advice_and_warning_come_once_per_change_not_per_run(lammps, tmp_path):
+    # a deck of many `run` commands (the deposition deck makes hundreds) re-inits the pair style at each; the
+    # report and its warning repeat only when the timestep or the advice changes
+    advised = time_scales(
+        equal_spheres().m_eff, equal_spheres().R, YOUNG, POISSON, WORK_OF_ADHESION, 1.0, RADIUS, DENSITY
+    ).advised_timestep()
+    script = (
+        header((-1e-5, 1e-5, -1e-5, 1e-5, -1e-5, 1e-5))
+        + f"""create_atoms 1 single 0 0 0
+create_atoms 1 single 3e-6 0 0
+set type 1 diameter {2 * RADIUS!r} density {DENSITY!r}
+pair_style jkr/marshall
+pair_coeff * * {material_words(e=0.7)}
+neighbor {0.2 * RADIUS!r} bin
+fix integrate all nve/sphere
+timestep {2.5 * advised!r}
+run 5
+run 5
+run 5
+timestep {3.0 * advised!r}
+run 5
+run 5
+timestep {0.5 * advised!r}
+run 5
+"""
+    )
+    output = lammps.run(script, tmp_path).output
+    warned = [float(v) for v in re.findall(r"WARNING: jkr/marshall: timestep (\S+) s exceeds the advised", output)]
+    reports = re.findall(r"timestep (\S+) s = (\S+) of the advised", output)
+    print(f"warnings at dt = {warned}; reports {reports}")
+    assert warned == pytest.approx([2.5 * advised, 3.0 * advised], rel=1e-5, abs=0)
+    # one report per timestep: 2.5x and 3x (with their warnings) and 0.5x (none)
+    assert [float(ratio) for _, ratio in reports] == pytest.approx([2.5, 3.0, 0.5], rel=1e-3)
+
+
 LATTICE = 4  # cells per side of the packing that is made to diverge
 DT_UNIT = 8.65398e-10  # s: T_R/10 of r = 1 um, the unit of the time steps tried below
 # the pair style's advice for this packing (impact_speed 1 m/s): t_c(1 m/s)/50 (physics.md (9.5), 12.5)

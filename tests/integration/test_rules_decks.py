@@ -4,7 +4,8 @@ so its copy of a rule is tied here to the source, at several parameter points.
 - the adhesion number Ad = w / (2 rho U0^2 R), R = rp / 2: ``variable Ad`` of inputs/deposition.lmp against
   :func:`adpack.formulas.adhesion_number`;
 - the time step dt = dt_factor * min(t_c(V), T0, 10 T_R) of inputs/model.lmp (model material, every deck)
-  against the oracle of the hard-case tests, :func:`hard_oracle.deck_timestep`, which picks their time steps.
+  against the oracle of the hard-case tests, :func:`hard_oracle.deck_timestep`, which picks their time steps;
+- ``dt_factor auto`` (the deposition deck's default) against :func:`adpack.formulas.auto_dt_factor`.
 
 Each point runs the deck only as far as its params.json (deposition: one step of two particles).
 The comparisons are relative only (abs=0): pytest.approx's default abs of 1e-12 would swallow any time step.
@@ -13,7 +14,7 @@ The comparisons are relative only (abs=0): pytest.approx's default abs of 1e-12 
 from __future__ import annotations
 
 import pytest
-from adpack.formulas import adhesion_number
+from adpack.formulas import adhesion_number, auto_dt_factor
 from hard_decks import read_json, run_deck
 from hard_oracle import deck_timestep
 
@@ -34,12 +35,21 @@ def deposition_params(request, lammps, tmp_path_factory) -> dict:
     values = {"N": 2, "max_steps": 1, **DEPOSITION_POINTS[request.param]}
     result = run_deck(lammps, "deposition.lmp", workdir, values, check=False)
     assert (workdir / "params.json").is_file(), result.output[-2000:]
-    return read_json(workdir / "params.json")
+    return {"point": request.param, **read_json(workdir / "params.json")}
 
 
 def test_deposition_deck_adhesion_number_is_the_python_one(deposition_params):
     p = deposition_params
     assert p["Ad"] == pytest.approx(adhesion_number(p["w"], p["rho"], p["U0"], p["rp"]), rel=1e-9, abs=0)
+
+
+def test_deposition_deck_time_step_factor_is_the_python_rule(deposition_params):
+    p = deposition_params
+    given = DEPOSITION_POINTS[p["point"]]
+    if "dt_factor" in given:
+        assert p["dt_rule"] == "given" and p["dt_factor"] == given["dt_factor"]
+    else:
+        assert p["dt_rule"] == "auto" and p["dt_factor"] == auto_dt_factor(p["stiffness_scale"])
 
 
 def test_deposition_deck_time_step_is_the_oracles(deposition_params):

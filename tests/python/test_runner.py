@@ -126,6 +126,16 @@ def test_Ad_flag_derives_U0_from_the_runs_own_rp_w_rho(capsys, tmp_path):
             ["deposition", "--stiffness_scale", "0.1", "--fidelity", "physical"],
             "--fidelity physical runs stiffness_scale 1",
         ),
+        (["deposition", "--dt_factor", "0"], "--dt_factor 0: must be > 0"),
+        (["deposition", "--dt_factor", "fine"], "--dt_factor fine: must be a number or auto"),
+        (
+            ["deposition", "--dt_factor", "0.05", "--fidelity", "physical"],
+            "--fidelity physical runs dt_factor 0.02",
+        ),
+        (
+            ["deposition", "--dt_factor", "auto", "--fidelity", "physical"],
+            "--fidelity physical runs dt_factor 0.02, not --dt_factor auto",
+        ),
     ],
 )
 def test_bad_arguments_stop_before_anything_runs(argv, message, capsys, tmp_path):
@@ -221,9 +231,16 @@ def test_fidelity_physical_runs_the_unscaled_material(capsys, tmp_path):
     assert run_cli("deposition", "--fidelity", "physical", "--dry-run", "--out", str(out), *tools) == 0
     command = shlex.split(capsys.readouterr().out.splitlines()[0])
     assert command[command.index("stiffness_scale") + 1] == "1"
+    assert command[command.index("dt_factor") + 1] == "0.02"  # and the time step of physics.md 12.5
+    # an explicit value equal to the physical one is not a conflict
+    assert run_cli("deposition", "--fidelity", "physical", "--dt_factor", "0.020", "--dry-run", "--out", str(out),
+                   *tools) == 0  # fmt: skip
+    capsys.readouterr()
     assert run_cli("deposition", "--dry-run", "--out", str(out), *tools) == 0
-    assert "stiffness_scale" not in capsys.readouterr().out  # fast: the deck's own default (auto)
+    shown = capsys.readouterr().out
+    assert "stiffness_scale" not in shown and "dt_factor" not in shown  # fast: the deck's own defaults (auto)
     assert scenes.deck_variables("deposition")["stiffness_scale"] == scenes.AUTO_VALUE
+    assert scenes.deck_variables("deposition")["dt_factor"] == scenes.AUTO_VALUE
     # --g auto and --stiffness_scale auto reach the deck as its spelling of auto
     assert (
         run_cli("deposition", "--g", "auto", "--stiffness_scale", "auto", "--dry-run", "--out", str(out), *tools) == 0

@@ -2,7 +2,8 @@
 # The README's main command: set everything up (cached), run the paper's deposition scene (300 spheres of
 # 1 µm radius, w = 30 mJ/m², Ad = 1, H = 4L, on one rank: at this size a second rank mostly communicates)
 # with the decks' defaults — gravity by the seed's own criteria (g auto: dU = 1 %, p_g/p_i < 1 %) and
-# stiffness_scale auto (physical here: at Ad = 1 the spheres bounce, docs/accuracy_cost.md) — and analyse it.
+# stiffness_scale auto (physical here: at Ad = 1 the spheres bounce, docs/accuracy_cost.md) with dt_factor
+# auto (0.05 for the physical material) — and analyse it.
 # The run folder is runs/main-<date-time>; its analysis.json and PNG figures are written into it.
 # Extra arguments go to `adpack run` (e.g. --N 1000 --Ad 48, the paper's central case, or --np 2).
 set -euo pipefail

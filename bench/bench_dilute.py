@@ -3,7 +3,10 @@ LAMMPS's examples/granular/in.pour.flatwall, bench/pour_flatwall.lmp, one modulu
 material), interleaved repeats, medians and the ratio per repeat. Also reports the Neigh and Modify shares
 and the atom count at the end (fix pour inserts the same particles with either law). Writes --json.
 
-    .venv/bin/python bench/bench_dilute.py [--steps 5000] [--repeats 3]
+    .venv/bin/python bench/bench_dilute.py [--steps 5000] [--repeats 3] [--baseline OLD/adpackplugin.so]
+
+--baseline adds a third law to the interleaved repeats: jkr/marshall from another build of the plugin
+("jkr-baseline"), so that a change to the kernel is measured against the build before it in the same run.
 """
 
 from __future__ import annotations
@@ -23,19 +26,27 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=5000)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--json", type=Path, default=REPO / "bench" / "results_dilute.json")
+    parser.add_argument("--baseline", type=Path, default=None, metavar="PLUGIN",
+                        help="another adpackplugin.so, run as the law jkr-baseline in the same repeats")
     args = parser.parse_args()
+    if args.baseline is not None and not args.baseline.is_file():
+        parser.error(f"--baseline {args.baseline}: no such file")
+    laws = LAWS + (("jkr-baseline",) if args.baseline else ())
+    variables = {law: {"law": law, "steps": args.steps} for law in LAWS}
+    if args.baseline:
+        variables["jkr-baseline"] = {"law": "jkr", "steps": args.steps, "plugin": args.baseline.resolve()}
 
     meta = metadata(args.repeats, steps=args.steps, scene="bench/pour_flatwall.lmp")
-    runs: dict[str, list] = {law: [] for law in LAWS}
+    runs: dict[str, list] = {law: [] for law in laws}
     for repeat in range(args.repeats):
-        for law in rotated(list(LAWS), repeat):
-            runs[law].append(run_lammps(SCENE, {"law": law, "steps": args.steps}))
+        for law in rotated(list(laws), repeat):
+            runs[law].append(run_lammps(SCENE, variables[law]))
         sample_load(meta)
         print(f"repeat {repeat + 1}/{args.repeats} done (load {meta['load_during'][-1]})", flush=True)
     finish_metadata(meta, runs["jkr"][0].lammps_version)
 
     results = {}
-    for law in LAWS:
+    for law in laws:
         timings = runs[law]
         results[law] = {
             "pair_seconds": [t.pair_seconds for t in timings],
@@ -47,10 +58,14 @@ def main() -> None:
         }
     ratios = [j.pair_seconds / g.pair_seconds for j, g in zip(runs["jkr"], runs["granular"])]
     results["ratio_jkr_to_granular"] = {"per_repeat": ratios, "median": statistics.median(ratios)}
+    if args.baseline:
+        to_base = [j.pair_seconds / b.pair_seconds for j, b in zip(runs["jkr"], runs["jkr-baseline"])]
+        results["ratio_jkr_to_baseline"] = {"per_repeat": to_base, "median": statistics.median(to_base),
+                                            "baseline": str(args.baseline)}
 
     print(f"\npour onto a flat floor, {args.steps} steps, LJ units, medians of {args.repeats} interleaved repeats")
     print("| law | pair s | neigh s | modify s | atoms at end |\n|---|---|---|---|---|")
-    for law in LAWS:
+    for law in laws:
         r = results[law]
         print(
             f"| {law} | {r['median_pair_seconds']:.3f} | {statistics.median(r['neigh_seconds']):.3f} | "
@@ -60,6 +75,10 @@ def main() -> None:
         f"pair time jkr/marshall / pair granular: {results['ratio_jkr_to_granular']['median']:.2f} "
         f"(per repeat {', '.join(f'{x:.2f}' for x in ratios)})"
     )
+    if args.baseline:
+        b = results["ratio_jkr_to_baseline"]
+        print(f"pair time jkr/marshall / the baseline build: {b['median']:.3f} "
+              f"(per repeat {', '.join(f'{x:.3f}' for x in b['per_repeat'])})")
     print(load_summary(meta))
     write_json(args.json, meta, results)
 

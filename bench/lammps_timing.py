@@ -33,6 +33,8 @@ LATTICE_EFFECTS = {
     "jkr-damping-sliding-rolling": "adhesion on damping on sliding on rolling on twisting off",
     "jkr-damping": "adhesion on damping on sliding off rolling off twisting off",
     "hertz": "adhesion off damping off sliding off rolling off twisting off",
+    # the Hertz branch with every other effect: what the w = 0 pairs of a mixed scene run
+    "hertz-full": "adhesion off damping on sliding on rolling on twisting on",
 }
 PLUGIN = Path(os.environ.get("ADPACK_PLUGIN", REPO / "build" / "adpackplugin.so"))
 

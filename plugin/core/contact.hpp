@@ -169,25 +169,32 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
     out.sliding_limit = F_crit;
   }
 
+  // Rolling resistance exists only in the JKR branch: k_R = 4 F_C x^{3/2} (6.4) is 0 in the Hertz branch (D7),
+  // where the spring would carry no torque, no damping (6.8) and no limit. Skipping it there (w = 0 pairs of a
+  // mixed scene, adhesion off) leaves every force and torque as it was; the spring's slots are held at 0.
   if constexpr (Fx::rolling) {
-    const double k_R = F_adhesive * rules.rolling_stiffness_factor;  // (6.4): 4 F_C x^{3/2}; 0 in the Hertz branch
-    Vec3 spring = detail::load_vec3(history + Fx::rolling_slot);
-    const Vec3 v_L = rolling_velocity(R, in.omega_i, in.omega_j, n);
-    const double xi_crit = critical_rolling_displacement(p.theta, R);
-    RollingTorque rolling;
-    if constexpr (Fx::rolling_damping) {
-      const double eta_R = rolling_damping_coefficient(rules.rolling_damping_ratio, k_R, in.effective_inertia, R);
-      rolling = damped_rolling_torque(spring, v_L, n, k_R, eta_R, xi_crit, dt);
-    } else {
-      rolling = rolling_torque(spring, v_L, n, k_R, xi_crit, dt);
+    if (jkr) {
+      const double k_R = F_adhesive * rules.rolling_stiffness_factor;  // (6.4): 4 F_C x^{3/2}
+      Vec3 spring = detail::load_vec3(history + Fx::rolling_slot);
+      const Vec3 v_L = rolling_velocity(R, in.omega_i, in.omega_j, n);
+      const double xi_crit = critical_rolling_displacement(p.theta, R);
+      RollingTorque rolling;
+      if constexpr (Fx::rolling_damping) {
+        const double eta_R = rolling_damping_coefficient(rules.rolling_damping_ratio, k_R, in.effective_inertia, R);
+        rolling = damped_rolling_torque(spring, v_L, n, k_R, eta_R, xi_crit, dt);
+      } else {
+        rolling = rolling_torque(spring, v_L, n, k_R, xi_crit, dt);
+      }
+      const Vec3& M_R = rolling.torque_i;
+      if (update_history) detail::store_vec3(history + Fx::rolling_slot, spring);
+      torque_i += M_R;  // (6.7): M_R,j = -M_R,i
+      torque_j -= M_R;
+      out.rolling_torque = rolling.magnitude;
+      out.rolling_limit = k_R * xi_crit;
+      out.rolling_spring_torque = rolling.spring_torque;
+    } else if (update_history) {
+      detail::store_vec3(history + Fx::rolling_slot, Vec3{0.0, 0.0, 0.0});  // a Hertz contact has no spring
     }
-    const Vec3& M_R = rolling.torque_i;
-    if (update_history) detail::store_vec3(history + Fx::rolling_slot, spring);
-    torque_i += M_R;  // (6.7): M_R,j = -M_R,i
-    torque_j -= M_R;
-    out.rolling_torque = rolling.magnitude;
-    out.rolling_limit = k_R * xi_crit;
-    out.rolling_spring_torque = rolling.spring_torque;
   }
 
   if constexpr (Fx::twisting) {

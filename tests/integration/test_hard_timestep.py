@@ -66,6 +66,14 @@ def test_timestep_advice_and_warning(lammps, tmp_path, dt_factor, warns):
         assert float(warning.group(2)) == pytest.approx(oracle.advised_timestep(), rel=1e-4, abs=0)
 
 
+def two_spheres(x2: float) -> str:
+    """Two spheres of the test material at x = 0 and x = x2, with the pair style and a neighbour skin."""
+    return header((-1e-5, 1e-5, -1e-5, 1e-5, -1e-5, 1e-5)) + (
+        f"create_atoms 1 single 0 0 0\ncreate_atoms 1 single {x2!r} 0 0\n"
+        f"set type 1 diameter {2 * RADIUS!r} density {DENSITY!r}\npair_style jkr/marshall\n"
+        f"pair_coeff * * {material_words(e=0.7)}\nneighbor {0.2 * RADIUS!r} bin\n"
+    )
+
 
 def test_advice_and_warning_come_once_per_change_not_per_run(lammps, tmp_path):
     # a deck of many `run` commands (the deposition deck makes hundreds) re-inits the pair style at each; the
@@ -74,14 +82,8 @@ def test_advice_and_warning_come_once_per_change_not_per_run(lammps, tmp_path):
         equal_spheres().m_eff, equal_spheres().R, YOUNG, POISSON, WORK_OF_ADHESION, 1.0, RADIUS, DENSITY
     ).advised_timestep()
     script = (
-        header((-1e-5, 1e-5, -1e-5, 1e-5, -1e-5, 1e-5))
-        + f"""create_atoms 1 single 0 0 0
-create_atoms 1 single 3e-6 0 0
-set type 1 diameter {2 * RADIUS!r} density {DENSITY!r}
-pair_style jkr/marshall
-pair_coeff * * {material_words(e=0.7)}
-neighbor {0.2 * RADIUS!r} bin
-fix integrate all nve/sphere
+        two_spheres(3e-6)
+        + f"""fix integrate all nve/sphere
 timestep {2.5 * advised!r}
 run 5
 run 5
@@ -191,14 +193,8 @@ run 10
 
 def test_infinite_position_upstream_is_named(lammps, tmp_path):
     script = (
-        header((-1e-5, 1e-5, -1e-5, 1e-5, -1e-5, 1e-5))
-        + f"""create_atoms 1 single 0 0 0
-create_atoms 1 single 1.999e-6 0 0
-set type 1 diameter {2 * RADIUS!r} density {DENSITY!r}
-pair_style jkr/marshall
-pair_coeff * * {material_words(e=0.7)}
-neighbor {0.2 * RADIUS!r} bin
-neigh_modify every 1000 delay 0 check no
+        two_spheres(1.999e-6)
+        + """neigh_modify every 1000 delay 0 check no
 timestep 1e-10
 variable infinite equal 1e308*10
 group first id 1

@@ -15,7 +15,8 @@ import argparse
 import statistics
 from pathlib import Path
 
-from lammps_timing import REPO, finish_metadata, load_summary, metadata, rotated, run_lammps, sample_load, write_json
+from lammps_timing import (REPO, finish_metadata, load_summary, metadata, rotated, run_lammps, sample_load,
+                           scrub_path, write_json)
 
 SCENE = REPO / "bench" / "pour_flatwall.lmp"
 LAWS = ("granular", "jkr")
@@ -61,7 +62,7 @@ def main() -> None:
     if args.baseline:
         to_base = [j.pair_seconds / b.pair_seconds for j, b in zip(runs["jkr"], runs["jkr-baseline"])]
         results["ratio_jkr_to_baseline"] = {"per_repeat": to_base, "median": statistics.median(to_base),
-                                            "baseline": str(args.baseline)}
+                                            "baseline": scrub_path(str(args.baseline.resolve()))}
 
     print(f"\npour onto a flat floor, {args.steps} steps, LJ units, medians of {args.repeats} interleaved repeats")
     print("| law | pair s | neigh s | modify s | atoms at end |\n|---|---|---|---|---|")

@@ -152,9 +152,9 @@ def git_revision() -> str:
 
 def scrub_path(text: str) -> str:
     """``text`` with paths inside the checkout made relative and other absolute paths shortened to
-    SCRATCH/<last two components> (no machine paths in the results)."""
+    SCRATCH/<file name> (no machine paths, not even a scratch folder's name, in the results)."""
     text = text.replace(str(REPO) + "/", "").replace(str(REPO), ".")
-    return re.sub(r"(?<![\w.])/(?:[^\s/=]+/)*([^\s/=]+/[^\s/=]+)", r"SCRATCH/\1", text)
+    return re.sub(r"(?<![\w.])/(?:[^\s/=]+/)+([^\s/=]+)", r"SCRATCH/\1", text)
 
 
 def command_line() -> str:

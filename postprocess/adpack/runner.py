@@ -23,7 +23,7 @@ from dataclasses import asdict, dataclass
 from datetime import datetime
 from pathlib import Path
 
-from adpack import scenes
+from adpack import formulas, scenes
 from adpack.engine import ENGINES, LAMMPS, Engine, EngineError, engine_named
 from adpack.progress import ProgressDisplay, RunProgress
 
@@ -88,7 +88,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 #: what ``--fidelity physical`` fixes: the unscaled material at the time step of physics.md 12.5
-PHYSICAL_FIDELITY = {"stiffness_scale": "1", "dt_factor": "0.02"}
+PHYSICAL_FIDELITY = {"stiffness_scale": "1", "dt_factor": f"{formulas.RESOLVED_DT_FACTOR:g}"}
 
 
 class RunError(Exception):

@@ -84,11 +84,12 @@ inline void store_vec3(double* h, const Vec3& v) {
 template <class Fx>
 ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, const ContactRules& rules,
                               double* history, bool update_history = true) {
-  ContactOutput out{};
+  // The output is assembled once at the end, from scalars: a zero-filled ContactOutput at the start compiled
+  // to a `rep stos` of its 176 bytes for every contact of the force loop (about 30 cycles each).
   const double delta = in.overlap;
   const double dt = update_history ? in.dt : 0.0;  // spring increments v dt only when advancing
   const bool was_touching = in.was_touching;
-  if (!was_touching && delta < 0.0) return out;  // (3.1): no force before first touch
+  if (!was_touching && delta < 0.0) return ContactOutput{};  // (3.1): no force before first touch
 
   const double R = in.effective_radius;
   // JKR unless adhesion is off or w = 0 (D7); a w so small that δ_C³ underflows (w < ~1e-140 J/m²)
@@ -97,7 +98,7 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
   double delta_C_cubed = 0.0;
   if constexpr (Fx::adhesion) {
     if (p.w > 0.0) {
-      delta_C_cubed = critical_overlap_cubed(p.E_eff, p.w, R);  // (2.5)
+      delta_C_cubed = p.critical_overlap_cubed_per_radius * R;  // (2.5), = critical_overlap_cubed(E, w, R)
       jkr = delta_C_cubed > 0.0;
     }
   }
@@ -108,11 +109,12 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
   bool alive;
   if (jkr) {
     // No cube root for a contact that was alive last step ((2.8)), one for a new one ((2.7) in its
-    // dimensional form); δ_C itself is needed only for the break test of a necked contact (§3, D1).
+    // dimensional form). The break test of a necked contact (§3, D1) compares cubes, δ³ > -δ_C³ (neck) or
+    // δ³ > -δ_C³/9 (pulloff, (3^{-2/3})³ = 1/9), which orders like δ > -δ_C without δ_C's cube root.
     alive = true;
     if (delta < 0.0) {
-      const double delta_C = std::cbrt(delta_C_cubed);
-      alive = delta > (rules.break_rule == BreakRule::neck ? -delta_C : -three_pow_minus_two_thirds * delta_C);
+      const double delta_cubed = delta * delta * delta;
+      alive = delta_cubed > (rules.break_rule == BreakRule::neck ? -delta_C_cubed : -delta_C_cubed / 9.0);
     }
     if (alive) {  // here δ > -δ_C: the clamp ov >= -1 of (2.7) holds
       // u = sqrt(a) by (2.8) from last step's root, else (2.7); the adhesive term in u is
@@ -121,11 +123,10 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
       if (!(u > 0.0)) u = std::sqrt(jkr_contact_radius(delta, delta_C_cubed, R));
       if (update_history) history[Fx::root_slot] = u;
       a = u * u;
-      const double u3 = a * u;
-      F_adhesive = 2.0 * p.root_2piwE * u3;                     // sqrt(8π w E a³) = 4 F_C x^{3/2}
-      F_ne = (4.0 / 3.0) * p.E_eff * u3 * u3 / R - F_adhesive;  // (2.1) as (2.4)
-      F_C = 1.5 * pi * p.w * R;                                 // (2.3)
-      F_crit = critical_sliding_force(p.mu, F_ne, F_C);         // (5.5)
+      F_adhesive = 2.0 * p.root_2piwE * a * u;                         // sqrt(8π w E a³) = 4 F_C x^{3/2}
+      F_ne = (4.0 / 3.0) * p.E_eff * a * (delta - 0.5 * p.jkr_c * u);  // (2.1) as (2.9): no division by R
+      F_C = 1.5 * pi * p.w * R;                                        // (2.3)
+      F_crit = critical_sliding_force(p.mu, F_ne, F_C);                // (5.5)
     }
   } else {
     alive = delta > 0.0;  // D7
@@ -138,7 +139,7 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
   if (!alive) {  // (3.2): the contact is deleted with all its history
     if (was_touching && update_history)
       for (int k = 0; k < Fx::history_size; ++k) history[k] = 0.0;
-    return out;
+    return ContactOutput{};
   }
 
   const Vec3& n = in.normal;
@@ -151,6 +152,10 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
   }
   Vec3 force = n * (-F_N);  // (1.9): force on i = -F_N n
   Vec3 torque_i{0.0, 0.0, 0.0}, torque_j{0.0, 0.0, 0.0};
+  // the springs' magnitudes and limits for single() and mobilisation(); 0 where an effect is off
+  double tangential_force = 0.0, sliding_limit = 0.0;
+  double rolling_torque_magnitude = 0.0, rolling_limit = 0.0, rolling_spring_torque = 0.0;
+  double twisting_torque_magnitude = 0.0, twisting_limit = 0.0;
 
   if constexpr (Fx::sliding) {
     const double lever_i = in.radius_i - 0.5 * delta;  // D6
@@ -165,8 +170,8 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
     const Vec3 n_cross_F = cross(n, F_S);  // §5: M_i = l_i n × F_S, M_j = l_j n × F_S (force on j is -F_S)
     torque_i += n_cross_F * lever_i;
     torque_j += n_cross_F * lever_j;
-    out.tangential_force = sliding.magnitude;
-    out.sliding_limit = F_crit;
+    tangential_force = sliding.magnitude;
+    sliding_limit = F_crit;
   }
 
   // Rolling resistance exists only in the JKR branch: k_R = 4 F_C x^{3/2} (6.4) is 0 in the Hertz branch (D7),
@@ -189,9 +194,9 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
       if (update_history) detail::store_vec3(history + Fx::rolling_slot, spring);
       torque_i += M_R;  // (6.7): M_R,j = -M_R,i
       torque_j -= M_R;
-      out.rolling_torque = rolling.magnitude;
-      out.rolling_limit = k_R * xi_crit;
-      out.rolling_spring_torque = rolling.spring_torque;
+      rolling_torque_magnitude = rolling.magnitude;
+      rolling_limit = k_R * xi_crit;
+      rolling_spring_torque = rolling.spring_torque;
     } else if (update_history) {
       detail::store_vec3(history + Fx::rolling_slot, Vec3{0.0, 0.0, 0.0});  // a Hertz contact has no spring
     }
@@ -207,19 +212,27 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
     if (update_history) history[Fx::twisting_slot] = spring;
     torque_i += n * M_t;  // (7.2): torque on i = M_t n, on j = -M_t n
     torque_j -= n * M_t;
-    out.twisting_torque = std::fabs(M_t);
-    out.twisting_limit = M_t_crit;
+    twisting_torque_magnitude = std::fabs(M_t);
+    twisting_limit = M_t_crit;
   }
 
+  ContactOutput out;
   out.touching = true;
   out.force_i = force;
   out.torque_i = torque_i;
   out.torque_j = torque_j;
   out.normal_force = F_N;
   out.elastic_normal_force = F_ne;
+  out.tangential_force = tangential_force;
+  out.rolling_torque = rolling_torque_magnitude;
+  out.twisting_torque = twisting_torque_magnitude;
   out.contact_radius = a;
   out.overlap = delta;
   out.state = delta >= 0.0 ? 1 : 2;
+  out.sliding_limit = sliding_limit;
+  out.rolling_limit = rolling_limit;
+  out.rolling_spring_torque = rolling_spring_torque;
+  out.twisting_limit = twisting_limit;
   return out;
 }
 

@@ -25,7 +25,7 @@ inline ContactInput sphere_pair_input(const SphereState& i, const SphereState& j
   ContactInput in;
   const Vec3 centre_line = j.position - i.position;
   const double distance = norm(centre_line);
-  in.normal = centre_line / distance;           // (1.1)
+  in.normal = centre_line * (1.0 / distance);   // (1.1): one division for the three components
   in.overlap = i.radius + j.radius - distance;  // (1.2)
   in.radius_i = i.radius;
   in.radius_j = j.radius;

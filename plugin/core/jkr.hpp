@@ -17,10 +17,11 @@ struct JkrScales {
   double delta_C;  // a0^2 / (2 6^{1/3} R)
 };
 
-// (2.5): δ_C³ = (27π²/64) w² R / E², the critical overlap without a cube root (for the contact loop).
+// (2.5): δ_C³ = (27π²/64) w² R / E², the critical overlap without a cube root, as the pair constant
+// δ_C³/R (material.hpp) times R: the contact loop multiplies the stored constant by R
+// (PairParameters::critical_overlap_cubed_per_radius), and every other caller gets the same bits.
 inline double critical_overlap_cubed(double E_eff, double w, double R) {
-  constexpr double prefactor = 27.0 * pi * pi / 64.0;
-  return prefactor * w * w * R / (E_eff * E_eff);
+  return critical_overlap_cubed_per_radius(E_eff, w) * R;
 }
 
 inline JkrScales jkr_scales(double E_eff, double w, double R) {
@@ -86,17 +87,35 @@ inline double jkr_contact_radius(double delta, double delta_C_cubed, double R) {
 // g is convex for u > 0 and increasing where g'(u) = 4u³ - cR > 0, which is exactly the physical branch
 // (dδ/dx > 0, §2): it has one root there, the root (2.7) gives, and Newton's method started anywhere on
 // that branch stays on it and converges to it (from the left the first step lands right of the root, from
-// the right it descends monotonically). Started from the previous step's root it needs 1-3 steps, which
-// replace the cube root, four square roots and two divisions of (2.7). It stops when the error Newton
-// predicts after its last step, (g''/2g') s² = 6u² s² / g', is below 1e-16 u, i.e. at rounding.
+// the right it descends monotonically).
+// The first step from the previous step's root u0 is Chebyshev's third-order step
+// u1 = u0 - s - A s², s = g(u0)/g'(u0), A = g''/(2g') = 6u0²/g'(u0): its only division, 1/g'(u0), needs
+// the stored root alone, not δ, so the CPU forms it while the contact's distance is still being computed
+// and nothing waits for a division until the Newton steps. Its error is (2A² - B) s³ to leading order,
+// B = g'''/(6g') = 4u0/g'(u0); below 1e-16 u (a settled contact) it is the answer. Otherwise Newton's
+// steps follow, each stopping when the error it predicts after itself, A s² = 6u² s² / g', is below
+// 1e-16 u, i.e. at rounding: one step after the Chebyshev step where the overlap moves by 1e-3 of itself
+// per time step. Together they replace the cube root, four square roots and two divisions of (2.7).
 // Returns 0, and the caller uses (2.7), for a start u <= 0 (a new contact), a slope that is not positive
-// (only next to the break point δ = -δ_C, where g' -> 0) or no convergence within the step limit.
+// (only next to the break point δ = -δ_C, where g' -> 0, or after a step that left the branch) or no
+// convergence within the step limit (the Chebyshev step counts as one).
 constexpr int jkr_newton_max_steps = 6;
 inline double jkr_root_from_previous(double delta, double c, double R, double u) {
   if (!(u > 0.0)) return 0.0;
   const double cR = c * R;
   const double dR = delta * R;
-  for (int k = 0; k < jkr_newton_max_steps; ++k) {
+  {
+    const double u2 = u * u;
+    const double slope = 4.0 * u2 * u - cR;
+    if (!(slope > 0.0)) return 0.0;
+    const double inverse_slope = 1.0 / slope;  // independent of δ
+    const double step = (u2 * u2 - cR * u - dR) * inverse_slope;
+    const double A = 6.0 * u2 * inverse_slope;
+    const double predicted_error = (2.0 * A * A - 4.0 * u * inverse_slope) * step * step * step;
+    u -= step * (1.0 + A * step);
+    if (std::fabs(predicted_error) <= 1e-16 * u) return u;
+  }
+  for (int k = 1; k < jkr_newton_max_steps; ++k) {
     const double u2 = u * u;
     const double slope = 4.0 * u2 * u - cR;
     if (!(slope > 0.0)) return 0.0;

@@ -37,11 +37,19 @@ struct PairParameters {
   // compute per contact. Whoever changes E_eff or w afterwards calls it again.
   double root_2piwE;  // sqrt(2π w E): sqrt(8π w E a³) = 2 sqrt(2π w E) u³ in (2.4) with u = sqrt(a)
   double jkr_c;       // sqrt(2π w / E), the c of (2.8)
+  double critical_overlap_cubed_per_radius;  // δ_C³ / R = (27π²/64) w² / E² of (2.5)
 };
+
+// (2.5) without its R: δ_C³ / R = (27π²/64) w² / E² (jkr.hpp's critical_overlap_cubed multiplies it by R).
+inline double critical_overlap_cubed_per_radius(double E_eff, double w) {
+  constexpr double prefactor = 27.0 * pi * pi / 64.0;
+  return prefactor * w * w / (E_eff * E_eff);
+}
 
 inline PairParameters& derive_constants(PairParameters& p) {
   p.root_2piwE = std::sqrt(2.0 * pi * p.w * p.E_eff);
   p.jkr_c = p.root_2piwE / p.E_eff;
+  p.critical_overlap_cubed_per_radius = critical_overlap_cubed_per_radius(p.E_eff, p.w);
   return p;
 }
 

@@ -237,6 +237,33 @@ TEST(JkrNewton, ContactLoopFollowsTheClosedFormThroughACollision) {
   EXPECT_GT(F_scale, 0.5 * s.F_C);
 }
 
+TEST(JkrForms, ContactLoopForceIsTheJkrForceOfItsRadius) {
+  // compute_contact forms F_ne by (2.9), (4/3) E a (δ - c u/2), which is (2.4) only at the root of (2.8):
+  // against F_C (2.1) of x = a/a0 over the physical branch, for a new contact (the root by (2.7)) and for a
+  // continuing one (the root by (2.8) from a previous root 1e-4 and 1e-9 off).
+  using Fx = Effects<true, false, false, false, false>;
+  const PairParameters p = same_material(worked_example_material(), DampingRule::exact);
+  const double R = 0.5 * worked_example_radius;
+  const JkrScales s = jkr_scales(p.E_eff, p.w, R);
+  for (int k = 0; k <= 600; ++k) {
+    const double ov =
+        k < 200 ? -1.0 + std::pow(10.0, -6.0 + 6.0 * k / 200.0) : std::pow(10.0, -3.0 + 7.0 * (k - 200) / 400.0);
+    ContactInput in = resting_pair({0, 0, 1}, ov * s.delta_C, worked_example_radius, 1e-14, 1e-10);
+    in.was_touching = true;
+    const double u_root = std::sqrt(jkr_contact_radius(in.overlap, critical_overlap_cubed(p.E_eff, p.w, R), R));
+    for (double start : {0.0, 1.0 + 1e-4, 1.0 - 1e-9}) {
+      double history[Fx::history_size] = {};
+      history[Fx::root_slot] = start * u_root;
+      const ContactOutput out = compute_contact<Fx>(in, p, ContactRules{}, history);
+      ASSERT_TRUE(out.touching) << ov;
+      const double x = out.contact_radius / s.a0;
+      EXPECT_NEAR(out.elastic_normal_force / s.F_C, jkr_force_ratio(x), 1e-12 * (4 * x * x * x + 4 * std::pow(x, 1.5)))
+          << "ov " << ov << " start " << start;
+      EXPECT_NEAR(x, contact_radius_ratio(ov), 1e-9 * contact_radius_ratio(ov)) << ov;
+    }
+  }
+}
+
 TEST(JkrInversion, LargeOverlapsReachTheHertzLimit) {
   // For ov -> infinity (2.2) becomes δ/δ_C = 6^{1/3} 2 x²; x must stay finite up to the overflow region.
   for (double ov : {1e8, 1e12, 1e20, 1e29, 1e31, 1e100, 1e200, 1e300}) {

@@ -337,17 +337,20 @@ template <class Fx> void PairJkrMarshall::compute_contacts(int evflag_here)
     const int jnum = numneigh[i];
     int *touch = firsttouch[i];    // the one touch flag of each pair (core::ContactInput::was_touching)
     double *allhistory = firsthistory[i];
+    // held in registers for the walk over i's neighbours: the force stores below could alias x and radius
+    // for all the compiler knows, so it would reload them for every neighbour, touching or not
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
 
     for (int jj = 0; jj < jnum; jj++) {
       int j = jlist[jj];
       if (special_lj[sbmask(j)] == 0.0) continue;
       j &= NEIGHMASK;
 
-      const double delx = x[i][0] - x[j][0];
-      const double dely = x[i][1] - x[j][1];
-      const double delz = x[i][2] - x[j][2];
+      const double delx = xi - x[j][0];
+      const double dely = yi - x[j][1];
+      const double delz = zi - x[j][2];
       const double rsq = delx * delx + dely * dely + delz * delz;
-      const double radsum = radius[i] + radius[j];
+      const double radsum = radi + radius[j];
       // a pair that is not in contact can only start one at delta >= 0 (3.1)
       const bool was_touching = touch[jj] != 0;
       if (!was_touching && rsq >= radsum * radsum) continue;
@@ -357,7 +360,7 @@ template <class Fx> void PairJkrMarshall::compute_contacts(int evflag_here)
       if (update_history) touch[jj] = out.touching;
       if (!out.touching) continue;
       // tracked without a branch, checked below (core/guards.hpp)
-      deepest = std::max(deepest, core::overlap_beyond_smaller_radius(out.overlap, radius[i], radius[j]));
+      deepest = std::max(deepest, core::overlap_beyond_smaller_radius(out.overlap, radi, radius[j]));
 
       // a law without sliding, rolling and twisting has no torque: its loop does not touch the torques
       constexpr bool has_torque = Fx::sliding || Fx::rolling || Fx::twisting;

@@ -35,25 +35,26 @@ PASS_THROUGH = re.compile(r"(vec3\.hpp|stl_\w+\.h|cmath|math\.h|basic_string\.h|
 LIBM_CBRT = {"__cbrt", "cbrt", "__scalbn", "__wrap_scalbn", "__frexp", "frexp", "scalbn", "__cbrt_finite"}
 
 #: categories in the order of the report
-CATEGORIES = [
-    "JKR inversion: cbrt (libm call)",
-    "JKR inversion: sqrt, divisions, arithmetic",
-    "JKR adhesive force sqrt(8 pi w E a^3), delta_C^3",
-    "Hertz branch: a = sqrt(R delta), F_ne",
-    "damping sqrt eta_N = alpha sqrt(m* k_N)",
-    "tangent-plane projection + rescale (sliding and rolling)",
-    "sliding: slip velocity, trial force, cap",
-    "rolling: velocity, clamp, torque",
-    "twisting",
-    "history loads/stores, touch flags",
-    "compute_contact: F_ne, F_crit, output struct",
-    "contact input: gather x, v, omega, r, m; normal",
-    "neighbour-list traversal, cutoff test",
-    "force/torque scatter",
-    "finite checks (inputs, results, overlap guard)",
-    "call overhead: out-of-line calls, PLT, prologues",
-    "other pair code",
-]
+CBRT = "JKR inversion: cbrt (libm call)"
+CLOSED_FORM = "JKR inversion (2.7) for new contacts: sqrt, divisions, arithmetic"
+JKR_OTHER = "JKR: adhesive force, delta_C^3, the other jkr.hpp helpers"
+JKR_ROOT = "JKR root from the last step's, (2.8): Chebyshev + Newton steps"
+HERTZ = "Hertz branch: a = sqrt(R delta), F_ne"
+DAMPING = "damping sqrt eta_N = alpha sqrt(m* k_N)"
+PROJECTION = "tangent-plane projection + rescale (sliding and rolling)"
+SLIDING = "sliding: slip velocity, trial force, cap"
+ROLLING = "rolling: velocity, clamp, torque"
+TWISTING = "twisting"
+HISTORY = "history loads/stores, touch flags"
+CONTACT_REST = "compute_contact: F_ne, F_crit, output struct"
+INPUT = "contact input: gather x, v, omega, r, m; normal"
+WALK = "neighbour-list traversal, cutoff test"
+SCATTER = "force/torque scatter"
+CHECKS = "finite checks (inputs, results, overlap guard)"
+CALLS = "call overhead: out-of-line calls, PLT, prologues"
+OTHER = "other pair code"
+CATEGORIES = [CBRT, CLOSED_FORM, JKR_OTHER, JKR_ROOT, HERTZ, DAMPING, PROJECTION, SLIDING, ROLLING, TWISTING, HISTORY,
+              CONTACT_REST, INPUT, WALK, SCATTER, CHECKS, CALLS, OTHER]
 
 
 def lammps_dirs() -> tuple[str, str]:
@@ -122,49 +123,51 @@ def classify(chain: list[tuple[str, str, int]]) -> str:
             continue
         text = source_line(name, number)
         if name == "tangent_plane.hpp":
-            return CATEGORIES[5]
+            return PROJECTION
         if name == "jkr.hpp":
             if "jkr_contact_radius" in function or "contact_radius_ratio" in function:
-                return CATEGORIES[1]
+                return CLOSED_FORM
+            if "jkr_root_from_previous" in function:
+                return JKR_ROOT
             if "hertz" in function:
-                return CATEGORIES[3]
-            return CATEGORIES[2]
+                return HERTZ
+            return JKR_OTHER
         if name == "damping.hpp":
-            return CATEGORIES[4] if "normal_damping_coefficient" in function else CATEGORIES[10]
+            return DAMPING if "normal_damping_coefficient" in function else CONTACT_REST
         if name == "sliding.hpp":
-            return CATEGORIES[6]
+            return SLIDING
         if name == "rolling.hpp":
-            return CATEGORIES[7]
+            return ROLLING
         if name == "twisting.hpp":
-            return CATEGORIES[8]
+            return TWISTING
         if name == "contact.hpp":
             if "load_vec3" in function or "store_vec3" in function or "history" in text:
-                return CATEGORIES[9]
+                return HISTORY
             if "compute_contact(" in text or text.strip().startswith("double* history"):
-                return CATEGORIES[15]
-            return CATEGORIES[10]
+                return CALLS
+            return CONTACT_REST
         if name == "pair_jkr_marshall.h" and "index" in function:
-            return CATEGORIES[11]  # the type-pair lookup of the pair constants
+            return INPUT  # the type-pair lookup of the pair constants
         if name == "pair_jkr_marshall.cpp":
             if "add_to" in function:
-                return CATEGORIES[13]
+                return SCATTER
             if "require_finite" in function or "checksum" in function or "finite3" in function:
-                return CATEGORIES[14]
+                return CHECKS
             if "contact_of" in function:
-                return CATEGORIES[15] if "PairJkrMarshall::contact_of(" in text else CATEGORIES[11]
+                return CALLS if "PairJkrMarshall::contact_of(" in text else INPUT
             if "compute_contacts" in function:
                 if "add_to" in text:
-                    return CATEGORIES[13]
+                    return SCATTER
                 if "deepest" in text or "stop_diverged" in text or "require_finite" in text:
-                    return CATEGORIES[14]
+                    return CHECKS
                 if "history" in text or "touch[" in text:
-                    return CATEGORIES[9]
+                    return HISTORY
                 if "contact_of" in text:
-                    return CATEGORIES[15]
-                return CATEGORIES[12]
-            return CATEGORIES[16]
-        return CATEGORIES[16]
-    return CATEGORIES[16]
+                    return CALLS
+                return WALK
+            return OTHER
+        return OTHER
+    return OTHER
 
 
 def profile(plugin: Path, args: argparse.Namespace, effects: str, work: Path) -> dict:
@@ -195,10 +198,10 @@ def profile(plugin: Path, args: argparse.Namespace, effects: str, work: Path) ->
     for key, count in samples.items():
         dso, symbol, _ = key
         if dso.startswith("libm") and symbol.lstrip("_") in {s.lstrip("_") for s in LIBM_CBRT}:
-            counts[CATEGORIES[0]] += count
+            counts[CBRT] += count
         elif dso == plugin.name:
             if symbol.endswith("@plt") or key not in addresses:
-                counts[CATEGORIES[15]] += count
+                counts[CALLS] += count
                 continue
             chain = chains.get(addresses[key], [])
             category = classify(chain)

@@ -114,7 +114,8 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
     alive = true;
     if (delta < 0.0) {
       const double delta_cubed = delta * delta * delta;
-      alive = delta_cubed > (rules.break_rule == BreakRule::neck ? -delta_C_cubed : -delta_C_cubed / 9.0);
+      constexpr double pulloff_cubed = 1.0 / 9.0;  // (3^{-2/3})³ of D1's pulloff overlap
+      alive = delta_cubed > -delta_C_cubed * (rules.break_rule == BreakRule::neck ? 1.0 : pulloff_cubed);
     }
     if (alive) {  // here δ > -δ_C: the clamp ov >= -1 of (2.7) holds
       // u = sqrt(a) by (2.8) from last step's root, else (2.7); the adhesive term in u is

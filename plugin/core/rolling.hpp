@@ -34,17 +34,15 @@ struct RollingTorque {
 inline RollingTorque rolling_torque(Vec3& spring, const Vec3& rolling_vel, const Vec3& normal, double k_R,
                                     double xi_crit, double dt) {
   spring = project_onto_tangent_plane(spring, normal) + rolling_vel * dt;
-  // |ξ_R| > ξ_crit decided on squares where |ξ_R|² is in range (as sliding's stick): no square root for a
-  // spring inside its limit unless its torque k_R |ξ_R| is asked for (single(); the force loop drops it)
+  // the limit is tested on squares (vec3.hpp), as sliding's stick: a spring inside it needs no square root
+  // unless its torque k_R |ξ_R| is asked for (single(); the force loop drops it)
   const double length2 = norm2(spring);
-  const bool in_range = squared_length_in_range(length2);
   double length;
-  if (in_range ? length2 > xi_crit * xi_crit : norm_scaled(spring) > xi_crit) {
-    length = in_range ? std::sqrt(length2) : norm_scaled(spring);
-    spring = spring * (xi_crit / length);
-    length = xi_crit;
+  if (length_at_most(spring, length2, xi_crit)) {
+    length = length_from_squared(spring, length2);
   } else {
-    length = in_range ? std::sqrt(length2) : norm_scaled(spring);
+    spring = spring * (xi_crit / length_from_squared(spring, length2));
+    length = xi_crit;
   }
   const double spring_torque = k_R * length;
   return {cross(normal, spring) * k_R, spring_torque, spring_torque};

@@ -39,16 +39,11 @@ inline SlidingForce sliding_force(Vec3& spring, const Vec3& slip_velocity, const
                                   double F_crit, double dt) {
   spring = project_onto_tangent_plane(spring, normal) + slip_velocity * dt;  // (5.2), 12.2
   const Vec3 trial = -(spring * k_T) - slip_velocity * eta_T;                // (5.3)
-  // Stick is decided on squares (|F| <= F_crit as |F|² <= F_crit², both >= 0): a sticking contact needs
-  // no square root unless its |F_S| is asked for (single(); the force loop drops it). F_crit² may
-  // under- or overflow; against a |F|² in range the comparison still orders like the lengths.
+  // stick is decided on squares (vec3.hpp): a sticking contact needs no square root unless its |F_S| is
+  // asked for (single(); the force loop drops it)
   const double trial_length2 = norm2(trial);
-  if (squared_length_in_range(trial_length2)) {
-    if (trial_length2 <= F_crit * F_crit) return {trial, std::sqrt(trial_length2)};
-  } else if (norm_scaled(trial) <= F_crit) {
-    return {trial, norm_scaled(trial)};
-  }
-  const double trial_length = squared_length_in_range(trial_length2) ? std::sqrt(trial_length2) : norm_scaled(trial);
+  if (length_at_most(trial, trial_length2, F_crit)) return {trial, length_from_squared(trial, trial_length2)};
+  const double trial_length = length_from_squared(trial, trial_length2);
   // (5.6): F_S = F_crit t̂ with t̂ along the trial force (vector form, 12.1: no division by |v_S|);
   // trial_length > F_crit >= 0 here, so t̂ is defined.
   const Vec3 force = trial * (F_crit / trial_length);

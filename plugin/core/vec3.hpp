@@ -46,5 +46,18 @@ inline double norm_scaled(const Vec3& a) {
   return largest * norm(a / largest);
 }
 
+// |a| from its squared length a2 = norm2(a), already formed: the square root where a2 is in range, else
+// norm_scaled.
+inline double length_from_squared(const Vec3& a, double a2) {
+  return squared_length_in_range(a2) ? std::sqrt(a2) : norm_scaled(a);
+}
+
+// |a| <= limit (limit >= 0, a2 = norm2(a)) decided on squares where a2 is in range, so the common case needs
+// no square root; limit² may under- or overflow, and against an a2 in range the comparison still orders like
+// the lengths.
+inline bool length_at_most(const Vec3& a, double a2, double limit) {
+  return squared_length_in_range(a2) ? a2 <= limit * limit : norm_scaled(a) <= limit;
+}
+
 }  // namespace core
 }  // namespace adpack

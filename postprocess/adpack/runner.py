@@ -208,8 +208,17 @@ def _stream(engine: Engine, command: list[str], folder: Path, scene: str) -> tup
         env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
         env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
     with open(folder / "screen.txt", "w") as screen:
+        # errors="replace": a program that prints bytes that are not UTF-8 (LIGGGHTS does, after some of its
+        # errors) must not end the run with a decoding traceback instead of its own message
         process = subprocess.Popen(
-            command, cwd=folder, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, bufsize=1
+            command,
+            cwd=folder,
+            env=env,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            text=True,
+            errors="replace",
+            bufsize=1,
         )
         assert process.stdout is not None
         try:

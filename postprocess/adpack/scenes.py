@@ -214,7 +214,7 @@ LIGGGHTS_RULES: dict[str, Rule] = {
     "delta0": Rule("float"),  # start overlap [m]; negative = a gap
     "v_pull": _positive(),  # no automatic speed in this deck: 0 would never break the contact
     "stiffness_scale": Rule("float", low=0.0, high=1.0, low_open=True),  # no auto in the LIGGGHTS decks
-    "dt_factor": _positive(),  # no auto in the LIGGGHTS decks
+    "dt_factor": Rule("float", low=0.0, low_open=True, words=("auto", AUTO_VALUE)),  # auto: the deposition deck
     "seed": Rule("int", low=10001, prime=True),  # LIGGGHTS stops without a readable message otherwise
     "insertion": Rule("choice", choices=("create", "rate")),
     "model": Rule("text"),

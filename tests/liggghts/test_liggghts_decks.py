@@ -75,3 +75,34 @@ def test_small_deposition_settles_and_is_analysed(liggghts, tmp_path):
     assert proc.returncode == 0, proc.stderr[-2000:]
     summary = json.loads((tmp_path / "analysis.json").read_text())
     assert summary["n_atoms"] == n and summary["Ad"] == pytest.approx(48, rel=1e-9)
+
+
+@pytest.mark.parametrize(("stiffness_scale", "dt_factor"), [(1, "-1"), (0.1, "-1"), (1, "0.03")])
+def test_deposition_dt_factor_auto_is_the_lammps_decks_rule(liggghts, tmp_path, stiffness_scale, dt_factor):
+    # dt_factor -1 (auto, the deck's default) resolves as adpack.formulas.auto_dt_factor does for the LAMMPS
+    # deck: 0.02 for a reduced material, 0.05 for the physical one; a given value is kept. dt is that factor
+    # times the same t_min, so against a run at 0.02 it scales by the factor's ratio. Ten steps suffice: the
+    # deck writes params.json before it runs (and then stops at its step limit).
+    from adpack.formulas import auto_dt_factor
+
+    def params(factor, folder):
+        lines = [
+            f"variable {k} index {v}"
+            for k, v in {
+                "N": 3,
+                "H_L": 1,
+                "max_steps": 10,
+                "inputs": str(INPUTS),
+                "stiffness_scale": stiffness_scale,
+                "dt_factor": factor,
+            }.items()
+        ]
+        liggghts.run("\n".join(lines) + "\n" + (INPUTS / "deposition.liggghts").read_text(), folder, check=False)
+        return json.loads((folder / "params.json").read_text())
+
+    got = params(dt_factor, tmp_path / "run")
+    reference = params("0.02", tmp_path / "reference")
+    expected = auto_dt_factor(stiffness_scale) if dt_factor == "-1" else float(dt_factor)
+    assert got["dt_factor"] == expected
+    assert got["dt_rule"] == ("auto" if dt_factor == "-1" else "given")
+    assert got["dt"] == pytest.approx(reference["dt"] * expected / 0.02, rel=1e-12)

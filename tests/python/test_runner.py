@@ -151,6 +151,24 @@ def test_missing_lammps_is_reported_with_the_fix(capsys, tmp_path):
     assert "run `bash scripts/setup.sh`" in capsys.readouterr().err
 
 
+def test_output_that_is_not_utf8_still_ends_with_the_programs_error(capsys, tmp_path):
+    # LIGGGHTS prints stray bytes after some errors; the run must report the program's ERROR line, not a
+    # decoding traceback
+    fake = tmp_path / "fake-lmp"
+    fake.write_bytes(
+        b"#!/bin/sh\nprintf 'step 1\\n\\264\\377 garbage\\nERROR: Invalid Boolean syntax in if command\\n'\n"
+    )
+    fake.chmod(0o755)
+    plugin = tmp_path / "plugin.so"
+    plugin.write_text("")
+    out = tmp_path / "run"
+    assert run_cli("collision", "--lmp", str(fake), "--plugin", str(plugin), "--out", str(out)) == 1
+    screen = (out / "screen.txt").read_text()
+    assert "\ufffd" in screen and "ERROR: Invalid Boolean syntax" in screen
+    captured = capsys.readouterr()
+    assert "Invalid Boolean syntax" in captured.out + captured.err
+
+
 def test_an_existing_non_empty_run_folder_is_never_reused(capsys, tmp_path):
     out = tmp_path / "run"
     out.mkdir()

@@ -174,6 +174,8 @@ RULES: dict[str, Rule] = {
     "H_L": _positive(),
     "seed": Rule("int", low=1),
     "insert_clearance": _positive(),
+    "flux_side_rp": _positive(),
+    "insert_interval": Rule("float", low=0.0, low_open=True, words=("auto", AUTO_VALUE)),
     "settle_speed": _positive(),
     "settle_periods": _positive(),
     "settle_disp": _positive(),

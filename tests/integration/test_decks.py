@@ -155,6 +155,33 @@ def test_small_deposition_met_its_settle_criterion(small_deposition):
     assert t_settled > (N_SMALL - 1) * p["dt_insert"] + p["t_fall"]
 
 
+@pytest.mark.parametrize("L_rp", [20, 40, 57])
+def test_insertion_keeps_a_constant_flux_per_area_whatever_the_box(lammps, tmp_path, capsys, L_rp):
+    # auto: one particle per (20 rp)^2 of plane per 2 rp / U0, so a plane (L_rp/20)^2 times larger gets as
+    # many times more particles in the same time (the cost of a bed of given height grows like N, not N^2)
+    out = tmp_path / "run"
+    code, _, err = adpack_run(capsys, "deposition", out, lammps, "--N", "5", "--L_rp", str(L_rp), "--max_steps", "1")
+    assert code == 3, err  # the step limit: only the deck's derived values are wanted
+    p = read_json(out / "params.json")
+    assert p["insert_rule"] == "constant_flux" and p["flux_side_rp"] == 20
+    wanted = 2 * p["rp"] / p["U0"] * (20 / L_rp) ** 2
+    assert p["M_insert"] == round(wanted / p["dt"])
+    assert p["dt_insert"] == pytest.approx(p["M_insert"] * p["dt"], rel=1e-9)
+    assert p["insert_flux"] == pytest.approx(1 / (p["dt_insert"] * p["L"] ** 2), rel=1e-9)
+    # the flux per area is the L = 20 rp one, to the rounding of the interval to whole steps
+    assert p["insert_flux"] * (20 * p["rp"]) ** 2 * 2 * p["rp"] / p["U0"] == pytest.approx(1.0, abs=0.5 / p["M_insert"])
+
+
+def test_insertion_interval_can_still_be_given(lammps, tmp_path, capsys):
+    out = tmp_path / "run"
+    code, _, err = adpack_run(
+        capsys, "deposition", out, lammps, "--N", "5", "--L_rp", "40", "--insert_interval", "8e-6", "--max_steps", "1"
+    )
+    assert code == 3, err
+    p = read_json(out / "params.json")
+    assert p["insert_rule"] == "given" and p["M_insert"] == round(8e-6 / p["dt"])
+
+
 def test_deck_variables_reach_lammps(lammps, tmp_path, capsys):
     out = tmp_path / "run"
     # w and U0 chosen so that the particles stick at once (Ad = 133; at U0 = 0.5 m/s and w = 0.03 a

@@ -10,7 +10,9 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-bash scripts/setup.sh
+# LAMMPS and the plugin only: no core unit tests, no LIGGGHTS (test.sh builds them; `adpack run --engine
+# liggghts` builds LIGGGHTS on its first use)
+ADPACK_CORE_TESTS=0 bash scripts/setup.sh
 run_dir=runs/main-$(date +%Y%m%d-%H%M%S)
 .venv/bin/adpack run deposition --N 300 --Ad 1.0 --rp 1e-6 --w 0.03 --out "$run_dir" "$@"
 .venv/bin/adpack analyze "$run_dir"

@@ -13,7 +13,7 @@ cd "$here"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 others=${ADPACK_TEST_LAMMPS-20250204}
 
-bash scripts/setup.sh
+ADPACK_LIGGGHTS=1 bash scripts/setup.sh   # the LIGGGHTS tests below need build/liggghts
 for v in $others; do
   ADPACK_LAMMPS=$v bash scripts/setup.sh --build-dir "build-lammps$v"
 done
@@ -56,7 +56,7 @@ for v in $others; do
   ADPACK_BUILD_DIR=build-lammps$v run_pytest "integration tests against LAMMPS $v (pytest)" tests/integration "$@"
 done
 
-# --- LIGGGHTS 3.8.0 with the jkr/marshall models (built by scripts/setup.sh through setup_liggghts.sh) ---
+# --- LIGGGHTS 3.8.0 with the jkr/marshall models (built above: setup.sh with ADPACK_LIGGGHTS=1) ---
 run_pytest "LIGGGHTS oracle and golden tests (pytest, build/liggghts)" tests/liggghts "$@"
 
 echo "== summary"

@@ -12,7 +12,9 @@
 #   LAMMPS_SOURCE_DIR  an existing LAMMPS src/ to build against instead of the download
 #   ADPACK_JOBS        parallel build jobs (default: nproc)
 #   ADPACK_SKIP_APT=1  do not call apt-get (packages already installed)
-#   ADPACK_LIGGGHTS=0  do not build LIGGGHTS (scripts/setup_liggghts.sh, its own variables there)
+#   ADPACK_LIGGGHTS=1  also build LIGGGHTS (scripts/setup_liggghts.sh, its own variables there)
+#   ADPACK_CORE_TESTS=0 do not build the core unit tests (scripts/main.sh: only the plugin)
+#   ADPACK_UNPINNED=1  install the newest Python packages pyproject.toml admits, not postprocess/constraints.txt
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -143,14 +145,26 @@ if [ ! -f "$lammps_build/.complete" ]; then
 fi
 
 # 4. Python package ----------------------------------------------------------------
+# The exact versions the tests were made with (postprocess/constraints.txt, pip -c). A change to the package's
+# dependencies or to the pins rebuilds .venv from scratch, so that it holds exactly the pinned set.
+# ADPACK_UNPINNED=1 installs the newest versions pyproject.toml admits instead (scripts/update_python_lock.sh).
 step="python venv"
-if [ ! -x "$here/.venv/bin/python" ]; then python3 -m venv "$here/.venv"; fi
-# Reinstall only when the package's dependencies change (the install is editable).
 stamp=$here/.venv/.adpack-installed
-want=$(sha256sum "$here/postprocess/pyproject.toml" | cut -c1-16)
+constraints=$here/postprocess/constraints.txt
+if [ "${ADPACK_UNPINNED:-0}" = 1 ]; then
+  pins=()
+  want=unpinned-$(sha256sum "$here/postprocess/pyproject.toml" | cut -c1-16)
+else
+  pins=(-c "$constraints")
+  want=$(cat "$here/postprocess/pyproject.toml" "$constraints" | sha256sum | cut -c1-16)
+fi
 if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
-  "$here/.venv/bin/pip" install -q --upgrade pip >/dev/null
-  "$here/.venv/bin/pip" install -q -e "$here/postprocess[test,dev]" > "$cache/pip.log" 2>&1 \
+  [ -d "$here/.venv" ] && echo "adpack setup: the Python pins or dependencies changed: rebuilding .venv"
+  rm -rf "$here/.venv"
+  python3 -m venv "$here/.venv"
+  "$here/.venv/bin/pip" install -q "${pins[@]}" --upgrade pip > "$cache/pip.log" 2>&1 \
+    || { tail -30 "$cache/pip.log" >&2; false; }
+  "$here/.venv/bin/pip" install -q "${pins[@]}" -e "$here/postprocess[test,dev]" >> "$cache/pip.log" 2>&1 \
     || { tail -30 "$cache/pip.log" >&2; false; }
   "$here/.venv/bin/python" -c "import adpack, MDAnalysis, scipy, matplotlib"
   echo "$want" > "$stamp"
@@ -160,7 +174,7 @@ fi
 step="adpack build"
 # The core unit tests do not depend on LAMMPS: built once, with the pinned version.
 core_tests=ON
-[ "$lammps_version" = "$pinned_lammps" ] || core_tests=OFF
+[ "$lammps_version" = "$pinned_lammps" ] && [ "${ADPACK_CORE_TESTS:-1}" != 0 ] || core_tests=OFF
 mkdir -p "$build"
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DADPACK_BUILD_TESTS=$core_tests \
   -DLAMMPS_SOURCE_DIR="$lammps_src" -DLAMMPS_BINARY_DIR="$lammps_build" > "$build/adpack-build.log" 2>&1 \
@@ -169,8 +183,9 @@ cmake --build "$build" -j "$jobs" >> "$build/adpack-build.log" 2>&1 || { tail -4
 [ -x "$build/lmp" ] || { echo "$build_dir/lmp was not created" >&2; false; }
 
 # 6. LIGGGHTS 3.8.0 with the jkr/marshall models (scripts/setup_liggghts.sh; cached) -------------------
-# Once, with the pinned LAMMPS build folder; ADPACK_LIGGGHTS=0 skips it.
-if [ "$lammps_version" = "$pinned_lammps" ] && [ "${ADPACK_LIGGGHTS:-1}" != 0 ]; then
+# Only when asked (ADPACK_LIGGGHTS=1: scripts/test.sh does; `adpack run --engine liggghts` builds it on first
+# use): the main job runs in LAMMPS and need not wait for it.
+if [ "$lammps_version" = "$pinned_lammps" ] && [ "${ADPACK_LIGGGHTS:-0}" = 1 ]; then
   step="liggghts (scripts/setup_liggghts.sh)"
   bash "$here/scripts/setup_liggghts.sh" --build-dir "$build_dir"
 fi

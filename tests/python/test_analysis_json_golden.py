@@ -5,7 +5,8 @@ run, compared with the files the analysis wrote before its pipeline was split in
 Three ways in: ``adpack analyze RUN_DIR`` (a two-frame atoms dump, a contact dump and params.json),
 ``adpack analyze --atoms DUMP --params JSON`` (no contact dump; params without U0), and a study's
 :func:`adpack.study.analyse_folder`; two run folders also give ``runs_summary.csv``.  Folder names are
-replaced by ``<tmp>``.  Numbers are compared to 1e-9 relative (other numpy versions may round differently).
+replaced by ``<tmp>``.  Each number is compared to the precision the code determines it to (``_tolerance``):
+counts exactly, fits to their optimiser's tolerance, arithmetic to round-off.
 
 If the output is changed on purpose, regenerate the golden file:
 ``ADPACK_REGENERATE_GOLDEN=1 .venv/bin/python -m pytest tests/python/test_analysis_json_golden.py``.
@@ -22,6 +23,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from adpack import study
+from adpack.analysis import coordination, forces
 from adpack.cli import main
 from dump_text_writer import atoms_frame_text, local_frame_text, sphere_columns, synthetic_contacts
 from packings import random_sequential_addition
@@ -85,11 +87,31 @@ def _outputs(tmp_path: Path) -> dict:
         "run_folder": read(tmp_path / "runs" / "a" / "analysis.json"),
         "bare_dump": read(bare / "analysis.json"),
         "study_folder": read(folder / "analysis.json"),
-        "runs_summary_csv": [
-            [_cell(cell) for cell in line.split(",")]
-            for line in _normalised((tmp_path / "runs" / "runs_summary.csv").read_text(), tmp).splitlines()
-        ],
+        "runs_summary_csv": _summary_rows(_normalised((tmp_path / "runs" / "runs_summary.csv").read_text(), tmp)),
     }
+
+
+#: How closely each kind of number is determined: what the code guarantees, so that a supported version of
+#: numpy/scipy/MDAnalysis passes and a real change does not. Counts and labels: exactly.
+#: - the least-squares normal fit of P(Z) (its mean, variance and their errors): trf stops once a step is below
+#:   NORMAL_FIT_TOLERANCE of the parameters, so they are known to about ten times that, relative;
+#: - the exponents theta and beta of P(f) and everything computed from them (their errors, bootstrap spreads):
+#:   the theta-beta alternation stops at changes below EXPONENT_CONVERGENCE, so they are known to about ten
+#:   times that, absolute; the number of alternations it took may differ by one;
+#: - everything else is arithmetic on the dumps (sums, means, histograms, g(r)): summation order only.
+FIT_RELATIVE = 10 * coordination.NORMAL_FIT_TOLERANCE
+EXPONENT_ABSOLUTE = 10 * forces.EXPONENT_CONVERGENCE
+ARITHMETIC_RELATIVE = 1e-12
+
+
+def _tolerance(where: str) -> tuple[float, float]:
+    """(relative, absolute) tolerance of the float at path ``where`` (e.g. ``.run_folder.Z_network_fit.mean``)."""
+    name = where.rsplit(".", 1)[-1]
+    if "theta" in where or "beta" in where:
+        return 0.0, EXPONENT_ABSOLUTE
+    if "_fit." in where and name in ("mean", "variance", "mean_error", "variance_error"):
+        return FIT_RELATIVE, 0.0
+    return ARITHMETIC_RELATIVE, 0.0
 
 
 def _compare(actual, expected, where: str = "") -> None:
@@ -104,9 +126,19 @@ def _compare(actual, expected, where: str = "") -> None:
             _compare(a, e, f"{where}[{i}]")
     elif isinstance(expected, float) and not isinstance(actual, bool):
         assert isinstance(actual, (int, float)), where
-        assert math.isclose(actual, expected, rel_tol=1e-9, abs_tol=0.0), f"{where}: {actual!r} != {expected!r}"
+        rel, abs_ = _tolerance(where)
+        assert math.isclose(actual, expected, rel_tol=rel, abs_tol=abs_), f"{where}: {actual!r} != {expected!r}"
+    elif where.endswith(".iterations"):
+        assert abs(actual - expected) <= 1, f"{where}: {actual!r} != {expected!r}"
     else:
         assert actual == expected, where
+
+
+def _summary_rows(text: str) -> list[dict]:
+    """runs_summary.csv as one dict per run (column name -> cell), so each cell is compared by its name."""
+    lines = text.splitlines()
+    header = lines[0].split(",")
+    return [{name: _cell(cell) for name, cell in zip(header, line.split(","))} for line in lines[1:]]
 
 
 def test_analysis_outputs_are_the_golden_ones(tmp_path):

@@ -115,6 +115,11 @@ class CoordinationStatistics:
         return asdict(self)
 
 
+#: termination tolerance of the least-squares normal fit (scipy's trf: xtol, ftol and gtol). The fitted mean and
+#: variance are determined to about ten times this, relative (tests/python/test_analysis_json_golden.py)
+NORMAL_FIT_TOLERANCE = 1e-12
+
+
 def fit_normal_distribution(z_values: np.ndarray) -> tuple[float, float, float | None, float | None, str]:
     """Least-squares normal fit of P(Z) at the integers: (mean, variance, their errors, method).
 
@@ -138,6 +143,9 @@ def fit_normal_distribution(z_values: np.ndarray) -> tuple[float, float, float |
             fractions,
             p0=(mean, variance),
             bounds=([support.min(), 1e-3], [support.max(), 100.0]),
+            xtol=NORMAL_FIT_TOLERANCE,
+            ftol=NORMAL_FIT_TOLERANCE,
+            gtol=NORMAL_FIT_TOLERANCE,
         )
     except (RuntimeError, ValueError):
         return mean, variance, None, None, "moments"

@@ -132,6 +132,11 @@ class ExponentFit:
         return out
 
 
+#: the theta-beta alternation stops when both change by less than this (beta: in units of 1/scale); theta and
+#: beta are determined to about ten times this, absolute (tests/python/test_analysis_json_golden.py)
+EXPONENT_CONVERGENCE = 1e-7
+
+
 def _alternate(
     small: np.ndarray, large: np.ndarray, small_range, large_range, scale: float
 ) -> tuple[float, float, int]:
@@ -142,7 +147,8 @@ def _alternate(
     for iterations in range(1, 101):  # noqa: B007 - the count of the last iteration is returned
         theta_new = _fit_theta(small, beta, *small_range)
         beta_new = _fit_beta(large, theta_new, *large_range, scale)
-        converged = abs(theta_new - theta) < 1e-7 and abs(beta_new - beta) < 1e-7 / scale
+        tolerance = EXPONENT_CONVERGENCE
+        converged = abs(theta_new - theta) < tolerance and abs(beta_new - beta) < tolerance / scale
         theta, beta = theta_new, beta_new
         if converged:
             break

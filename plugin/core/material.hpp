@@ -5,19 +5,27 @@
 #include <cmath>
 
 #include "core/constants.hpp"
+#include "core/units.hpp"
 
 namespace adpack {
 namespace core {
 
 // One type's user input (pair_coeff / wall keywords of the same names).
 struct Material {
-  double E;      // Young's modulus [Pa]
+  double E;      // Young's modulus [Pa; the host's pressure unit]
   double nu;     // Poisson ratio [-]
-  double w;      // work of adhesion w = 2 gamma [J/m^2] (1.7)
+  double w;      // work of adhesion w = 2 gamma [J/m^2; the host's energy per area] (1.7)
   double e;      // normal restitution coefficient of the non-adhesive collision, (0, 1]
   double mu;     // sliding friction coefficient mu_f (5.5)
   double theta;  // critical rolling angle theta_crit [rad] (6.5)
 };
+
+// A material as the law computes with it in a host's units: its modulus in force per area (units.hpp; the
+// other five values need no conversion in any unit style).
+inline Material in_force_units(Material m, const UnitConversion& units) {
+  m.E = units.modulus(m.E);
+  return m;
+}
 
 // D2: how the damping ratio alpha follows from e.
 enum class DampingRule { exact, marshall };

@@ -24,8 +24,8 @@ constexpr double rayleigh_time_fraction = 1.0 / 5.0;  // of the Rayleigh time
 // a timestep within 0.1 % of the advice is not warned about: the decks' own arithmetic rounds
 constexpr double advice_rounding_allowance = 1e-3;
 
-// Smallest radius and mass present of each type 1..n (index 0 unused); +infinity (HUGE_VAL) for a type
-// with no particle.
+// Smallest radius and mass present of each type 1..n (index 0 unused), in the host's units; +infinity
+// (HUGE_VAL) for a type with no particle.
 struct TypeSizes {
   std::vector<double> min_radius, min_mass;
   bool present(int type) const { return std::isfinite(min_radius[type]); }
@@ -45,16 +45,16 @@ inline TimestepAdvice advise_timestep(const TypePairTable& pairs, const ModelSet
   const int n = pairs.ntypes();
   for (int i = 1; i <= n; ++i) {
     if (!sizes.present(i)) continue;
-    const Material m = settings.model_material(pairs.given(i, i));
+    const Material m = pairs.law_material(pairs.given(i, i), settings);
     const double r = sizes.min_radius[i];
-    const double density = sizes.min_mass[i] / (4.0 / 3.0 * pi * r * r * r);
+    const double density = pairs.units().mass(sizes.min_mass[i]) / (4.0 / 3.0 * pi * r * r * r);
     const double t_r = rayleigh_time(r, density, shear_modulus(m.E, m.nu), m.nu);
     if (t_r < a.rayleigh_time) a.rayleigh_time = t_r, a.rayleigh_type = i;
     for (int j = i; j <= n; ++j) {
       if (!sizes.present(j)) continue;
       const PairParameters& p = pairs.parameters(i, j);
       const double ri = sizes.min_radius[i], rj = sizes.min_radius[j];
-      const double mi = sizes.min_mass[i], mj = sizes.min_mass[j];
+      const double mi = pairs.units().mass(sizes.min_mass[i]), mj = pairs.units().mass(sizes.min_mass[j]);
       const double R = ri * rj / (ri + rj);      // (1.3)
       const double m_eff = mi * mj / (mi + mj);  // (1.6)
       const double t_c = hertz_contact_time(p.E_eff, R, m_eff, impact_speed);

@@ -42,16 +42,25 @@ class TypePairTable {
   bool is_explicit(int i, int j) const { return explicit_[index(i, j)]; }
   const Material& given(int i, int j) const { return given_[index(i, j)]; }
 
+  // The host's unit conversion (units.hpp): the given materials are in its units, the constants in force units.
+  void set_units(const UnitConversion& units) { units_ = units; }
+  const UnitConversion& units() const { return units_; }
+
+  // A given material as the law computes with it: the model material (stiffness_scale < 1) in force units.
+  Material law_material(const Material& given, const ModelSettings& settings) const {
+    return in_force_units(settings.model_material(given), units_);
+  }
+
   // The constants of every pair of types 1..n: an explicit pair uses its own material, an unlike pair
   // without one mixes the two types' materials (D9); both of the model material when stiffness_scale < 1
   // (the reduction commutes with D9's mixing, docs/reduced_stiffness.md). Needs every I I explicit.
   void build(const ModelSettings& settings) {
     for (int i = 1; i <= n_; ++i)
       for (int j = i; j <= n_; ++j) {
-        const PairParameters p = is_explicit(i, j)
-                                     ? same_material(settings.model_material(given(i, j)), settings.damping_rule)
-                                     : mix(settings.model_material(given(i, i)), settings.model_material(given(j, j)),
-                                           settings.damping_rule);
+        const PairParameters p =
+            is_explicit(i, j)
+                ? same_material(law_material(given(i, j), settings), settings.damping_rule)
+                : mix(law_material(given(i, i), settings), law_material(given(j, j), settings), settings.damping_rule);
         parameters_[index(i, j)] = parameters_[index(j, i)] = p;
       }
   }
@@ -80,6 +89,7 @@ class TypePairTable {
   std::vector<Material> given_;
   std::vector<bool> explicit_;
   std::vector<PairParameters> parameters_;
+  UnitConversion units_{};
 };
 
 }  // namespace core

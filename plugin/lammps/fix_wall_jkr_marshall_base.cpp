@@ -18,6 +18,8 @@ FixWallJkrMarshallBase::FixWallJkrMarshallBase(LAMMPS *lmp, int narg, char **arg
     FixPerAtomRecord(lmp, narg, arg, array_name),
     command(command)
 {
+  if (const char *why = core::unit_style_refusal(update->unit_style))
+    error->all(FLERR, "{} does not support units {}: {}", command, update->unit_style, why);
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR,
                "{} requires atom_style sphere (per-atom radius, rmass, omega, torque); "

@@ -27,12 +27,13 @@ class FixWallJkrMarshallBase : public FixPerAtomRecord {
   adpack::lammps_adapter::WallLaw law;
   adpack::lammps_adapter::WallTally tally;
 
-  // Local atom i as the core takes it: position, velocity, spin, radius, mass.
+  // Local atom i as the core takes it: position, velocity, spin, radius, mass (in force units, core/units.hpp).
   adpack::core::SphereState sphere_state(int i) const
   {
     const double *x = atom->x[i], *v = atom->v[i], *omega = atom->omega[i];
     return adpack::core::SphereState{adpack::core::Vec3{x[0], x[1], x[2]}, adpack::core::Vec3{v[0], v[1], v[2]},
-                                     adpack::core::Vec3{omega[0], omega[1], omega[2]}, atom->radius[i], atom->rmass[i]};
+                                     adpack::core::Vec3{omega[0], omega[1], omega[2]}, atom->radius[i],
+                                     law.units.mass(atom->rmass[i])};
   }
   // A live contact of local atom i: counted in the tally, its force and torque added to the atom's.
   void add_contact(int i, const adpack::core::ContactOutput &out)

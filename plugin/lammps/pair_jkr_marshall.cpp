@@ -113,6 +113,7 @@ void PairJkrMarshall::settings(int narg, char **arg)
   keywords::read_keywords(lmp, command, narg, arg, 0, [&](const char *keyword, const char *value) {
     return core::parse_pair_style_keyword(keyword, value, parsed);
   });
+  require_supported_units();
   if (fix_history && std::max(1, core::history_size(parsed.model.effects)) != size_history)
     error->all(FLERR,
                "{}: the effects cannot change once contacts have history; "
@@ -152,8 +153,17 @@ void PairJkrMarshall::coeff(int narg, char **arg)
 
 /* ---------------------------------------------------------------------- */
 
+void PairJkrMarshall::require_supported_units() const
+{
+  if (const char *why = core::unit_style_refusal(update->unit_style))
+    error->all(FLERR, "Pair style jkr/marshall does not support units {}: {}", update->unit_style, why);
+}
+
+/* ---------------------------------------------------------------------- */
+
 void PairJkrMarshall::init_style()
 {
+  require_supported_units();    // again: `units` may change after pair_style, until the box exists
   std::string missing;
   if (!atom->radius_flag) missing += " radius";
   if (!atom->rmass_flag) missing += " rmass";
@@ -169,6 +179,9 @@ void PairJkrMarshall::init_style()
                       "(ghost atoms must carry velocities); found comm_modify vel no");
 
   contact_rules = style.model.contact_rules();
+  // moduli in the style's pressure unit and masses as LAMMPS integrates them (core/units.hpp): the law
+  // needs both in force units in metal, real and electron; every other style has factors of 1
+  pairs.set_units(core::unit_conversion(force->ftm2v, force->nktv2p));
   pairs.build(style.model);
 
   // fix NEIGH_HISTORY needs at least one value per pair (a Hertz-only law has no springs)
@@ -291,8 +304,9 @@ core::ContactOutput PairJkrMarshall::contact_of(int i, int j, double *history, b
   const double *const *omega = atom->omega;
   const double *radius = atom->radius;
   const double *rmass = atom->rmass;
-  const core::SphereState si{vec3(x[i]), vec3(v[i]), vec3(omega[i]), radius[i], rmass[i]};
-  const core::SphereState sj{vec3(x[j]), vec3(v[j]), vec3(omega[j]), radius[j], rmass[j]};
+  const core::UnitConversion &units = pairs.units();
+  const core::SphereState si{vec3(x[i]), vec3(v[i]), vec3(omega[i]), radius[i], units.mass(rmass[i])};
+  const core::SphereState sj{vec3(x[j]), vec3(v[j]), vec3(omega[j]), radius[j], units.mass(rmass[j])};
   // without a history update core::compute_contact takes the stored springs as they are (no v dt)
   return core::compute_contact<Fx>(core::sphere_pair_input(si, sj, was_touching, update->dt),
                                    pairs.parameters(atom->type[i], atom->type[j]), contact_rules, history,
@@ -467,7 +481,8 @@ void PairJkrMarshall::stop_diverged_overlap() const
   const double smaller = std::min(radius[worst_i], radius[worst_j]);
   const double speed = core::norm(vec3(atom->v[worst_i]) - vec3(atom->v[worst_j]));
   const double R = radius[worst_i] * radius[worst_j] / (radius[worst_i] + radius[worst_j]);    // (1.3)
-  const double m_eff = atom->rmass[worst_i] * atom->rmass[worst_j] / (atom->rmass[worst_i] + atom->rmass[worst_j]);
+  const double mass_i = pairs.units().mass(atom->rmass[worst_i]), mass_j = pairs.units().mass(atom->rmass[worst_j]);
+  const double m_eff = mass_i * mass_j / (mass_i + mass_j);    // (1.6)
   const core::UnitNames units = core::unit_names(update->unit_style);
   const std::string cause = core::deep_overlap_cause(pairs.parameters(atom->type[worst_i], atom->type[worst_j]), R,
                                                      m_eff, smaller, speed, update->dt, advice.advised, units);

@@ -63,6 +63,9 @@ class PairJkrMarshall : public Pair {
   char *id_dummy, *id_history;
   int neighprev;    // search hint of single() in the neighbour list
 
+  // Stops naming the unit style if the law cannot run in it (core::unit_style_refusal).
+  void require_supported_units() const;
+
   // The contact loop, with everything it calls inlined into it (the law of plugin/core is header-only and
   // otherwise partly left as calls: measured in bench/); the cold paths below are kept out of it.
   template <class Fx> [[gnu::flatten]] void compute_contacts(int evflag_here);

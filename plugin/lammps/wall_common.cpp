@@ -3,6 +3,9 @@
 
 #include "jkr_marshall_keywords.h"
 
+#include "force.h"
+#include "lammps.h"
+
 namespace adpack {
 namespace lammps_adapter {
 
@@ -19,7 +22,10 @@ WallLaw read_wall_law(LAMMPS_NS::LAMMPS *lmp, const std::string &command, int na
     iarg += used;
   }
   require_valid_material(lmp, command, input);
-  law.parameters = core::same_material(law.model.model_material(input.material()), law.model.damping_rule);
+  // the modulus in the style's pressure unit, as for the pair style (the units are fixed once a box exists)
+  law.units = core::unit_conversion(lmp->force->ftm2v, lmp->force->nktv2p);
+  law.parameters = core::same_material(core::in_force_units(law.model.model_material(input.material()), law.units),
+                                       law.model.damping_rule);
   law.rules = law.model.contact_rules();
   return law;
 }

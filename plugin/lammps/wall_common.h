@@ -5,6 +5,7 @@
 
 #include "core/contact.hpp"
 #include "core/settings.hpp"
+#include "core/units.hpp"
 #include "core/walls.hpp"
 
 #include <mpi.h>
@@ -22,8 +23,9 @@ namespace lammps_adapter {
 struct WallLaw {
   core::ModelSettings model;
   core::WallSettings geometry;
-  core::PairParameters parameters;
+  core::PairParameters parameters;    // in force units (core/units.hpp)
   core::ContactRules rules;
+  core::UnitConversion units;    // of the run's unit style: atom masses go to the core through it
 };
 
 // Reads arg[first .. narg-1]: the six material keywords (all required) and any model or curvature

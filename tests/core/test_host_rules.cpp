@@ -455,6 +455,64 @@ TEST(Units, WordsOfEachStyleAndReducedUnitsOtherwise) {
   }
 }
 
+TEST(Units, MicroAndNanoForcesAreNamedByTheirBaseUnits) {
+  // picogram micrometre / microsecond^2 = 1e-9 N and attogram nanometre / nanosecond^2 = 1e-12 N: not the
+  // pN and nN the names once said
+  EXPECT_STREQ(unit_names("micro").force, "pg um/us^2");
+  EXPECT_STREQ(unit_names("nano").force, "ag nm/ns^2");
+}
+
+TEST(Units, OnlyTheElectronStyleIsRefused) {
+  for (const char* style : {"si", "cgs", "micro", "nano", "lj", "metal", "real"})
+    EXPECT_EQ(unit_style_refusal(style), nullptr) << style;
+  ASSERT_NE(unit_style_refusal("electron"), nullptr);
+  EXPECT_TRUE(contains(unit_style_refusal("electron"), "Bohr per atomic time unit"));
+}
+
+// The same physical pair in SI and in LAMMPS's metal units (length 1e-10 m, time 1e-12 s, mass 1 g/mol,
+// energy 1 g/mol A^2/ps^2 / mvv2e, pressure nktv2p energy/volume; update.cpp's factors): the advised time
+// step and the pair's constants are the same physical numbers. With the conversion left out, the moduli
+// would be taken in bar as if they were eV/A^3 and the masses in g/mol as if they were eV ps^2/A^2.
+TEST(Units, MetalUnitsGiveTheSamePhysicsAsSi) {
+  const double mvv2e = 1.0364269e-4, nktv2p = 1.6021765e6, ftm2v = 1.0 / mvv2e;
+  const double L = 1e-10, T = 1e-12, M = 1e-3 / 6.02214076e23;
+  const double energy = M * L * L / (T * T) / mvv2e, force = energy / L, pressure = energy / (L * L * L) / nktv2p;
+  const Material si{1e9, 0.3, 0.03, 0.7, 0.3, 0.01};
+  const Material metal{si.E / pressure, si.nu, si.w / (energy / (L * L)), si.e, si.mu, si.theta};
+  const double radius = 1e-6, mass = 4.0 / 3.0 * pi * radius * radius * radius * 2500.0, V = 0.5;
+  ModelSettings s;
+  TypeSizes si_sizes{{HUGE_VAL, radius}, {HUGE_VAL, mass}}, metal_sizes{{HUGE_VAL, radius / L}, {HUGE_VAL, mass / M}};
+  TypePairTable si_table(1), metal_table(1);
+  si_table.set_explicit(1, 1, si);
+  metal_table.set_explicit(1, 1, metal);
+  metal_table.set_units(unit_conversion(ftm2v, nktv2p));
+  si_table.build(s);
+  metal_table.build(s);
+  EXPECT_NEAR(metal_table.parameters(1, 1).E_eff * force / (L * L) / si_table.parameters(1, 1).E_eff, 1.0, 1e-12);
+  const TimestepAdvice a_si = advise_timestep(si_table, s, V, si_sizes);
+  const TimestepAdvice a_metal = advise_timestep(metal_table, s, V / (L / T), metal_sizes);
+  EXPECT_NEAR(a_metal.hertz_time * T / a_si.hertz_time, 1.0, 1e-12);
+  EXPECT_NEAR(a_metal.oscillation_period * T / a_si.oscillation_period, 1.0, 1e-12);
+  EXPECT_NEAR(a_metal.rayleigh_time * T / a_si.rayleigh_time, 1.0, 1e-12);
+  // the damping of one contact: force at the same physical state, in newtons
+  const SphereState si_i{{0, 0, 0}, {0.1, 0, 0}, {0, 0, 0}, radius, mass};
+  const SphereState si_j{{2 * radius - 1e-9, 0, 0}, {-0.1, 0, 0}, {0, 0, 0}, radius, mass};
+  const UnitConversion u = metal_table.units();
+  const SphereState metal_i{si_i.position / L, si_i.velocity / (L / T), {0, 0, 0}, radius / L, u.mass(mass / M)};
+  const SphereState metal_j{si_j.position / L, si_j.velocity / (L / T), {0, 0, 0}, radius / L, u.mass(mass / M)};
+  double h_si[All::history_size] = {0}, h_metal[All::history_size] = {0};
+  const ContactOutput f_si = compute_contact<All>(sphere_pair_input(si_i, si_j, true, 1e-10), si_table.parameters(1, 1),
+                                                  s.contact_rules(), h_si, true);
+  const ContactOutput f_metal = compute_contact<All>(sphere_pair_input(metal_i, metal_j, true, 1e-10 / T),
+                                                     metal_table.parameters(1, 1), s.contact_rules(), h_metal, true);
+  EXPECT_NEAR(f_metal.normal_force * force / f_si.normal_force, 1.0, 1e-12);
+  EXPECT_GT(std::fabs(f_si.normal_force - compute_contact<Effects<true, false, false, false, false>>(
+                                              sphere_pair_input(si_i, si_j, true, 1e-10), si_table.parameters(1, 1),
+                                              s.contact_rules(), h_si, false)
+                                              .normal_force),
+            0.01 * std::fabs(f_si.normal_force));  // damping is a real part of that force
+}
+
 // ---- contact inputs --------------------------------------------------------------------------------
 
 TEST(ContactInputs, SpherePairFollowsSection1) {

@@ -26,52 +26,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 from scene import POISSON, RADIUS, YOUNG, effective_modulus, read_last_dump, sphere_mass
+from unit_styles import SI, STYLES, UnitStyle
 
-AMU = 1e-3 / 6.02214076e23  # kg: 1 g/mol
 W = 0.03
 E_REST = 0.7
 V_CR_RATIO = 3.3628  # V_cr / v* at e = 0.7 (alpha_exact, break at -delta_C; physics.md 9.3)
 PULLOFF_RATIO = -(3.0 ** (-2.0 / 3.0))  # delta/delta_C at the tensile peak -F_C (9.8)
-
-
-@dataclass(frozen=True)
-class UnitStyle:
-    """SI value of one length, mass and time unit of a style, and its LAMMPS factors mvv2e and nktv2p."""
-
-    name: str
-    length: float
-    mass: float
-    time: float
-    mvv2e: float = 1.0
-    nktv2p: float = 1.0
-
-    @property
-    def energy(self) -> float:  # J: LAMMPS's energy unit is mass length^2 / time^2 / mvv2e
-        return self.mass * self.length**2 / self.time**2 / self.mvv2e
-
-    @property
-    def force(self) -> float:
-        return self.energy / self.length
-
-    @property
-    def pressure(self) -> float:  # Pa: nktv2p energy/volume is one pressure unit
-        return self.energy / self.length**3 / self.nktv2p
-
-    @property
-    def speed(self) -> float:
-        return self.length / self.time
-
-
-STYLES = [
-    UnitStyle("si", 1.0, 1.0, 1.0),
-    UnitStyle("cgs", 1e-2, 1e-3, 1.0),
-    UnitStyle("micro", 1e-6, 1e-15, 1e-6),
-    UnitStyle("nano", 1e-9, 1e-21, 1e-9),
-    UnitStyle("lj", 1e-6, 1e-15, 1e-6),  # sigma = 1 um, m = 1 pg, epsilon = 1e-15 J, so tau = 1 us
-    UnitStyle("metal", 1e-10, AMU, 1e-12, mvv2e=1.0364269e-4, nktv2p=1.6021765e6),
-    UnitStyle("real", 1e-10, AMU, 1e-15, mvv2e=48.88821291**2, nktv2p=68568.415),
-]
-SI = STYLES[0]
 
 
 def _pair_scales(R: float, m_eff: float) -> tuple[float, float, float]:

@@ -173,6 +173,11 @@ RULES: dict[str, Rule] = {
     "L_rp": Rule("float", low=2.0, low_open=True),
     "H_L": _positive(),
     "seed": Rule("int", low=1),
+    "size_dist": Rule("choice", choices=("mono", "lognormal", "uniform")),
+    "size_sigma": Rule("float", low=1.0, low_open=True),  # a geometric standard deviation: > 1
+    "size_cut": _positive(),
+    "size_spread": Rule("float", low=0.0, high=1.0, low_open=True, high_open=True),
+    "size_classes": Rule("int", low=2),
     "insert_clearance": _positive(),
     "flux_side_rp": _positive(),
     "insert_interval": Rule("float", low=0.0, low_open=True, words=("auto", AUTO_VALUE)),

@@ -22,6 +22,8 @@ import pytest
 from adpack import cli
 from adpack.readers import read_last_atom_frame, read_last_contact_frame
 
+REPO_INPUTS = Path(__file__).resolve().parents[2] / "inputs"
+
 
 def adpack_run(capsys, scene: str, out: Path, lammps, *params: str) -> tuple[int, str, str]:
     """Run ``adpack run scene --out out params...`` with the test's LAMMPS and plugin."""
@@ -298,3 +300,84 @@ def test_two_ranks_run_under_mpirun_and_agree_with_one(lammps, tmp_path, capsys)
     one, two = read_json(serial / "result.json"), read_json(parallel / "result.json")
     assert two["e_n"] == pytest.approx(one["e_n"], rel=1e-9)
     assert two["vt_final"] == pytest.approx(one["vt_final"], rel=1e-6)
+
+
+# --- size distributions (issue 27 item 4) ------------------------------------------------------------------------
+
+
+def _class_radii(rp: float, kind: str, count: int, width: float) -> list[float]:
+    """The deck's class radii: centres of `count` equal intervals of ln(r/rp) in [-width, width] (lognormal,
+    width = size_cut ln size_sigma) or of r/rp - 1 in [-width, width] (uniform, width = size_spread)."""
+    centres = [-width + (k + 0.5) * 2 * width / count for k in range(count)]
+    return [rp * (math.exp(u) if kind == "lognormal" else 1 + u) for u in centres]
+
+
+def test_a_uniform_size_distribution_is_inserted_as_its_classes(lammps, tmp_path, capsys):
+    out = tmp_path / "run"
+    code, _, err = adpack_run(
+        capsys, "deposition", out, lammps, "--N", "200", "--L_rp", "40", "--H_L", "1", "--size_dist", "uniform",
+        "--size_spread", "0.3", "--size_classes", "8",
+    )  # fmt: skip
+    assert code == 0, err
+    p = read_json(out / "params.json")
+    radii = _class_radii(p["rp"], "uniform", 8, 0.3)
+    assert p["size_dist"] == "uniform" and p["size_count"] == 8
+    assert p["r_min"] == pytest.approx(radii[0], rel=1e-9) and p["r_max"] == pytest.approx(radii[-1], rel=1e-9)
+    table = np.loadtxt(out / "size_classes.txt")
+    assert np.allclose(table[:, 1], radii, rtol=1e-12) and np.allclose(table[:, 2], 1 / 8, rtol=1e-12)
+    # every sphere has a class radius; the counts are those of 200 draws of 1/8 each (chi^2, 7 dof, p > 1e-3)
+    atoms = read_last_atom_frame(out / "final_atoms.dump")
+    which = np.argmin(np.abs(atoms.radii[:, None] - np.array(radii)[None, :]), axis=1)
+    assert np.allclose(atoms.radii, np.array(radii)[which], rtol=1e-12)
+    counts = np.bincount(which, minlength=8)
+    assert np.sum((counts - 25.0) ** 2 / 25.0) < 24.3
+    # the time step is the smallest pair's, stiffness auto is decided on the largest pair (which bounces first)
+    small_R, small_m = 0.5 * radii[0], 0.5 * 4 / 3 * math.pi * radii[0] ** 3 * p["rho"]
+    E = p["E_model"] / (2 * (1 - p["nu"] ** 2))
+    t_c = 2.868265699195333 * (small_m**2 / (small_R * E**2 * p["U"])) ** 0.2
+    assert p["t_hertz"] == pytest.approx(t_c, rel=1e-8)
+    assert p["R_stick"] == pytest.approx(0.5 * radii[-1], rel=1e-9)
+    log = (out / "log.lammps").read_text()
+    E_phys = p["E"] / (2 * (1 - p["nu"] ** 2))
+    R, m = 0.5 * radii[-1], 0.5 * 4 / 3 * math.pi * radii[-1] ** 3 * p["rho"]
+    F_C, d_C = 1.5 * math.pi * p["w"] * R, (27 * math.pi**2 / 64 * p["w"] ** 2 * R / E_phys**2) ** (1 / 3)
+    v_cr = 3.3628 * math.sqrt(F_C * d_C / m)  # e = 0.7 (physics.md 9.3)
+    assert f"critical sticking speed of the physical material {v_cr:.4g} m/s" in log
+    # the analysis reports the sizes: Z per class, Ad of rp and of the Sauter radius
+    assert cli.main(["analyze", str(out), "--no-figures"]) == 0
+    a = read_json(out / "analysis.json")
+    assert a["sizes"]["polydisperse"] and len(a["sizes"]["classes"]) == 8
+    assert sum(c["n_spheres"] for c in a["sizes"]["classes"]) == 200
+    r = atoms.radii
+    assert a["sizes"]["sauter_radius"] == pytest.approx(np.sum(r**3) / np.sum(r**2), rel=1e-12)
+    assert a["Ad_sauter"] == pytest.approx(a["Ad"] * p["rp"] / a["sizes"]["sauter_radius"], rel=1e-9)
+
+
+@pytest.mark.parametrize(
+    "arguments, message",
+    [
+        (["--size_dist", "lognormal", "--size_sigma", "1"], "--size_sigma 1: must be > 1"),
+        (["--size_dist", "uniform", "--size_spread", "1.2"], "--size_spread 1.2: must be in (0, 1)"),
+        (["--size_dist", "gamma"], "--size_dist gamma: must be one of mono, lognormal, uniform"),
+        (["--size_dist", "lognormal", "--size_classes", "1"], "--size_classes 1: must be >= 2"),
+    ],
+)
+def test_a_wrong_size_distribution_is_refused_by_the_cli(lammps, tmp_path, capsys, arguments, message):
+    code, _, err = adpack_run(capsys, "deposition", tmp_path / "run", lammps, "--N", "5", *arguments)
+    assert code == 2 and message in err
+    assert not (tmp_path / "run").exists()
+
+
+def test_the_deck_refuses_a_distribution_that_cannot_be_inserted(lammps, tmp_path):
+    # lmp -in directly (no CLI checks): sigma <= 1, and a largest sphere the plane cannot place
+    base = REPO_INPUTS / "deposition.lmp"
+    for variables, message in (
+        ({"size_dist": "lognormal", "size_sigma": 0.9}, "size_sigma = 0.9 must be > 1"),
+        ({"size_dist": "lognormal", "size_sigma": 3.0, "L_rp": 8}, "needs a plane of at least 4.1 r_max"),
+    ):
+        work = tmp_path / str(len(variables)) / str(variables.get("L_rp", 0))
+        result = lammps.run(
+            base.read_text(), work, check=False, variables={"inputs": str(REPO_INPUTS), "N": 5, **variables}
+        )
+        assert result.returncode == 2, result.output[-2000:]
+        assert message in result.output

@@ -27,6 +27,7 @@ from .analysis.coordination import (
 from .analysis.forces import DEFAULT_LARGE_RANGE, DEFAULT_SMALL_RANGE, ForceAnalysis, analyse_contact_forces
 from .analysis.packing import PackingResult, analyse_packing
 from .analysis.rdf import RDFResult, radial_distribution
+from .analysis.sizes import SizeStatistics, is_polydisperse, size_statistics
 from .readers.atoms import AtomFrame, iter_atom_frames
 from .readers.contacts import ContactColumns, ContactFrame, iter_contact_frames
 
@@ -91,6 +92,8 @@ class RunAnalysis:
     contacts, contacts_same_step, z_network, network, forces
         From the contact dump (None without one): its frame, whether it has the packing's timestep,
         Z of the live contacts, their statistics and the force distributions.
+    sizes : SizeStatistics or None
+        The radius distribution and Z per size class, for spheres of unequal radii (None if all are equal).
     """
 
     atoms_path: str
@@ -112,6 +115,7 @@ class RunAnalysis:
     z_network: np.ndarray | None = None
     network: CoordinationStatistics | None = None
     forces: ForceAnalysis | None = None
+    sizes: SizeStatistics | None = None
 
     @cached_property
     def summary(self) -> dict:
@@ -225,6 +229,8 @@ def analyse_run(
         run.forces = analyse_contact_forces(
             run.contacts, options.small_force_range, options.large_force_range, options.n_bootstrap, options.seed
         )
+    if is_polydisperse(frame.radii):
+        run.sizes = size_statistics(frame.radii, z_geometric, in_slab, run.z_network)
     return run
 
 

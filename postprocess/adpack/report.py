@@ -17,6 +17,7 @@ import numpy as np
 from . import __version__
 from .analysis.coordination import CoordinationStatistics
 from .analysis.forces import ForceAnalysis
+from .analysis.sizes import sauter_adhesion_number
 from .results_io import write_json_atomic
 
 if TYPE_CHECKING:
@@ -137,6 +138,14 @@ def analysis_summary(run: RunAnalysis) -> dict:
     if run.network is not None and run.forces is not None:
         summary.update(_z_keys("Z_network", run.network))
         summary.update(_force_keys(run.forces))
+    if run.sizes is not None:
+        summary["definitions"]["sizes"] = (
+            "unequal radii: phi_slab counts each sphere's own volume; Z per size class is the mean over the class's "
+            "centres in the slab; Ad uses R = rp / 2 with the run's rp (the median of a lognormal, the mean of a "
+            "uniform distribution), Ad_sauter R = r32 / 2 with the Sauter radius r32 = sum r^3 / sum r^2"
+        )
+        summary["sizes"] = run.sizes.as_dict()
+        summary["Ad_sauter"] = sauter_adhesion_number(run.params, run.sizes.sauter_radius)
     return summary
 
 

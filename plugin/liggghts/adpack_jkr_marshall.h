@@ -42,6 +42,7 @@
 #include "core/settings.hpp"
 #include "core/sliding.hpp"
 #include "core/type_pairs.hpp"
+#include "core/units.hpp"
 
 namespace adpack {
 namespace liggghts_adapter {
@@ -177,6 +178,14 @@ class JkrMarshall {
   // At every init: the material tables (D9) and the neighbour distance a necked contact needs.
   void connect(LAMMPS_NS::LAMMPS* lmp, ::PropertyRegistry& registry) {
     const char* caller = "model jkr/marshall";
+    // Unit styles (core/units.hpp): LIGGGHTS's pair gran itself stops in metal and real, the styles whose
+    // masses and moduli would need converting; the other consistent sets need nothing. electron is refused
+    // here, as in LAMMPS.
+    if (const char* why = core::unit_style_refusal(lmp->update->unit_style)) {
+      const std::string message =
+          std::string("jkr/marshall does not support units ") + lmp->update->unit_style + ": " + why;
+      lmp->error->all(FLERR, message.c_str());
+    }
     registry.registerProperty("youngsModulus", &::MODEL_PARAMS::createYoungsModulus);
     registry.registerProperty("poissonsRatio", &::MODEL_PARAMS::createPoissonsRatio);
     registry.connect("youngsModulus", youngs_, caller);

@@ -10,6 +10,9 @@ from matplotlib.figure import Figure
 from ..analysis.adhesion import PHI_RCP, REGIME_BOUNDS, SEED_TABLE_III, phi_reference, z_reference
 from .style import new_figure
 
+#: up to this many runs get a legend entry each (more are drawn in one colour under one entry)
+MAX_LABELLED_RUNS = 8
+
 
 def adhesion_figure(points: Sequence[dict], title: str = "") -> Figure:
     """Two panels, φ(Ad) and Z(Ad), with seed eq. 10 and the Z fit as reference curves.
@@ -25,11 +28,16 @@ def adhesion_figure(points: Sequence[dict], title: str = "") -> Figure:
     z_axes = figure.add_subplot(1, 2, 2)
     known = [p for p in points if p.get("Ad") is not None and p["Ad"] > 0]
     _draw_references(phi_axes, z_axes, [p["Ad"] for p in known], SEED_TABLE_III)
+    # up to MAX_LABELLED_RUNS runs get a legend entry each; more are one colour and one entry ("N runs")
+    each = len(known) <= MAX_LABELLED_RUNS
     for k, p in enumerate(known):
         label = p.get("label") or f"run {k + 1}"
-        phi_axes.plot(p["Ad"], p["phi_slab"], "o", ms=6, label=label if len(known) <= 8 else None)
+        colour = f"C{k % 10}" if each else "C0"
+        first = each or k == 0
+        name = label if each else f"{len(known)} runs"
+        phi_axes.plot(p["Ad"], p["phi_slab"], "o", ms=6, color=colour, label=name if first else None)
         z_axes.plot(
-            p["Ad"], p["Z_geometric_mean"], "o", ms=6, label=f"{label} (geometric)" if len(known) <= 8 else None
+            p["Ad"], p["Z_geometric_mean"], "o", ms=6, color=colour, label=f"{name}, geometric" if first else None
         )
         if p.get("Z_network_mean") is not None:
             z_axes.plot(
@@ -38,8 +46,8 @@ def adhesion_figure(points: Sequence[dict], title: str = "") -> Figure:
                 "s",
                 ms=5,
                 mfc="none",
-                color=z_axes.lines[-1].get_color(),
-                label=f"{label} (network)" if len(known) <= 8 else None,
+                color=colour,
+                label=f"{name}, force network" if first else None,
             )
     _finish_axes(phi_axes, z_axes)
     if not known:
@@ -58,25 +66,27 @@ def _draw_references(phi_axes, z_axes, ads: Sequence[float], table: Sequence[Seq
     # the fits describe Ad < 20 (phi) and 1 < Ad < 20 (Z); dashed where the seed's data leave them
     phi_valid = ad <= 20.0
     z_valid = (ad >= 1.0) & (ad <= 20.0)
+    outside = "seed's fit beyond its data"
     phi_curve = np.clip(phi_reference(ad), 0, None)
-    phi_axes.plot(ad[phi_valid], phi_curve[phi_valid], "r-", lw=1.2, label="seed: 0.64 − 0.134 Ad^0.513")
-    phi_axes.plot(ad[~phi_valid], phi_curve[~phi_valid], "r--", lw=0.8)
-    phi_axes.axhline(PHI_RCP, color="grey", ls=":", lw=0.8)
-    phi_axes.axhline(1 / 8, color="grey", ls="--", lw=0.6, label="1/2³")
+    phi_axes.plot(ad[phi_valid], phi_curve[phi_valid], "r-", lw=1.2, label="seed's fit: 0.64 − 0.134 Ad^0.513")
+    phi_axes.plot(ad[~phi_valid], phi_curve[~phi_valid], "r--", lw=0.8, label=outside)
+    phi_axes.axhline(PHI_RCP, color="tab:green", ls=":", lw=1.0, label=f"φ_RCP = {PHI_RCP:g}")
+    phi_axes.axhline(1 / 8, color="grey", ls="--", lw=0.6, label="seed's asymptote φ = 1/2³")
     z_curve = z_reference(ad)
-    z_axes.plot(ad[z_valid], z_curve[z_valid], "r-", lw=1.2, label="seed: 3.915 − 1.113 log10 Ad")
-    for part in (ad < 1.0, ad > 20.0):
-        z_axes.plot(ad[part], z_curve[part], "r--", lw=0.8)
+    z_axes.plot(ad[z_valid], z_curve[z_valid], "r-", lw=1.2, label="seed's fit: 3.915 − 1.113 log10 Ad")
+    for k, part in enumerate((ad < 1.0, ad > 20.0)):
+        z_axes.plot(ad[part], z_curve[part], "r--", lw=0.8, label=outside if k == 0 else None)
     rows = np.array([[float(v) for v in row[:3]] for row in table])
     phi_axes.plot(rows[:, 0], rows[:, 1], "x", color="grey", label="seed Table III")
     z_axes.plot(rows[:, 0], rows[:, 2], "x", color="grey", label="seed Table III")
-    for level in (4, 6):
-        z_axes.axhline(level, color="grey", ls="--", lw=0.6)
+    z_axes.axhline(6, color="grey", ls="--", lw=0.6, label="Z = 6: isostatic, frictionless")
+    z_axes.axhline(4, color="grey", ls="-.", lw=0.6, label="Z = 4: isostatic, frictional")
     for axes in (phi_axes, z_axes):
-        for _, bound in REGIME_BOUNDS[:-1]:
-            axes.axvline(bound, color="grey", lw=0.5, ls=":")
-    for name, x in (("RCP", 1e-3), ("RLP", 0.1), ("adhesion", 4.5), ("asymptotic", 100.0)):
-        phi_axes.text(x, 0.02, name, ha="center", fontsize=7, color="grey")
+        for k, (_, bound) in enumerate(REGIME_BOUNDS[:-1]):
+            label = "regime bounds (seed §3.1)" if k == 0 else None
+            axes.axvline(bound, color="grey", lw=0.5, ls=":", label=label)
+        for name, x in (("RCP", 1e-3), ("RLP", 0.1), ("adhesion", 4.5), ("asymptotic", 100.0)):
+            axes.text(x, 0.02, name, ha="center", fontsize=7, color="grey", transform=axes.get_xaxis_transform())
 
 
 def _finish_axes(phi_axes, z_axes) -> None:
@@ -85,10 +95,10 @@ def _finish_axes(phi_axes, z_axes) -> None:
     z_axes.set_xscale("log")
     phi_axes.set_ylim(0.0, 0.7)
     z_axes.set_ylim(0.0, 8.0)
-    phi_axes.set_xlabel("Ad")
-    z_axes.set_xlabel("Ad")
+    phi_axes.set_xlabel("Ad = w / (2 ρ U0² R)")
+    z_axes.set_xlabel("Ad = w / (2 ρ U0² R)")
     phi_axes.set_ylabel("φ (slab 0.3h–0.8h)")
-    z_axes.set_ylabel("mean Z")
+    z_axes.set_ylabel("mean Z (slab 0.3h–0.8h)")
     phi_axes.legend(fontsize=7)
     z_axes.legend(fontsize=7)
 
@@ -127,7 +137,7 @@ def study_figure(cases: Sequence, table: Sequence[dict] | None = None, title: st
         phi_axes.errorbar(ad, phi, [error(c, "phi_slab") for c in ordered], label="this study (mean ± s.e.)", **style)
         z = [c.means.get("Z_geometric_mean", np.nan) for c in ordered]
         z_errors = [error(c, "Z_geometric_mean") for c in ordered]
-        z_axes.errorbar(ad, z, z_errors, label="this study, geometric", **style)
+        z_axes.errorbar(ad, z, z_errors, label="this study, geometric (mean ± s.e.)", **style)
         network = [c.means.get("Z_network_mean", np.nan) for c in ordered]
         if np.isfinite(network).any():
             z_axes.errorbar(
@@ -140,7 +150,7 @@ def study_figure(cases: Sequence, table: Sequence[dict] | None = None, title: st
                 lw=0.8,
                 capsize=3,
                 color="C1",
-                label="this study, network",
+                label="this study, force network (mean ± s.e.)",
             )
     else:
         phi_axes.set_title("no analysed case with a known Ad")

@@ -56,14 +56,18 @@ def rdf_figure(rdf: RDFResult) -> Figure:
     """g(r) against r/d with the seed's reference distances marked (seed Fig. 6)."""
     figure = new_figure()
     axes = figure.add_subplot()
-    axes.plot(rdf.r / rdf.diameter, rdf.g, color="k", lw=1.0, drawstyle="steps-mid")
-    axes.axhline(1.0, color="grey", lw=0.6, ls=":")
+    axes.plot(rdf.r / rdf.diameter, rdf.g, color="k", lw=1.0, drawstyle="steps-mid", label="g(r) of this packing")
+    axes.axhline(1.0, color="grey", lw=0.6, ls=":", label="g = 1 (no correlation)")
+    marked = False
     for ratio, label in ((1.0, "d"), (np.sqrt(3.0), "√3 d"), (2.0, "2d"), (np.sqrt(7.0), "√7 d")):
         if ratio * rdf.diameter <= rdf.r_max:
-            axes.axvline(ratio, color="tab:red", lw=0.5, ls="--")
+            name = None if marked else "seed's reference distances (Fig. 6)"
+            axes.axvline(ratio, color="tab:red", lw=0.5, ls="--", label=name)
             axes.text(ratio, 0.98, label, transform=axes.get_xaxis_transform(), fontsize=7, ha="center", va="top")
-    axes.set_xlabel("r / d")
+            marked = True
+    axes.set_xlabel("r / d (d = 2 r_p, the mean sphere diameter)")
     axes.set_ylabel("g(r)")
+    axes.legend(fontsize=7, loc="upper right")
     axes.set_title(
         f"g(r): Δr = {rdf.bin_width / rdf.diameter:.2f} d, {rdf.n_reference} reference spheres in the φ slab"
     )

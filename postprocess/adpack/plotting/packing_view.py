@@ -18,6 +18,7 @@ def packing_figure(
 ) -> Figure:
     """Figure with a 3-D view (left) and an x–z side projection (right), spheres coloured by Z.
 
+    Lengths are drawn in units of the mean sphere radius r_p (the dump's own length unit divided by it).
     The side projection draws every sphere at its true radius, far ones first
     (sorted by y), with the φ slab marked.
     """
@@ -25,7 +26,10 @@ def packing_figure(
     figure = new_figure(11.0, 5.2)
     view = figure.add_subplot(1, 2, 1, projection="3d")
     side = figure.add_subplot(1, 2, 2)
-    positions, radii = frame.positions, frame.radii
+    # lengths in units of the mean sphere radius r_p, so that the axes read in sphere sizes whatever the units
+    unit = float(np.mean(frame.radii)) if frame.n_atoms else 1.0
+    unit = unit if unit > 0 else 1.0
+    positions, radii = frame.positions / unit, frame.radii / unit
     shown = np.arange(frame.n_atoms)
     if shown.size > MAX_SPHERES_3D:
         shown = np.sort(np.random.default_rng(0).choice(shown, MAX_SPHERES_3D, replace=False))
@@ -44,15 +48,15 @@ def packing_figure(
         edgecolors="k",
         linewidths=0.1,
     )
-    lo, hi = frame.box.lo, frame.box.hi
+    lo, hi = np.asarray(frame.box.lo) / unit, np.asarray(frame.box.hi) / unit
     top = float(np.max(positions[:, 2] + radii))
     view.set_xlim(lo[0], hi[0])
     view.set_ylim(lo[1], hi[1])
     view.set_zlim(float(np.min(positions[:, 2] - radii)), top)
     view.set_box_aspect((hi[0] - lo[0], hi[1] - lo[1], max(top - float(np.min(positions[:, 2] - radii)), 1e-30)))
-    view.set_xlabel("x")
-    view.set_ylabel("y")
-    view.set_zlabel("z")
+    view.set_xlabel("x / r_p")
+    view.set_ylabel("y / r_p")
+    view.set_zlabel("z / r_p")
     view.set_title("3-D view")
     depth = np.argsort(-positions[:, 1])
     circles = EllipseCollection(
@@ -73,11 +77,12 @@ def packing_figure(
     side.set_ylim(float(np.min(positions[:, 2] - radii)), top)
     side.set_aspect("equal")
     if slab is not None:
-        for z in slab:
-            side.axhline(z, color="crimson", lw=0.8, ls="--")
-    side.set_xlabel("x")
-    side.set_ylabel("z")
-    side.set_title("side projection (x–z); dashed: φ slab")
+        for k, z in enumerate(slab):
+            side.axhline(z / unit, color="crimson", lw=0.8, ls="--", label="φ slab 0.3h–0.8h" if k == 0 else None)
+        side.legend(fontsize=7, loc="upper right")
+    side.set_xlabel("x / r_p")
+    side.set_ylabel("z / r_p")
+    side.set_title(f"side projection (x–z); r_p = mean radius = {unit:.3g} (the dump's length unit)")
     colourbar = figure.colorbar(circles, ax=side, ticks=range(int(norm.boundaries[-1] + 0.5)))
     colourbar.set_label("geometric Z")
     if title:

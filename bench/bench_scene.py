@@ -16,7 +16,8 @@ than the physical model's seed-to-seed standard deviation.
 Runs already finished in ``--out`` are reused (their wall time too), so an interrupted benchmark resumes.
 It writes ``<out>/bench_scene.json`` and ``--json`` (default ``bench/results_scene_N<N>.json``; every run,
 with git revision, host, load, LAMMPS version and date), the table between the markers of ``--report``, and
-the figure ``docs/figures/accuracy_cost.png``.
+the figure ``docs/figures/accuracy_cost.png``. ``--from-json FILE`` runs nothing and redraws the table and the
+figure from such a results file (``bench/results_scene_N300.json`` is the one of docs/accuracy_cost.md).
 """
 
 from __future__ import annotations
@@ -231,15 +232,19 @@ def figure(records: list[RunRecord], cases: list[Case], settings: list[Setting],
             z, _, _ = mean_se([r.Z for r in rs])
             dev = max(abs(phi - phi0) / phi_sd, abs(z - z0) / z_sd)
             speed = wall0 / statistics.median([r.wall_s for r in rs])
-            ax.scatter(speed, dev, s=30)
-            ax.annotate(s.name, (speed, dev), fontsize=7, xytext=(3, 3), textcoords="offset points")
-        ax.axhline(1.0, color="k", lw=0.8, ls="--")
+            ax.scatter(speed, dev, s=30)  # each point is named by its annotation (the setting's label)
+            ax.annotate(s.label, (speed, dev), fontsize=6, xytext=(3, 3), textcoords="offset points")
+        ax.axhline(1.0, color="k", lw=0.8, ls="--", label="1 sd: safe at or below")
+        ax.legend(fontsize=7, loc="upper left")
+        ax.margins(x=0.2, y=0.08)  # room for the annotations of the outer points
         ax.set_xscale("log")
+        ax.xaxis.set_major_locator(matplotlib.ticker.LogLocator(subs=(1.0, 2.0, 5.0)))
         ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
         ax.set_xlabel("speed-up against the physical model")
         ax.set_ylabel("max(|Δφ|, |ΔZ|) / physical seed-to-seed sd")
-        ax.set_title(f"Ad = {case.Ad:g} (N = {phys[0].extra.get('N', '')})".replace(" (N = )", ""))
+        ax.set_title(f"Ad = {case.Ad:g} (N = {phys[0].extra.get('N', '')})".replace(" (N = )", "")
+                     + f": physical model φ {phi0:.3f}, Z {z0:.2f}")
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(".tmp.png")
@@ -260,6 +265,27 @@ def write_report(report: Path, text: str) -> None:
     os.replace(tmp, report)
 
 
+def redraw(results: Path, figure_path: Path, report: Path | None) -> None:
+    """The table and the figure of an earlier invocation, from its results file alone (no run is started)."""
+    if not results.is_file():
+        raise SystemExit(f"--from-json {results}: file not found")
+    data = json.loads(results.read_text())
+    meta, runs = data["meta"], data["runs"]
+    records = [RunRecord(**run) for run in runs]
+    cases = [CASES[name] for name in meta["cases"] if name in CASES]
+    settings = [SETTINGS[name] for name in meta["settings"] if name in SETTINGS]
+    n_seeds = len({r.seed for r in records})
+    header = (f"`{meta['command']}` — {meta['date']}, git {meta['git']}, LAMMPS {meta['lammps']}, "
+              f"{meta['cpus']} cores, {meta['jobs']} runs at a time, load average {meta['load_before'][0]:.1f} "
+              f"before and {meta['load_after'][0]:.1f} after.\n")
+    text = table(records, cases, settings, meta["N"], n_seeds)
+    print(header)
+    print(text)
+    if report is not None:
+        write_report(report, header + "\n" + text)
+    figure(records, cases, settings, figure_path)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--N", type=int, default=300)
@@ -272,7 +298,13 @@ def main() -> None:
     parser.add_argument("--figure", type=Path, default=REPO / "docs" / "figures" / "accuracy_cost.png")
     parser.add_argument("--json", type=Path, default=None,
                         help="results file (default bench/results_scene_N<N>.json)")
+    parser.add_argument("--from-json", type=Path, default=None, metavar="JSON",
+                        help="run nothing: print the table and draw --figure from the runs recorded in JSON "
+                        "(a results file of an earlier invocation, e.g. bench/results_scene_N300.json)")
     args = parser.parse_args()
+    if args.from_json is not None:
+        redraw(args.from_json, args.figure, args.report)
+        return
     if args.json is None:
         args.json = REPO / "bench" / f"results_scene_N{args.N}.json"
     if "physical" not in args.settings:

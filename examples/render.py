@@ -3,7 +3,10 @@
 Each particle is a disc of its radius in a projection of the scene, drawn from the back to the front and
 shaded by depth, coloured by type; `--outline` adds the walls of the example (a few line segments).
 
-Usage: python3 examples/render.py DUMP PNG --view xz|yz|xy [--title TEXT] [--outline NAME]
+Usage: python3 examples/render.py DUMP PNG --view xz|yz|xy --length-unit UNIT [--title TEXT] [--outline NAME]
+
+UNIT names the dump's length unit on the axes: "σ" for the examples in LAMMPS `units lj` (pour.flatwall,
+pour.drum), "m" for those in `units si` (funnel).
 """
 from __future__ import annotations
 
@@ -57,7 +60,7 @@ def outline_segments(name: str) -> list[tuple[list[float], list[float]]]:
     raise SystemExit(f"unknown outline {name}")
 
 
-def render(dump: Path, png: Path, view: str, title: str, outline: str | None) -> None:
+def render(dump: Path, png: Path, view: str, title: str, outline: str | None, length_unit: str) -> None:
     step, atoms = last_frame(dump)
     axes = {"x": 2, "y": 3, "z": 4}
     h, v = axes[view[0]], axes[view[1]]
@@ -87,8 +90,8 @@ def render(dump: Path, png: Path, view: str, title: str, outline: str | None) ->
             lo_v, hi_v = min(lo_v, min(ys)), max(hi_v, max(ys))
     ax.set_xlim(lo_h - pad, hi_h + pad)
     ax.set_ylim(lo_v - pad, hi_v + pad)
-    ax.set_xlabel(view[0])
-    ax.set_ylabel(view[1])
+    ax.set_xlabel(f"{view[0]} [{length_unit}]")
+    ax.set_ylabel(f"{view[1]} [{length_unit}]")
     ax.set_title(f"{title} (step {step}, {len(atoms)} particles)", fontsize=9)
     fig.tight_layout()
     fig.savefig(png, dpi=100)
@@ -102,8 +105,10 @@ def main() -> None:
     parser.add_argument("--view", default="xz", choices=["xz", "yz", "xy"])
     parser.add_argument("--title", default="")
     parser.add_argument("--outline", default=None)
+    parser.add_argument("--length-unit", required=True, metavar="UNIT",
+                        help="the dump's length unit, written on the axes (σ for units lj, m for units si)")
     args = parser.parse_args()
-    render(args.dump, args.png, args.view, args.title, args.outline)
+    render(args.dump, args.png, args.view, args.title, args.outline, args.length_unit)
     print(f"{args.png}: {args.png.stat().st_size // 1024} kB")
 
 

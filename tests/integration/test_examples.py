@@ -11,6 +11,7 @@ import re
 from pathlib import Path
 
 import numpy as np
+import pytest
 from scene import read_dump_local_frames, read_last_dump
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
@@ -125,3 +126,20 @@ def test_funnel(lammps, tmp_path):
     assert np.all(z > -6.0 + 0.9 * r), "nothing below the floor"
     assert out >= 1, "with the plug removed particles must run out"
     assert necked >= 1, "necked contacts must hold particles together at the end"
+
+
+def test_minimal_example(lammps, tmp_path):
+    """examples/minimal/in.minimal, the input README.md shows, as committed: 20 spheres of 1 µm fall at 0.2 m/s onto
+    the adhesive floor, below their sticking speed, and all stay: each on the floor or on another sphere."""
+    workdir = tmp_path / "minimal"
+    result = lammps.run((EXAMPLES / "minimal" / "in.minimal").read_text(), workdir)
+    assert "WARNING" not in result.output, "the input's time step must be within the pair style's advice"
+    # rows: step time ke f_floor[1] c_n_contacts c_n_free c_pull
+    rows = thermo_rows(result.log(), 7)
+    first, last = rows[0], rows[-1]
+    mass = 4 / 3 * np.pi * 1e-6**3 * 2500
+    print(f"KE {first[2]:.4g} -> {last[2]:.4g} J, {last[3]:.0f} on the floor, {last[4]:.0f} pair contact ends")
+    assert first[2] == pytest.approx(20 * 0.5 * mass * 0.2**2, rel=1e-6)  # 20 spheres at 0.2 m/s
+    assert last[5] == 0, "every sphere must touch the floor or another sphere (none bounced off)"
+    assert last[3] >= 1 and last[3] + last[4] >= 20, "each sphere off the floor rests on another one"
+    assert last[2] < 1e-2 * first[2], "the impacts are damped and the spheres stuck"

@@ -34,7 +34,7 @@ if(ADPACK_BUILD_LAMMPS_PLUGIN)
     message(FATAL_ERROR "adpack: LAMMPS_SOURCE_DIR='${LAMMPS_SOURCE_DIR}' is not a LAMMPS src/ folder "
                         "(run scripts/setup.sh, or pass -DADPACK_BUILD_LAMMPS_PLUGIN=OFF)")
   endif()
-  # The oldest LAMMPS the plugin is built and tested with (README, "Supported LAMMPS versions"). LAMMPS
+  # The oldest LAMMPS the plugin is built and tested with (docs/install.md, "Supported LAMMPS versions"). LAMMPS
   # has no compile-time version number, so read the date of its version.h; older ones lack the APIs the
   # plugin uses (Neighbor::add_request, Modify::get_fix_by_id, 4-argument Pair::transfer_history).
   file(STRINGS "${LAMMPS_SOURCE_DIR}/version.h" lammps_version_line REGEX "define LAMMPS_VERSION ")
@@ -48,7 +48,7 @@ if(ADPACK_BUILD_LAMMPS_PLUGIN)
     endif()
   endif()
   add_subdirectory(plugin/lammps)
-  # README ("Layout and design choices"): after a build, build/lmp is the LAMMPS executable the plugin was built for.
+  # docs/install.md: after a build, build/lmp is the LAMMPS executable the plugin was built for.
   if(EXISTS "${LAMMPS_BINARY_DIR}/lmp")
     file(CREATE_LINK "${LAMMPS_BINARY_DIR}/lmp" "${CMAKE_BINARY_DIR}/lmp" SYMBOLIC)
   endif()

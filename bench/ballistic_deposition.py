@@ -1,7 +1,7 @@
 """Ideal ballistic deposition (vertical hit-and-stick) of equal spheres, as a run folder `adpack analyze` reads.
 
-The reference packing for the high-Ad limit (docs/reproduction.md, finding 6): each sphere falls straight down at
-a uniform random (x, y) of a periodic L x L box and stops where it first touches a sphere or the floor; nothing
+The reference packing for the high-Ad limit (docs/notes/reproduction-findings.md, finding 6): each sphere falls
+straight down at a uniform random (x, y) of a periodic L x L box and stops where it first touches a sphere or the floor; nothing
 moves afterwards. The contacts are given the JKR equilibrium overlap of the default material (0.0022 r_p) so that
 the seed's geometric contact rule (centre distance < r_i + r_j) counts them.
 

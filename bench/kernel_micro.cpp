@@ -1,7 +1,7 @@
 // Micro-benchmark of the contact kernel outside LAMMPS: the cost of core::compute_contact and of its
 // parts on the contacts of bench/lattice_box.lmp (13 824 spheres, 41 472 compressed contacts, overlap
 // 2 nm +- 10 %, random velocities and spins of the scene's scale), to cross-check the sampling profile of
-// bench/profile_breakdown.py and to size the candidate optimisations of docs/performance.md. Each
+// bench/profile_breakdown.py and to size the candidate optimisations of docs/notes/performance-2026-12.md. Each
 // measurement is the median of --sweeps sweeps over all contacts, sweeps of all kernels interleaved.
 // "throughput" kernels treat the contacts independently (the CPU may overlap consecutive contacts);
 // "latency" kernels make each contact's input depend on the previous result (x + 0.0 * previous, which
@@ -43,7 +43,7 @@ inline double cbrt_newton(double x) {
   return y;
 }
 
-// Candidate for the steady state of a contact (docs/performance.md): the JKR relation
+// Candidate for the steady state of a contact (docs/notes/performance-2026-12.md): the JKR relation
 // delta = a^2/R - sqrt(2 pi w a / E) is, in u = sqrt(a), the quartic f(u) = u^4/R - c u - delta with
 // c = sqrt(2 pi w / E) (a per-type-pair constant), increasing on the physical branch (4 u^3/R > c).
 // Newton from the previous step's root: no cbrt, no sqrt; a^3 = u^6, sqrt(8 pi w E a^3) = sqrt(8 pi w E) u^3.

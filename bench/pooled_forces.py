@@ -1,4 +1,4 @@
-"""P(f) exponents of several packings pooled (docs/reproduction.md, finding 11; the seed's Table III fits).
+"""P(f) exponents of several packings pooled (docs/notes/reproduction-findings.md, finding 11; seed Table III).
 
 Each run's live contacts (final_contacts.dump) are normalised by that run's own mean force, f = |F| / <|F|>
 (seed §3.4), separately for the normal and the tangential force; the normalised forces of all runs are then

@@ -86,7 +86,7 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
                               double* history, bool update_history = true) {
   // The output is assembled once at the end, from scalars: a zero-filled ContactOutput at the start compiled
   // to a `rep stos` of its 176 bytes for every contact of the force loop; assembling it here instead cut the
-  // full law's pair time by about a fifth (docs/performance.md, "Phase 3").
+  // full law's pair time by about a fifth (docs/notes/performance-2026-12.md, "Phase 3").
   const double delta = in.overlap;
   const double dt = update_history ? in.dt : 0.0;  // spring increments v dt only when advancing
   const bool was_touching = in.was_touching;

@@ -115,7 +115,7 @@ TEST(RollingDamping, ZeroRatioIsTheUndampedSpringBitForBit) {
 }
 
 TEST(RollingDamping, UndampedSpringKeepsItsAmplitude) {
-  // D4's spring: the rocking of finding 7 in docs/reproduction.md (no decay over 5 periods)
+  // D4's spring: the rocking of finding 7 in docs/notes/reproduction-findings.md (no decay over 5 periods)
   const std::vector<double> peaks = maxima(rock<Undamped>(0.0, 5.5).omega);
   ASSERT_GE(peaks.size(), 5u);
   EXPECT_NEAR(peaks.back() / peaks.front(), 1.0, 1e-3);

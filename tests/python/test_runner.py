@@ -36,7 +36,7 @@ def test_deposition_defaults_are_the_seed_table_ii_values_and_the_calibrated_set
     }
     for name, value in seed_table.items():
         assert float(defaults[name]) == pytest.approx(value, rel=1e-12), name
-    # fitted on Table I (docs/reproduction.md, finding 10), and the assumptions of physics.md §10
+    # fitted on Table I (docs/notes/reproduction-findings.md, finding 10), and the assumptions of physics.md §10
     calibrated = {"E": 3e8, "theta": 0.1, "rolling_damping": 1.0, "nu": 0.3, "e": 0.7}
     assert {name: float(defaults[name]) for name in calibrated} == calibrated
     assert "inputs" not in defaults and "plugin" not in defaults  # set by the runner itself

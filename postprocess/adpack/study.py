@@ -198,6 +198,24 @@ _TABLE1 = (
 
 FIG3_AD = (1e-3, 1e-2, 0.1, 0.5, 1.0, 2.4, 4.8, 9.6, 20.0, 48.0, 100.0, 500.0)
 
+#: seed Table III on the likely triples (docs/reproduction.md, "Table III's cases"): a, b, c are Table I's rows
+#: (U0 0.5 m/s, w 30 mJ/m^2, Ad = 48 / rp[um]); d = 2.4 is rp = 20 um at 0.5 m/s (a-e one size series) or
+#: rp = 5 um at 1 m/s (Table II's grid, Fig. 1c): the seed does not say which, both are run; e = 0.96 is
+#: rp = 50 um at 0.5 m/s; f = 2.5e-4 is (10 um, 4 m/s, 0.1 mJ/m^2) and g = 8.9e-5 (50 um, 3 m/s, 0.1 mJ/m^2),
+#: the only round triples of Table II's values with those Ad
+_TABLE3 = _TABLE1 + (
+    Case("d1-Ad2.4", 20e-6, 0.5, 0.03),
+    Case("d2-Ad2.4", 5e-6, 1.0, 0.03),
+    Case("e-Ad0.96", 50e-6, 0.5, 0.03),
+    Case("f-Ad2.5e-4", 10e-6, 4.0, 1e-4),
+    Case("g-Ad8.9e-5", 50e-6, 3.0, 1e-4),
+)
+
+#: Table II's grid of the seed: rp x w x U0 (80 cases; the study figure is phi(Ad), Z(Ad) of all of them)
+GRID_RP = (1e-6, 5e-6, 10e-6, 50e-6)
+GRID_W = (0.03, 0.01, 1e-3, 1e-4)
+GRID_U0 = (0.5, 1.0, 2.0, 5.0, 10.0)
+
 PRESETS: dict[str, Preset] = {
     preset.name: preset
     for preset in (
@@ -210,13 +228,27 @@ PRESETS: dict[str, Preset] = {
         ),
         Preset(
             "table3",
-            "seed Table III cases a-e (Ad = 48, 9.6, 4.8, 2.4, 0.96): a, b, c as table1; d and e with "
-            "rp = 1 um, w = 30 mJ/m^2 and U0 = sqrt(w / (2 rho Ad R)) (2.236 and 3.536 m/s)",
-            _TABLE1
-            + (
+            "seed Table III cases a-g on the likely triples (rp um, U0 m/s, w mJ/m^2): a, b, c as table1; "
+            "d (20, 0.5, 30) and (5, 1, 30); e (50, 0.5, 30); f (10, 4, 0.1); g (50, 3, 0.1)",
+            _TABLE3,
+            (("L_rp", "20"),),
+        ),
+        Preset(
+            "table3-speed",
+            "the collapse test of Table III d and e reached by the speed: rp = 1 um, w = 30 mJ/m^2, "
+            "U0 = sqrt(w / (2 rho Ad R)) (2.236 and 3.536 m/s), with a as the reference",
+            (
+                _TABLE1[0],
                 _case_from_ad("d-Ad2.4", 2.4, 1e-6, 0.03, SEED_RHO),
                 _case_from_ad("e-Ad0.96", 0.96, 1e-6, 0.03, SEED_RHO),
             ),
+            (("L_rp", "20"),),
+        ),
+        Preset(
+            "grid",
+            "seed Table II's grid: rp = 1, 5, 10, 50 um x w = 30, 10, 1, 0.1 mJ/m^2 x U0 = 0.5, 1, 2, 5, 10 m/s "
+            "(80 cases, labels rp_U0_w)",
+            tuple(Case(triple_label(rp, U0, w), rp, U0, w) for rp in GRID_RP for w in GRID_W for U0 in GRID_U0),
             (("L_rp", "20"),),
         ),
         Preset(

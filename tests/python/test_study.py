@@ -95,16 +95,32 @@ def test_table1_preset_is_table_iii_cases_a_b_c():
     ]
 
 
-def test_table3_preset_has_cases_a_to_e_with_the_tables_ad():
+def test_table3_preset_has_cases_a_to_g_on_the_likely_triples_with_the_tables_ad():
     preset = study.PRESETS["table3"]
     table = {r["case"]: float(r["Ad"]) for r in study.seed_table(3)}
-    assert [c.label[0] for c in preset.cases] == list("abcde")
+    # d twice (the seed does not say which triple); the others once, in Table III's order
+    assert [c.label.split("-")[0] for c in preset.cases] == ["a", "b", "c", "d1", "d2", "e", "f", "g"]
     for case in preset.cases:
-        assert case.adhesion_number(2500.0) == pytest.approx(table[case.label[0]], rel=1e-9), case.label
-    d, e = preset.cases[3:]
-    assert (d.rp, d.w, e.rp, e.w) == (1e-6, 0.03, 1e-6, 0.03)
+        # Table III prints Ad to 2-3 digits: 8.9e-5 for (50 um, 3 m/s, 0.1 mJ/m^2) = 8.889e-5
+        assert case.adhesion_number(2500.0) == pytest.approx(table[case.label[0]], rel=2e-3), case.label
+    triples = {c.label.split("-")[0]: (c.rp * 1e6, c.U0, c.w * 1e3) for c in preset.cases}
+    assert triples["d1"] == pytest.approx((20, 0.5, 30)) and triples["d2"] == pytest.approx((5, 1, 30))
+    assert triples["e"] == pytest.approx((50, 0.5, 30)) and triples["f"] == pytest.approx((10, 4, 0.1))
+    assert triples["g"] == pytest.approx((50, 3, 0.1))
+
+
+def test_table3_speed_preset_keeps_the_speed_route_as_a_collapse_test():
+    preset = study.PRESETS["table3-speed"]
+    a, d, e = preset.cases
+    assert (a.rp, d.rp, e.rp) == (1e-6, 1e-6, 1e-6) and d.w == e.w == 0.03
     assert d.U0 == pytest.approx(math.sqrt(5.0), rel=1e-12) and e.U0 == pytest.approx(math.sqrt(12.5), rel=1e-12)
-    assert "U0" in preset.description and "d and e" in preset.description
+
+
+def test_grid_preset_is_table_ii_s_grid():
+    cases = study.PRESETS["grid"].cases
+    assert len(cases) == 4 * 4 * 5 == len({(c.rp, c.U0, c.w) for c in cases})
+    assert {c.rp for c in cases} == {1e-6, 5e-6, 10e-6, 50e-6} and {c.U0 for c in cases} == {0.5, 1, 2, 5, 10}
+    assert {c.w for c in cases} == {0.03, 0.01, 1e-3, 1e-4}
 
 
 def test_fig3_preset_spans_the_adhesion_numbers_with_U0_between_0p2_and_the_ad1_speed():
@@ -153,7 +169,7 @@ def test_seeds_are_deterministic_distinct_and_reach_the_deck(tmp_path):
     again = study.make_jobs(study.build_spec(preset="table3", seeds=4), tmp_path)
     assert [j.seed for j in jobs] == [j.seed for j in again]
     seeds = [j.seed for j in jobs]
-    assert len(set(seeds)) == len(seeds) == 5 * 4 and min(seeds) >= 1
+    assert len(set(seeds)) == len(seeds) == 8 * 4 and min(seeds) >= 1
     assert all(j.assignments["seed"] == str(j.seed) for j in jobs)
     assert all(j.folder == tmp_path / "runs" / j.case.label / f"seed-{j.seed}" for j in jobs)
     # a case keeps its seeds when more seeds are asked for
@@ -168,7 +184,7 @@ def test_seeds_are_deterministic_distinct_and_reach_the_deck(tmp_path):
     "argv, word",
     [
         (["--preset", "nonesuch"], "nonesuch"),
-        (["--preset", "nonesuch"], "table1, table3, fig3"),
+        (["--preset", "nonesuch"], "table1, table3, table3-speed, grid, fig3"),
         ([], "no cases"),
         (["--N", "12"], "no cases"),
         (["--Ad", "48", "--seeds", "0"], "--seeds 0"),

@@ -138,6 +138,23 @@ def test_truncated_dump_writes_nothing(tmp_path, capsys):
     assert sorted(p.name for p in (tmp_path / "run").iterdir()) == before  # no analysis.json, no figures, no temp files
 
 
+def test_nan_coordinates_stop_the_analysis_naming_file_line_and_column(tmp_path, capsys):
+    # before: NaN reached scipy's periodic cKDTree, which either gave a plausible Z or aborted the process
+    make_run(tmp_path / "run")
+    atoms = tmp_path / "run" / "final_atoms.dump"
+    lines = atoms.read_text().splitlines(keepends=True)
+    row = 9 + 7  # the eighth atom row (the header is 9 lines)
+    tokens = lines[row].split()
+    tokens[4] = "nan"  # its z
+    lines[row] = " ".join(tokens) + "\n"
+    atoms.write_text("".join(lines))
+    before = sorted(p.name for p in (tmp_path / "run").iterdir())
+    assert main(["analyze", str(tmp_path / "run")]) == 1
+    error = capsys.readouterr().err
+    assert f"{atoms}: line {row + 1}: column 5 (z) is not finite: nan" in error
+    assert sorted(p.name for p in (tmp_path / "run").iterdir()) == before  # nothing written
+
+
 def test_bad_params_json_is_named(tmp_path, capsys):
     make_run(tmp_path / "run")
     (tmp_path / "run" / "params.json").write_text("{not json")

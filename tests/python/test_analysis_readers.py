@@ -105,6 +105,39 @@ def test_malformed_number_and_header(tmp_path):
         read_atom_frames(tmp_path / "missing.dump")
 
 
+@pytest.mark.parametrize("token", ["nan", "-nan", "inf", "-inf"])
+def test_a_non_finite_value_in_any_atom_column_names_file_line_and_column(tmp_path, token):
+    # LAMMPS writes a diverged coordinate as nan or inf; such a value must never reach the analysis (scipy's
+    # periodic cKDTree aborts on it, or the frame gives a plausible wrong answer)
+    path = tmp_path / "diverged.dump"
+    _deposition_dump(path, counts=(3, 5))
+    lines = path.read_text().splitlines(keepends=True)
+    row = len(lines) - 2  # 0-based: the fourth of the five atom rows of the last frame
+    tokens = lines[row].split()
+    tokens[3] = token  # the y column (id type x y ...)
+    lines[row] = " ".join(tokens) + "\n"
+    path.write_text("".join(lines))
+    with pytest.raises(DumpFormatError) as error:
+        read_atom_frames(path)
+    assert error.value.line == row + 1
+    assert str(error.value) == f"{path}: line {row + 1}: column 4 (y) is not finite: {token}"
+
+
+def test_a_non_finite_contact_force_names_file_line_and_column(tmp_path):
+    path = tmp_path / "contacts.dump"
+    columns = {
+        "c_ids[1]": np.array([1, 2, 3]),
+        "c_ids[2]": np.array([2, 3, 4]),
+        **{f"c_pf[{k}]": np.array([1e-7, 2e-7, 3e-7]) for k in range(1, 8)},
+    }
+    columns["c_pf[7]"] = np.array([1.0, 1.0, 2.0])
+    columns["c_pf[2]"] = np.array([1e-8, np.inf, 1e-8])
+    path.write_text(local_frame_text(100, LO, HI, columns))
+    with pytest.raises(DumpFormatError) as error:
+        list(iter_contact_frames(path))
+    assert str(error.value) == f"{path}: line 11: column 4 (c_pf[2]) is not finite: inf"
+
+
 def test_missing_radius_column_is_named(tmp_path):
     path = tmp_path / "noradius.dump"
     columns = sphere_columns(np.zeros((2, 3)), np.ones(2))

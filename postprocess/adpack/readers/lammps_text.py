@@ -19,7 +19,8 @@ Frames are read one at a time: the header is parsed line by line and the block
 of rows is handed to numpy's C text parser as an iterator over exactly that
 many lines, so a frame of a million atoms is parsed once, into one float64
 array, without holding the file or the frame's text in memory.  Every error
-names the file and the line number.
+names the file and the line number; a value that is not finite (``nan``, ``inf``: a diverged run) is an
+error too, naming its line and column.
 """
 
 from __future__ import annotations
@@ -157,7 +158,33 @@ def _locate_bad_row(path: str | None, first_row_line: int, n_rows: int, n_column
     return None
 
 
-def _read_block(source: _LineSource, path: str | None, n_rows: int, n_columns: int, what: str) -> np.ndarray:
+def _line_token(path: str | None, line_number: int, column: int) -> str | None:
+    """The text of one field of one line of the file (error path only); None if it cannot be re-read."""
+    if path is None or not os.path.exists(path):
+        return None
+    with open(path, encoding="ascii", errors="replace") as handle:
+        line = next(itertools.islice(handle, line_number - 1, None), None)
+    tokens = line.split() if line is not None else []
+    return tokens[column] if column < len(tokens) else None
+
+
+def _check_finite(
+    source: _LineSource, path: str | None, data: np.ndarray, first_row_line: int, columns: tuple[str, ...]
+):
+    """Stop at the first NaN or infinity of a block, naming its line and column: a diverged run writes them
+    (LAMMPS prints ``nan``, ``-nan``, ``inf``), and no analysis can give a meaningful number from one (scipy's
+    periodic k-d tree even aborts the process)."""
+    finite = np.isfinite(data)
+    if finite.all():
+        return
+    row, column = (int(k) for k in np.argwhere(~finite)[0])
+    line = first_row_line + row
+    token = _line_token(path, line, column) or str(data[row, column])
+    raise DumpFormatError(source.name, line, f"column {column + 1} ({columns[column]}) is not finite: {token}")
+
+
+def _read_block(source: _LineSource, path: str | None, n_rows: int, columns: tuple[str, ...], what: str) -> np.ndarray:
+    n_columns = len(columns)
     first_row_line = source.line_number + 1
     if n_rows == 0:
         return np.empty((0, n_columns))
@@ -182,6 +209,7 @@ def _read_block(source: _LineSource, path: str | None, n_rows: int, n_columns: i
         raise DumpFormatError(
             source.name, first_row_line, f"the {what} rows have {data.shape[1]} columns, the header names {n_columns}"
         )
+    _check_finite(source, path, data, first_row_line, columns)
     return data
 
 
@@ -262,6 +290,6 @@ def _frames(source: _LineSource, path: str | None, kind: str, count_item: str) -
                 source.expect_line(item.strip())
         if n_rows is None:
             raise source.error(f"frame at line {first_line} has no 'ITEM: {count_item}'")
-        data = _read_block(source, path, n_rows, len(columns), "atom" if kind == "ATOMS" else "entry")
+        data = _read_block(source, path, n_rows, columns, "atom" if kind == "ATOMS" else "entry")
         n_frames += 1
         yield RawFrame(timestep=timestep, box=box, columns=columns, data=data, first_line=first_line)

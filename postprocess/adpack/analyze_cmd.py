@@ -219,6 +219,8 @@ def main(args: argparse.Namespace) -> int:
         summaries.append(run.summary)
         labels.append(job.label)
         print(summary_line(job.label, run.summary, job.out))
+        for warning in run.warnings:
+            print(f"adpack analyze: {job.label}: warning: {warning}", file=sys.stderr)
     if len(jobs) > 1 and summaries:
         out_dir = _collection_folder(args, jobs)
         try:

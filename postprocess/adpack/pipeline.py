@@ -24,6 +24,7 @@ from .analysis.coordination import (
     network_coordination,
     slab_selection,
 )
+from .analysis.deposit import DepositCheck, check_deposit
 from .analysis.forces import DEFAULT_LARGE_RANGE, DEFAULT_SMALL_RANGE, ForceAnalysis, analyse_contact_forces
 from .analysis.packing import PackingResult, analyse_packing
 from .analysis.rdf import RDFResult, radial_distribution
@@ -91,6 +92,8 @@ class RunAnalysis:
     contacts, contacts_same_step, z_network, network, forces
         From the contact dump (None without one): its frame, whether it has the packing's timestep,
         Z of the live contacts, their statistics and the force distributions.
+    deposit : DepositCheck or None
+        Whether the packing is a floor deposit the slab can measure (:mod:`adpack.analysis.deposit`).
     """
 
     atoms_path: str
@@ -112,6 +115,18 @@ class RunAnalysis:
     z_network: np.ndarray | None = None
     network: CoordinationStatistics | None = None
     forces: ForceAnalysis | None = None
+    deposit: DepositCheck | None = None
+
+    @property
+    def warnings(self) -> list[str]:
+        """What makes the numbers doubtful (a thin deposit, no floor, a non-periodic box), one sentence each."""
+        found = list(self.deposit.warnings) if self.deposit is not None else []
+        if not (self.frame.box.periodic[0] and self.frame.box.periodic[1]):
+            found.append(
+                f"box boundary {' '.join(self.frame.box.boundary)} is not periodic in x and y: phi_slab uses the box "
+                "area Lx Ly and the neighbour search has no images in the non-periodic directions"
+            )
+        return found
 
     @cached_property
     def summary(self) -> dict:
@@ -215,6 +230,7 @@ def analyse_run(
         adhesion=_adhesion(dict(params or {})),
         rdf=rdf,
         rdf_note=rdf_note,
+        deposit=check_deposit(frame, packing),
     )
     if contacts_path is not None:
         run.contacts, run.contacts_same_step = _contact_frame_for(

@@ -128,11 +128,10 @@ def analysis_summary(run: RunAnalysis) -> dict:
     }
     if len(run.history.timestep) > 1:
         summary["history"] = run.history.as_dict()
-    if not (frame.box.periodic[0] and frame.box.periodic[1]):
-        summary["warning"] = (
-            f"box boundary {' '.join(frame.box.boundary)} is not periodic in x and y: phi_slab uses the box area "
-            "Lx Ly and the neighbour search has no images in the non-periodic directions"
-        )
+    if run.deposit is not None:
+        summary["deposit_check"] = run.deposit.as_dict()
+    if run.warnings:
+        summary["warnings"] = run.warnings
     summary.update(run.adhesion)
     if run.network is not None and run.forces is not None:
         summary.update(_z_keys("Z_network", run.network))

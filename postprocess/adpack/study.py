@@ -992,10 +992,12 @@ def run_study(
 
 def _analyse_job(job: Job, options: AnalysisOptions | None, stream: TextIO) -> RunRecord:
     try:
-        analyse_folder(job.folder, options)
+        summary = analyse_folder(job.folder, options)
     except Exception as exc:  # noqa: BLE001 - any analysis failure is recorded, the study goes on
         print(f"analysis of {job.folder} failed: {exc}", file=stream, flush=True)
         return record_from_folder(job.folder, job.case.label, job.case, status="analysis_failed")
+    for warning in summary.get("warnings", []):
+        print(f"warning: {job.name}: {warning}", file=stream, flush=True)
     return record_from_folder(job.folder, job.case.label, job.case)
 
 

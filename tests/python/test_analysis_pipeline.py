@@ -78,7 +78,7 @@ def test_non_periodic_box_is_flagged(tmp_path):
     columns = sphere_columns(positions, np.full(len(positions), 0.5 * D * (1 + 1e-6)))
     (tmp_path / "atoms.dump").write_text(atoms_frame_text(0, lo, hi, columns, boundary="ff ff ff"))
     run = analyse_run(tmp_path / "atoms.dump", options=AnalysisOptions(n_bootstrap=0))
-    assert "not periodic in x and y" in run.summary["warning"]
+    assert any("not periodic in x and y" in warning for warning in run.summary["warnings"])
     # without images: 4 layers of 2 * 4 * 3 in-plane bonds and 3 * 16 vertical ones, 144 bonds on 64 spheres
     # (5.5 with the periodic images)
     assert run.summary["Z_geometric_mean_all"] == pytest.approx(2 * 144 / 64)

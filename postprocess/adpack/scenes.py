@@ -306,8 +306,8 @@ def validate(scene: str, values: dict[str, str], engine: Engine | str | None = N
         rule = engine.rule(scene, name)
         if rule is not None:
             rule.check(name, text)
-        elif _is_number(known[name]) and not _is_number(text):
-            raise ParameterError(f"--{name} {text}: must be a number")
+        elif _is_number(known[name]) and not (_is_number(text) and math.isfinite(float(text))):
+            raise ParameterError(f"--{name} {text}: must be a finite number")
 
 
 def injection_speed_for(Ad: float, w: float, rho: float, rp: float) -> float:

@@ -109,6 +109,8 @@ def test_Ad_flag_derives_U0_from_the_runs_own_rp_w_rho(capsys, tmp_path):
         (["deposition", "--porosity", "0.4"], "unknown parameter --porosity for scene deposition"),
         (["collision", "--N", "10"], "unknown parameter --N for scene collision"),
         (["collision", "--b", "1"], "--b 1: must be in [0, 1)"),
+        (["collision", "--omega1z", "nan"], "--omega1z nan: must be a finite number"),  # the deck's if failed on it
+        (["collision", "--omega2y", "inf"], "--omega2y inf: must be a finite number"),
         (["deposition", "--N"], "--N needs a value"),
         (["deposition", "--N", "5", "--N", "6"], "--N given twice"),
         (["deposition", "--inputs", "x"], "--inputs is set by adpack run itself"),

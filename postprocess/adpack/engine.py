@@ -49,7 +49,8 @@ class Engine:
     output_parser : callable
         A new parser of its screen output (``feed(line)``, see :class:`adpack.progress.RunProgress`).
     summary_prefixes : tuple of str
-        Output lines starting with one of these are the run's summary, repeated after the run.
+        Output lines starting with one of these are the run's summary, repeated after the run (and after them
+        every distinct WARNING line the program printed).
     """
 
     name: str
@@ -170,7 +171,6 @@ LAMMPS = _built_engine(
         "adpack collision: result",
         "adpack model: stiffness_scale auto",
         "adpack pulloff: result",
-        "WARNING: adpack",
     ),
 )
 
@@ -191,7 +191,6 @@ LIGGGHTS = _built_engine(
         "adpack deposition (LIGGGHTS): settled",
         "adpack collision: e_n",
         "ERROR: adpack",
-        "WARNING: adpack",
     ),
 )
 

@@ -238,6 +238,14 @@ def _stream(engine: Engine, command: list[str], folder: Path, scene: str) -> tup
     return returncode, progress, summaries
 
 
+def distinct_lines(lines: list[str]) -> list[str]:
+    """Each distinct line once, in the order of first appearance, with ``(printed N times)`` if repeated."""
+    counts: dict[str, int] = {}
+    for line in lines:
+        counts[line] = counts.get(line, 0) + 1
+    return [line if n == 1 else f"{line} (printed {n} times)" for line, n in counts.items()]
+
+
 def run(args: argparse.Namespace) -> int:
     """Check everything, create the run folder, run the engine's program; return the exit code."""
     engine = engine_named(getattr(args, "engine", LAMMPS.name))
@@ -294,6 +302,8 @@ def run(args: argparse.Namespace) -> int:
         progress.particle_steps, progress.particle_steps / wall if wall > 0 else None, engine.name,
     ).write(folder)  # fmt: skip
     for line in summaries:
+        print(line)
+    for line in distinct_lines(progress.warnings):
         print(line)
     if returncode != 0:
         shown = progress.errors[:3] or ["(no ERROR line; see screen.txt)"]

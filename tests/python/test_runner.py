@@ -171,6 +171,28 @@ def test_output_that_is_not_utf8_still_ends_with_the_programs_error(capsys, tmp_
     assert "Invalid Boolean syntax" in captured.out + captured.err
 
 
+def test_every_warning_the_program_prints_is_echoed_once(capsys, tmp_path):
+    # before: only "WARNING: adpack" lines were echoed; the pair style's time-step warning stayed in screen.txt
+    fake = tmp_path / "fake-lmp"
+    fake.write_text(
+        "#!/bin/sh\n"
+        "echo 'WARNING: jkr/marshall: timestep 1e-06 s exceeds the advised min(t_c/50, T0/50, T_R/5)'\n"
+        "echo 'WARNING: Particle deposition was unsuccessful (src/fix_deposit.cpp:650)'\n"
+        "echo 'WARNING: Particle deposition was unsuccessful (src/fix_deposit.cpp:650)'\n"
+        "echo 'WARNING: adpack deposition: dU = 27.6 % exceeds the 4 %'\n"
+    )
+    fake.chmod(0o755)
+    plugin = tmp_path / "plugin.so"
+    plugin.write_text("")
+    assert run_cli("collision", "--lmp", str(fake), "--plugin", str(plugin), "--out", str(tmp_path / "run")) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert [line for line in out if line.startswith("WARNING")] == [
+        "WARNING: jkr/marshall: timestep 1e-06 s exceeds the advised min(t_c/50, T0/50, T_R/5)",
+        "WARNING: Particle deposition was unsuccessful (src/fix_deposit.cpp:650) (printed 2 times)",
+        "WARNING: adpack deposition: dU = 27.6 % exceeds the 4 %",
+    ]
+
+
 def test_an_existing_non_empty_run_folder_is_never_reused(capsys, tmp_path):
     out = tmp_path / "run"
     out.mkdir()

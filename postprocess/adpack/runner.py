@@ -23,7 +23,7 @@ from dataclasses import asdict, dataclass
 from datetime import datetime
 from pathlib import Path
 
-from adpack import formulas, scenes
+from adpack import formulas, scene_bounds, scenes
 from adpack.engine import ENGINES, LAMMPS, Engine, EngineError, engine_named
 from adpack.progress import ProgressDisplay, RunProgress
 
@@ -81,6 +81,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="fast (default): the decks' validated fast setting (deposition: stiffness_scale auto and "
         "dt_factor auto, docs/accuracy_cost.md); physical: the unscaled material at the time step of "
         "physics.md 12.5 (stiffness_scale 1, dt_factor 0.02)",
+    )
+    parser.add_argument(
+        "--force",
+        action="store_true",
+        help="run values beyond the soft bounds of the scene (a time step above 10x the advice of physics.md 12.5, "
+        "an impact whose Hertz overlap exceeds the radius; docs/notes/cli-bad-input.md); LAMMPS's integer limits and "
+        "a box too small for N are never overridden",
     )
     parser.add_argument("--dry-run", action="store_true", help="check the arguments, print the command, run nothing")
     parser.add_argument("--list-params", action="store_true", help="list the scene's parameters and defaults")
@@ -143,6 +150,20 @@ def resolve_parameters(scene: str, values: dict[str, str], Ad: float | None, eng
     resolved = dict(values)
     resolved["U0"] = f"{U0:.12g}"
     return resolved
+
+
+def _check_bounds(engine: Engine, args: argparse.Namespace, values: dict[str, str], assignments: dict[str, str]):
+    """The scene's bounds (:mod:`adpack.scene_bounds`) on a LAMMPS run; RunError beyond one, the soft bounds
+    that ``--force`` overrode otherwise."""
+    if engine is not LAMMPS:
+        return ()
+    given = dict(values)
+    if args.Ad is not None:
+        given["U0"] = f"{assignments['U0']} (from --Ad {args.Ad:g})"
+    try:
+        return scene_bounds.check(args.scene, assignments, given, getattr(args, "force", False)).overridden
+    except scene_bounds.BoundError as exc:
+        raise RunError(str(exc)) from None
 
 
 def _tools(engine: Engine, args: argparse.Namespace) -> tuple[Path, Path | None]:
@@ -269,11 +290,14 @@ def run(args: argparse.Namespace) -> int:
             assignments[name] = value
     if args.np < 1:
         raise RunError(f"--np {args.np}: must be >= 1")
+    overridden = _check_bounds(engine, args, values, assignments)
     executable, plugin = _tools(engine, args)
     command = engine.command(args.scene, assignments, executable, plugin, args.np)
     folder = args.out if args.out is not None else default_run_folder(args.scene)
     if folder.exists() and (not folder.is_dir() or any(folder.iterdir())):
         raise RunError(f"run folder {folder} exists and is not empty: choose another --out")
+    for note in overridden:
+        print(f"adpack run {args.scene}: --force: running beyond a bound: {note}", file=sys.stderr)
     if args.dry_run:
         print(shlex.join(command))
         print(f"# run folder: {folder}")

@@ -235,8 +235,10 @@ class ProgressDisplay:
             self.stream.write(line + "\n")
         self.stream.flush()
 
-    def close(self, progress: RunProgress) -> None:
-        self.update(progress, force=True)
-        if self.tty:
+    def close(self, progress: RunProgress, final_line: bool = True) -> None:
+        """End the display: the last state once more (unless ``final_line`` is False), and a newline on a terminal."""
+        if final_line:
+            self.update(progress, force=True)
+        if self.tty and (final_line or self._width):
             self.stream.write("\n")
             self.stream.flush()

@@ -25,7 +25,9 @@ from pathlib import Path
 
 from adpack import formulas, scene_bounds, scenes
 from adpack.engine import ENGINES, LAMMPS, Engine, EngineError, engine_named
+from adpack.interrupts import Interrupted, SignalForwarder, signal_name
 from adpack.progress import ProgressDisplay, RunProgress
+from adpack.run_lock import RUN_LOCK, FolderLock, FolderLocked
 
 #: cli.py hands the unparsed ``--name value`` pairs to this module in ``args.extra``
 ACCEPTS_EXTRA = True
@@ -163,7 +165,7 @@ def _check_bounds(engine: Engine, args: argparse.Namespace, values: dict[str, st
     try:
         return scene_bounds.check(args.scene, assignments, given, getattr(args, "force", False)).overridden
     except scene_bounds.BoundError as exc:
-        raise RunError(str(exc)) from None
+        raise RunError(f"{exc}; or --force to run it anyway" if exc.forceable else str(exc)) from None
 
 
 def _tools(engine: Engine, args: argparse.Namespace) -> tuple[Path, Path | None]:
@@ -200,7 +202,12 @@ def default_run_folder(scene: str) -> Path:
 
 @dataclass
 class RunReport:
-    """What ``run.json`` records of a run: the request, the command, the exit status and its cost."""
+    """What ``run.json`` records of a run: the request, the command, the exit status and its cost.
+
+    ``status`` is ``ok``, ``failed`` (the program's exit code, or an ERROR line) or ``interrupted`` (SIGINT or
+    SIGTERM, named in ``signal``; ``returncode`` is then 128 + its number). ``final_step``, ``final_time_s``,
+    ``atoms`` and ``inserted`` are the last state the program reported.
+    """
 
     scene: str
     assignments: dict[str, str]
@@ -214,35 +221,63 @@ class RunReport:
     particle_steps: float
     particle_steps_per_s: float | None
     engine: str = LAMMPS.name
+    status: str = "ok"
+    signal: str | None = None
+    atoms: int | None = None
+    inserted: int | None = None
 
     def write(self, folder: Path) -> None:
-        (folder / "run.json").write_text(json.dumps(asdict(self), indent=2) + "\n")
+        """Write run.json atomically (a temporary file renamed over it: a reader never sees half of one)."""
+        temporary = folder / f".run.json.{os.getpid()}"
+        temporary.write_text(json.dumps(asdict(self), indent=2) + "\n")
+        os.replace(temporary, folder / "run.json")
 
 
-def _stream(engine: Engine, command: list[str], folder: Path, scene: str) -> tuple[int, RunProgress, list[str]]:
-    """Run ``command`` in ``folder``, teeing its output to screen.txt and following the progress."""
-    progress = engine.output_parser()
-    display = ProgressDisplay(scene)
-    summaries: list[str] = []
+def _environment() -> dict[str, str]:
     env = dict(os.environ)
     if hasattr(os, "geteuid") and os.geteuid() == 0:
         env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
         env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-    with open(folder / "screen.txt", "w") as screen:
+    return env
+
+
+def _stream(
+    engine: Engine,
+    command: list[str],
+    folder: Path,
+    scene: str,
+    forwarder: SignalForwarder,
+    lock: FolderLock,
+    screen_name: str = "screen.txt",
+) -> tuple[int | None, RunProgress, list[str]]:
+    """Run ``command`` in ``folder``, teeing its output to ``screen_name`` and following the progress.
+
+    The program is registered with ``forwarder`` (a signal stops it) and ``lock`` (the folder stays locked while
+    it lives). Returns its exit code (None if a signal came before it started), the progress and the summary lines.
+    """
+    progress = engine.output_parser()
+    display = ProgressDisplay(scene)
+    summaries: list[str] = []
+    with open(folder / screen_name, "w") as screen:
+        if forwarder.received is not None:
+            return None, progress, summaries
         # errors="replace": a program that prints bytes that are not UTF-8 (LIGGGHTS does, after some of its
         # errors) must not end the run with a decoding traceback instead of its own message
         process = subprocess.Popen(
             command,
             cwd=folder,
-            env=env,
+            env=_environment(),
             stdout=subprocess.PIPE,
             stderr=subprocess.STDOUT,
+            stdin=subprocess.DEVNULL,
             text=True,
             errors="replace",
             bufsize=1,
         )
-        assert process.stdout is not None
+        forwarder.add(process)
         try:
+            lock.add([process.pid], engine.name)
+            assert process.stdout is not None
             for line in process.stdout:
                 screen.write(line)
                 if progress.feed(line):
@@ -250,12 +285,10 @@ def _stream(engine: Engine, command: list[str], folder: Path, scene: str) -> tup
                 text = line.strip()
                 if text.startswith(engine.summary_prefixes):
                     summaries.append(text)
-        except KeyboardInterrupt:
-            process.terminate()
-            process.wait()
-            raise
-        returncode = process.wait()
-    display.close(progress)
+        finally:
+            returncode = process.wait()
+            forwarder.discard(process)
+    display.close(progress, final_line=forwarder.received is None)
     return returncode, progress, summaries
 
 
@@ -267,8 +300,11 @@ def distinct_lines(lines: list[str]) -> list[str]:
     return [line if n == 1 else f"{line} (printed {n} times)" for line, n in counts.items()]
 
 
-def run(args: argparse.Namespace) -> int:
-    """Check everything, create the run folder, run the engine's program; return the exit code."""
+def run(args: argparse.Namespace, forwarder: SignalForwarder | None = None) -> int:
+    """Check everything, create the run folder, run the engine's program; return the exit code.
+
+    ``forwarder`` records a SIGINT or SIGTERM and stops the program (default: one without handlers)."""
+    forwarder = forwarder if forwarder is not None else SignalForwarder()
     engine = engine_named(getattr(args, "engine", LAMMPS.name))
     engine.deck(args.scene)  # unknown scene -> ParameterError
     values = parse_scene_parameters(list(getattr(args, "extra", []) or []))
@@ -303,28 +339,80 @@ def run(args: argparse.Namespace) -> int:
         print(f"# run folder: {folder}")
         return 0
 
+    _check_signal(forwarder, args.scene, None)
     folder.mkdir(parents=True, exist_ok=True)
     folder = folder.resolve()
-    (folder / "command.txt").write_text(f"# cd {folder}\n{shlex.join(command)}\n")
-    # The deck overwrites this with every variable and derived value once LAMMPS has read them; until then
-    # (or if LAMMPS fails first) it records what was asked for.
-    (folder / "params.json").write_text(json.dumps({"scene": args.scene, **assignments}, indent=2) + "\n")
+    lock = FolderLock.acquire(folder, RUN_LOCK, sys.stderr)
+    try:
+        (folder / "command.txt").write_text(f"# cd {folder}\n{shlex.join(command)}\n")
+        # The deck overwrites this with every variable and derived value once LAMMPS has read them; until then
+        # (or if LAMMPS fails first) it records what was asked for.
+        (folder / "params.json").write_text(json.dumps({"scene": args.scene, **assignments}, indent=2) + "\n")
 
-    shown = {name: assignments.get(name, defaults.get(name)) for name in PHYSICAL_FIDELITY if name in defaults}
-    setting = ", ".join(f"{name} {'auto' if value == scenes.AUTO_VALUE else value}" for name, value in shown.items())
-    print(
-        f"adpack run {args.scene}: fidelity {getattr(args, 'fidelity', 'fast')}: {setting} "
-        "(the values used are in params.json and the log)"
-    )
+        shown = {name: assignments.get(name, defaults.get(name)) for name in PHYSICAL_FIDELITY if name in defaults}
+        setting = ", ".join(f"{name} {'auto' if v == scenes.AUTO_VALUE else v}" for name, v in shown.items())
+        print(
+            f"adpack run {args.scene}: fidelity {getattr(args, 'fidelity', 'fast')}: {setting} "
+            "(the values used are in params.json and the log)",
+            flush=True,
+        )
+        report = RunReport(args.scene, assignments, args.Ad, args.np, command, 0, 0.0, None, None, 0.0, None,
+                           engine.name)  # fmt: skip
+        return _execute(engine, report, folder, forwarder, lock)
+    finally:
+        lock.release()
+
+
+def _check_signal(forwarder: SignalForwarder, scene: str, folder: Path | None) -> None:
+    """Raise :class:`Interrupted` if a signal came (before anything was started)."""
+    if forwarder.received is not None:
+        where = f"; run folder {folder}" if folder is not None else "; nothing was started"
+        raise Interrupted(forwarder.received, f"adpack run {scene}: interrupted by "
+                          f"{signal_name(forwarder.received)}{where}")  # fmt: skip
+
+
+def _execute(
+    engine: Engine,
+    report: RunReport,
+    folder: Path,
+    forwarder: SignalForwarder,
+    lock: FolderLock,
+    screen_name: str = "screen.txt",
+) -> int:
+    """Run ``report.command`` in ``folder``, complete ``report`` into run.json, print the outcome; return the exit
+    code (raise :class:`Interrupted` after a signal, run.json written)."""
+    scene = report.scene
     started = time.monotonic()
-    exit_status, progress, summaries = _stream(engine, command, folder, args.scene)
+    exit_status, progress, summaries = _stream(engine, report.command, folder, scene, forwarder, lock, screen_name)
     wall = time.monotonic() - started
+    report.wall_time_s = wall
+    report.final_step, report.final_time_s = progress.step, progress.sim_time
+    report.atoms, report.inserted = progress.atoms, progress.inserted
+    report.particle_steps = progress.particle_steps
+    report.particle_steps_per_s = progress.particle_steps / wall if wall > 0 else None
+    if forwarder.received is not None:
+        report.status, report.signal = "interrupted", signal_name(forwarder.received)
+        report.returncode = 128 + forwarder.received
+        report.write(folder)
+        state = []
+        if progress.step is not None:
+            state.append(f"at step {progress.step}")
+        if progress.sim_time is not None:
+            state.append(f"t = {progress.sim_time:.4g} s")
+        if progress.inserted is not None and "N" in progress.plan:
+            state.append(f"{progress.inserted}/{int(progress.plan['N'])} inserted")
+        where = f" ({', '.join(state)})" if state else ""
+        raise Interrupted(
+            forwarder.received,
+            f"adpack run {scene}: interrupted by {report.signal}{where} after {wall:.1f} s; run.json of {folder} "
+            "says status interrupted",
+        )
+    assert exit_status is not None
     # A deck that reports an ERROR line fails even if the program exits 0 (LIGGGHTS has no `quit N`).
     returncode = exit_status if exit_status != 0 or not progress.errors else 1
-    RunReport(
-        args.scene, assignments, args.Ad, args.np, command, returncode, wall, progress.step, progress.sim_time,
-        progress.particle_steps, progress.particle_steps / wall if wall > 0 else None, engine.name,
-    ).write(folder)  # fmt: skip
+    report.returncode = returncode
+    report.status = "ok" if returncode == 0 else "failed"
+    report.write(folder)
     for line in summaries:
         print(line)
     for line in distinct_lines(progress.warnings):
@@ -334,17 +422,24 @@ def run(args: argparse.Namespace) -> int:
         for line in shown:
             print(line, file=sys.stderr)
         why = f"exit {exit_status}" if exit_status != 0 else "an ERROR line, exit 0"
-        print(f"adpack run {args.scene}: {engine.label} failed ({why}); run folder {folder}", file=sys.stderr)
+        print(f"adpack run {scene}: {engine.label} failed ({why}); run folder {folder}", file=sys.stderr)
         return returncode
-    print(f"adpack run {args.scene}: done in {wall:.1f} s; run folder {folder}")
+    print(f"adpack run {scene}: done in {wall:.1f} s; run folder {folder}")
     return 0
 
 
 def main(args: argparse.Namespace) -> int:
     """Entry point of ``adpack run``: returns 0 on success, 2 on bad arguments, the program's code on failure
-    (1 if it exited 0 after an ERROR line)."""
-    try:
-        return run(args)
-    except (RunError, EngineError, scenes.ParameterError) as exc:
-        print(f"adpack run: {exc}", file=sys.stderr)
-        return 2
+    (1 if it exited 0 after an ERROR line), 128 + the signal number after SIGINT or SIGTERM."""
+    with SignalForwarder() as forwarder:
+        try:
+            return run(args, forwarder)
+        except (RunError, EngineError, scenes.ParameterError) as exc:
+            print(f"adpack run: {exc}", file=sys.stderr)
+            return 2
+        except FolderLocked as exc:
+            print(f"adpack run: {exc}", file=sys.stderr)
+            return 2
+        except Interrupted as exc:
+            print(str(exc), file=sys.stderr, flush=True)
+            return exc.exit_code

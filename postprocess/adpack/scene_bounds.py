@@ -51,7 +51,13 @@ DENSEST_PACKING = math.pi / (3 * math.sqrt(2))
 
 
 class BoundError(ValueError):
-    """A value the scene cannot run; the message names the parameters, their values and the bound."""
+    """A value the scene cannot run; the message names the parameters, their values and the bound.
+
+    ``forceable`` is True for a soft bound (``adpack run --force`` overrides it)."""
+
+    def __init__(self, message: str, forceable: bool = False):
+        super().__init__(message)
+        self.forceable = forceable
 
 
 #: the parameters that enter the time step (model.lmp) and the impact speed
@@ -170,7 +176,7 @@ def check(scene: str, assignments: Mapping[str, str], given: Mapping[str, str], 
                 "overlap beyond the smaller radius)"
             )
     if soft and not force:
-        raise BoundError(soft[0] + "; or --force to run it anyway")
+        raise BoundError(soft[0], forceable=True)
     for key, (what, drivers) in _COMMANDS[scene].items():
         value = numbers.commands[key]
         if not value <= LAMMPS_INT_MAX:

@@ -42,11 +42,13 @@ from typing import TextIO
 
 import numpy as np
 
-from . import __version__, formulas, scenes
+from . import __version__, formulas, scene_bounds, scenes
 from .engine import LAMMPS
+from .interrupts import Interrupted, SignalForwarder, signal_name
 from .pipeline import AnalysisOptions, analyse_run, find_dump
 from .report import ANALYSIS_FILE, write_analysis
 from .results_io import write_csv_atomic, write_json_atomic
+from .run_lock import RUN_LOCK, STUDY_LOCK, FolderLock, FolderLocked, read_lock
 
 SCENE = "deposition"
 STUDY_FILE = "study.json"
@@ -488,12 +490,16 @@ def folder_state(job: Job) -> str:
     Returns
     -------
     str
-        ``"absent"`` (no folder), ``"done"`` (run.json returncode 0 and analysis.json), ``"finished"``
-        (returncode 0, not analysed), ``"unfinished"`` (anything else: no run.json, a non-zero returncode,
-        or a run.json whose assignments are not this job's).
+        ``"absent"`` (no folder), ``"running"`` (its run.lock names a live process: never touched),
+        ``"done"`` (run.json returncode 0 and analysis.json), ``"finished"`` (returncode 0, not analysed),
+        ``"unfinished"`` (anything else: no run.json, a non-zero returncode, or a run.json whose assignments are
+        not this job's).
     """
     if not job.folder.exists():
         return "absent"
+    lock = read_lock(job.folder, RUN_LOCK)
+    if lock is not None and lock.live_pids():
+        return "running"
     run = _read_json(job.folder / "run.json")
     if run is None or run.get("returncode") != 0:
         return "unfinished"
@@ -545,18 +551,27 @@ class SubprocessLauncher:
     lmp: Path | None
     plugin: Path | None
     log_dir: Path
+    forwarder: SignalForwarder = field(default_factory=SignalForwarder)
 
     def command(self, job: Job) -> list[str]:
         """The argument vector that runs ``job``."""
         return [sys.executable, "-m", "adpack.cli", *job.run_arguments(), *_tool_arguments(self.lmp, self.plugin)]
 
     def __call__(self, job: Job) -> int:
+        """Run ``job``; a signal to the study reaches it through ``forwarder`` (none is started after one)."""
+        if self.forwarder.received is not None:
+            return 128 + self.forwarder.received
         self.log_dir.mkdir(parents=True, exist_ok=True)
         env = dict(os.environ, PYTHONUNBUFFERED="1")
         with open(self.log_dir / f"{job.name}.log", "a") as log:
-            return subprocess.run(
+            process = subprocess.Popen(
                 self.command(job), stdout=log, stderr=subprocess.STDOUT, env=env, stdin=subprocess.DEVNULL
-            ).returncode
+            )
+            self.forwarder.add(process)
+            try:
+                return process.wait()
+            finally:
+                self.forwarder.discard(process)
 
 
 def _tool_arguments(lmp: Path | None, plugin: Path | None) -> list[str]:
@@ -574,6 +589,17 @@ def plan_commands(jobs: Iterable[Job], lmp: Path | None = None, plugin: Path | N
     return [shlex.join([program, *job.run_arguments(), *_tool_arguments(lmp, plugin)]) for job in jobs]
 
 
+def check_bounds(jobs: Iterable[Job]) -> None:
+    """Raise :class:`StudyError` for the first job whose values the scene cannot run (:mod:`adpack.scene_bounds`;
+    a study overrides no bound: run such a case alone with ``adpack run --force``)."""
+    for job in jobs:
+        try:
+            scene_bounds.check(SCENE, job.assignments, job.assignments)
+        except scene_bounds.BoundError as exc:
+            hint = " (a study overrides no bound: adpack run --force runs one case alone)" if exc.forceable else ""
+            raise StudyError(f"case {job.case.label} (seed {job.seed}): {exc}{hint}") from None
+
+
 def check_tools(lmp: Path | None, plugin: Path | None) -> None:
     """Raise :class:`StudyError` unless LAMMPS and the plugin exist (as ``adpack run`` would look them up)."""
     for what, path in LAMMPS.missing(lmp, plugin):
@@ -588,7 +614,8 @@ class RunRecord:
     """The headline numbers of one run of a study (a row of ``study_runs.csv``).
 
     ``status`` is ``ok``, ``failed`` (LAMMPS or ``adpack run`` exited non-zero), ``missing`` (the launcher left
-    no run.json) or ``analysis_failed``.
+    no run.json), ``analysis_failed``, ``interrupted`` (a signal stopped the study while it ran) or ``running``
+    (another live process holds its folder, which the study left alone).
     """
 
     label: str
@@ -886,6 +913,7 @@ def run_study(
     options: AnalysisOptions | None = None,
     figure: bool = True,
     stream: TextIO | None = None,
+    forwarder: SignalForwarder | None = None,
 ) -> StudyOutcome:
     """Run (or continue) a study in ``out`` and write its tables and figure.
 
@@ -908,26 +936,56 @@ def run_study(
         Write ``study_phi_Z_vs_Ad.png``.
     stream : text stream, optional
         Progress lines (default stdout).
+    forwarder : SignalForwarder, optional
+        Records SIGINT/SIGTERM and stops the default launcher's runs (default: one without handlers).
 
     Raises
     ------
     StudyError
-        ``jobs < 1``, a conflicting study folder or missing LAMMPS, before anything is created.
+        ``jobs < 1``, a conflicting study folder, values a run cannot take or missing LAMMPS, before anything is
+        created; a study folder in use by another live ``adpack study``.
+    Interrupted
+        After a signal: the runs it stopped have ``run.json`` status interrupted; no table is written.
     """
     stream = stream or sys.stdout
+    forwarder = forwarder if forwarder is not None else SignalForwarder()
     if jobs < 1:
         raise StudyError(f"--jobs {jobs}: must be >= 1")
     out = Path(out).absolute()
     check_study_folder(out, spec, force)
     all_jobs = make_jobs(spec, out)
+    check_bounds(all_jobs)
     states = {job: folder_state(job) for job in all_jobs}
     pending = [job for job in all_jobs if states[job] in ("absent", "unfinished")]
     if launcher is None:
         if pending:
             check_tools(lmp, plugin)
-        launcher = SubprocessLauncher(lmp, plugin, out / "logs")
+        launcher = SubprocessLauncher(lmp, plugin, out / "logs", forwarder)
 
     out.mkdir(parents=True, exist_ok=True)
+    try:
+        study_lock = FolderLock.acquire(out, STUDY_LOCK, stream)
+    except FolderLocked as exc:
+        raise StudyError(f"--out {exc}: another adpack study runs there") from None
+    try:
+        return _run_jobs(spec, out, all_jobs, states, pending, jobs, launcher, options, figure, stream, forwarder)
+    finally:
+        study_lock.release()
+
+
+def _run_jobs(
+    spec: StudySpec,
+    out: Path,
+    all_jobs: list[Job],
+    states: dict[Job, str],
+    pending: list[Job],
+    jobs: int,
+    launcher: Launcher,
+    options: AnalysisOptions | None,
+    figure: bool,
+    stream: TextIO,
+    forwarder: SignalForwarder,
+) -> StudyOutcome:
     write_json_atomic(out / STUDY_FILE, spec.description())
     outcome = StudyOutcome([], [])
     records: dict[Job, RunRecord] = {}
@@ -939,7 +997,17 @@ def run_study(
         elif state == "finished":
             outcome.analysed_only += 1
             records[job] = _analyse_job(job, options, stream)
+        elif state == "running":
+            holder = read_lock(job.folder, RUN_LOCK)
+            pids = ", ".join(str(pid) for pid in holder.live_pids()) if holder else "?"
+            print(f"left alone: {job.folder} is still being run (PID {pids}, run.lock)", file=stream, flush=True)
+            records[job] = record_from_folder(job.folder, job.case.label, job.case, status="running")
+            outcome.failed += 1
         elif state == "unfinished":
+            stale = read_lock(job.folder, RUN_LOCK)
+            if stale is not None:
+                pids = ", ".join(str(p["pid"]) for p in stale.processes) or "unknown"
+                print(f"{job.folder / RUN_LOCK}: stale lock (PID {pids} no longer running)", file=stream, flush=True)
             target = move_aside(job.folder, out / "failed", job.name)
             outcome.moved_aside.append(target)
             print(f"moved unfinished {job.folder} aside to {target}", file=stream, flush=True)
@@ -959,18 +1027,26 @@ def run_study(
         code = launcher(job)
         return code, time.monotonic() - started
 
+    interrupted: list[Job] = []
     if pending:
         with ThreadPoolExecutor(max_workers=jobs) as pool:
             futures: dict[Future, Job] = {pool.submit(execute, job): job for job in pending}
             try:
                 remaining = set(futures)
                 while remaining:
-                    done, remaining = wait(remaining, return_when=FIRST_COMPLETED)
+                    done, remaining = wait(remaining, timeout=0.5, return_when=FIRST_COMPLETED)
+                    if forwarder.received is not None:
+                        # no new run after a signal; the running ones were sent SIGTERM and end by themselves
+                        remaining = {future for future in remaining if not future.cancel()}
                     for future in sorted(done, key=lambda f: pending.index(futures[f])):
                         job = futures[future]
                         code, wall = future.result()
                         outcome.launched += 1
-                        if code == 0 and folder_state(job) in ("finished", "done"):
+                        run = _read_json(job.folder / "run.json") or {}
+                        if run.get("status") == "interrupted" or (forwarder.received is not None and code != 0):
+                            interrupted.append(job)
+                            record = record_from_folder(job.folder, job.case.label, job.case, status="interrupted")
+                        elif code == 0 and folder_state(job) in ("finished", "done"):
                             record = _analyse_job(job, options, stream)
                         else:
                             status = "failed" if (job.folder / "run.json").exists() or code != 0 else "missing"
@@ -983,6 +1059,14 @@ def run_study(
                 for future in futures:
                     future.cancel()
                 raise
+    if forwarder.received is not None:
+        not_started = sum(1 for job in pending if job not in records)
+        raise Interrupted(
+            forwarder.received,
+            f"adpack study {spec.name}: interrupted by {signal_name(forwarder.received)}: {len(interrupted)} runs "
+            f"stopped (run.json status interrupted), {outcome.launched - len(interrupted)} ended, {not_started} not "
+            f"started; the same command continues the study in {out}",
+        )
     outcome.records = [records[job] for job in all_jobs]
     outcome.cases = write_outputs(
         out, outcome.records, f"study {spec.name}: {len(spec.cases)} cases × {spec.seeds} seeds", figure, stream

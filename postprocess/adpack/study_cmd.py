@@ -23,6 +23,7 @@ import sys
 from pathlib import Path
 
 from . import study
+from .interrupts import Interrupted, SignalForwarder
 from .pipeline import AnalysisOptions
 
 #: cli.py hands the unparsed ``--NAME VALUE`` pairs (deck variables) to this module in ``args.extra``
@@ -79,7 +80,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.epilog = "Deck parameters: --NAME VALUE for any deposition variable (adpack run deposition --list-params)."
 
 
-def _run(args: argparse.Namespace) -> int:
+def _run(args: argparse.Namespace, forwarder: SignalForwarder) -> int:
     if args.list_presets:
         print(study.preset_listing())
         return 0
@@ -142,6 +143,7 @@ def _run(args: argparse.Namespace) -> int:
         force=args.force,
         options=options,
         figure=not args.no_figure,
+        forwarder=forwarder,
     )
     print(
         f"study {spec.name}: {len(outcome.records)} runs ({outcome.skipped} skipped, {outcome.analysed_only} "
@@ -152,9 +154,14 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def main(args: argparse.Namespace) -> int:
-    """Entry point of ``adpack study``: 0 when every run is ok, 1 if some failed, 2 on bad input."""
-    try:
-        return _run(args)
-    except study.StudyError as exc:
-        print(f"adpack study: {exc}", file=sys.stderr)
-        return 2
+    """Entry point of ``adpack study``: 0 when every run is ok, 1 if some failed, 2 on bad input, 128 + the signal
+    number after SIGINT or SIGTERM (the runs it stopped have run.json status interrupted)."""
+    with SignalForwarder() as forwarder:
+        try:
+            return _run(args, forwarder)
+        except study.StudyError as exc:
+            print(f"adpack study: {exc}", file=sys.stderr)
+            return 2
+        except Interrupted as exc:
+            print(str(exc), file=sys.stderr, flush=True)
+            return exc.exit_code

@@ -525,3 +525,104 @@ def test_collect_stops_at_a_folder_that_is_not_a_run(tmp_path, capsys, breakage)
 def test_collect_with_cases_is_refused(tmp_path, capsys):
     assert run_cli("--collect", str(tmp_path), "--Ad", "48", "--out", str(tmp_path / "o")) == 2
     assert "--collect" in capsys.readouterr().err and not (tmp_path / "o").exists()
+
+
+# --- --collect into an existing summary; locks; bounds (issue 25 items 5 and 6) -------------------------------------
+
+
+def _write_lock(folder: Path, pid: int) -> None:
+    from adpack.run_lock import RUN_LOCK, process_start_time
+
+    host = __import__("socket").gethostname()
+    entry = {"pid": pid, "start_time": process_start_time(pid), "role": "adpack"}
+    (folder / RUN_LOCK).write_text(json.dumps({"host": host, "processes": [entry]}))
+
+
+def _dead_pid() -> int:
+    import subprocess
+    import sys
+
+    process = subprocess.Popen([sys.executable, "-c", "pass"])
+    process.wait()
+    return process.pid
+
+
+def test_a_rerun_never_touches_a_run_folder_whose_run_is_alive(tmp_path, capsys):
+    # before: a rerun moved the live folder to failed/ and started the same run beside it
+    out = tmp_path / "study"
+    spec = small_spec()
+    jobs = study.make_jobs(spec, out)
+    jobs[1].folder.mkdir(parents=True)
+    (jobs[1].folder / "screen.txt").write_text("running")
+    _write_lock(jobs[1].folder, __import__("os").getpid())  # this test's own process: alive
+    launcher = FakeLauncher()
+    outcome = study.run_study(spec, out, 2, launcher, options=FAST, figure=False)
+    assert jobs[1] not in launcher.calls and len(launcher.calls) == 3
+    assert (jobs[1].folder / "screen.txt").read_text() == "running" and not (out / "failed").exists()
+    assert outcome.records[1].status == "running" and outcome.failed == 1
+    text = capsys.readouterr().out
+    assert f"left alone: {jobs[1].folder} is still being run (PID {__import__('os').getpid()}, run.lock)" in text
+
+
+def test_a_stale_run_lock_is_taken_over_with_a_message(tmp_path, capsys):
+    out = tmp_path / "study"
+    spec = small_spec()
+    jobs = study.make_jobs(spec, out)
+    jobs[1].folder.mkdir(parents=True)
+    pid = _dead_pid()
+    _write_lock(jobs[1].folder, pid)
+    launcher = FakeLauncher()
+    study.run_study(spec, out, 2, launcher, options=FAST, figure=False)
+    assert jobs[1] in launcher.calls and (out / "failed" / f"{jobs[1].name}-1" / "run.lock").is_file()
+    assert f"run.lock: stale lock (PID {pid} no longer running)" in capsys.readouterr().out
+
+
+def test_a_study_folder_in_use_by_a_live_study_is_refused(tmp_path, capsys):
+    from adpack.run_lock import STUDY_LOCK
+
+    out = tmp_path / "study"
+    out.mkdir()
+    _write_lock(out, __import__("os").getpid())
+    (out / "run.lock").rename(out / STUDY_LOCK)
+    launcher = FakeLauncher()
+    with pytest.raises(study.StudyError, match="another adpack study runs there"):
+        study.run_study(small_spec(), out, 2, launcher, options=FAST, figure=False)
+    assert launcher.calls == [] and not (out / "runs").exists()
+
+
+def test_a_case_the_scene_cannot_run_stops_the_study_before_anything(tmp_path, capsys):
+    out = tmp_path / "study"
+    assert run_cli("--Ad", "48,1e-30", "--out", str(out)) == 2
+    err = capsys.readouterr().err
+    assert "case Ad1e-30 (seed 105729): --U0 3.46410161514e+15, --rp 1e-06: at the impact speed 3.499e+15" in err
+    assert err.rstrip().endswith("(a study overrides no bound: adpack run --force runs one case alone)")
+    assert not out.exists()
+
+
+def test_a_signal_stops_the_study_after_its_running_runs_and_starts_no_new_one(tmp_path, capsys):
+    import os
+    import signal
+    import threading
+
+    from adpack.interrupts import Interrupted, SignalForwarder
+
+    out = tmp_path / "study"
+    started = threading.Event()
+
+    class SlowLauncher(FakeLauncher):
+        def __call__(self, job):
+            if not self.calls:
+                started.set()
+                threading.Event().wait(1.0)  # the first run is running when the signal comes
+            return super().__call__(job)
+
+    launcher = SlowLauncher()
+    threading.Thread(target=lambda: started.wait(10) and os.kill(os.getpid(), signal.SIGTERM), daemon=True).start()
+    with SignalForwarder() as forwarder, pytest.raises(Interrupted) as stopped:
+        study.run_study(small_spec(), out, 1, launcher, options=FAST, figure=False, forwarder=forwarder)
+    assert stopped.value.exit_code == 128 + signal.SIGTERM
+    assert len(launcher.calls) == 1  # the running one ended; the three queued ones never started
+    assert "interrupted by SIGTERM: 0 runs stopped (run.json status interrupted), 1 ended, 3 not started" in str(
+        stopped.value
+    )
+    assert not (out / "study.csv").exists()

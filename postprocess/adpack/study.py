@@ -840,6 +840,8 @@ class StudyOutcome:
     moved_aside: list[Path] = field(default_factory=list)
     launched: int = 0
     failed: int = 0
+    merged: int = 0  # --collect: runs of the earlier summary in --out kept beside the new ones
+    replaced: int = 0  # --collect --force: runs of the earlier summary in --out that were dropped
 
 
 def check_study_folder(out: Path, spec: StudySpec, force: bool) -> None:
@@ -1178,23 +1180,60 @@ def collected_labels(folders: Sequence[Path]) -> list[str]:
     return [base + "".join(f"_{name}{own[name]}" for name in varying[base]) for base, own in zip(bases, values)]
 
 
+def earlier_collect(out: Path) -> list[Path] | None:
+    """The run folders of the summary ``--collect`` wrote into ``out`` before (its collected.json), or None."""
+    record = _read_json(Path(out) / COLLECT_FILE)
+    if record is None or not isinstance(record.get("folders"), list):
+        return None
+    return [Path(folder) for folder in record["folders"]]
+
+
 def collect(
     folders: Sequence[Path],
     out: Path,
     options: AnalysisOptions | None = None,
     figure: bool = True,
     stream: TextIO | None = None,
+    force: bool = False,
 ) -> StudyOutcome:
     """Gather finished run folders into a study summary in ``out``.
 
     Every folder is checked first (:func:`check_run_folder`); a bad one stops everything before anything is
     written.  Folders without analysis.json are analysed (written into the run folder).  Runs are grouped into
     cases by :func:`collected_labels`, in order of first appearance.
+
+    An ``out`` that holds an earlier collect's summary (collected.json) is merged with: its folders come first,
+    the new ones after (a folder given again counts once), and ``merged`` says how many were kept; with
+    ``force`` it is replaced instead (``replaced``). An ``out`` that holds a study (study.json) or another
+    summary (study.csv without collected.json) is refused unless ``force``: its tables would be overwritten.
     """
     stream = stream or sys.stdout
+    out = Path(out).absolute()
     folders = [Path(f).absolute() for f in folders]
     for folder in folders:
         check_run_folder(folder)
+    earlier = earlier_collect(out)
+    merged = replaced = 0
+    if earlier is None and not force:
+        for name, what in ((STUDY_FILE, "a study"), (CASES_CSV, "a summary")):
+            if (out / name).exists():
+                raise StudyError(
+                    f"--out {out} holds {what} ({name}) that --collect would overwrite: choose another --out, or "
+                    "--force to replace it"
+                )
+    if earlier is not None and force:
+        replaced = len(earlier)
+    elif earlier is not None:
+        for folder in earlier:
+            try:
+                check_run_folder(folder)
+            except StudyError as exc:
+                raise StudyError(
+                    f"cannot merge with the earlier summary in {out}: its {exc}; --force replaces that summary "
+                    "with the folders given"
+                ) from None
+        merged = len(earlier)
+        folders = list(dict.fromkeys([*earlier, *folders]))
     records = []
     analysed = 0
     for folder, label in zip(folders, collected_labels(folders)):
@@ -1207,12 +1246,12 @@ def collect(
                 print(f"analysis of {folder} failed: {exc}", file=stream, flush=True)
                 status = "analysis_failed"
         records.append(record_from_folder(folder, label, status=status))
-    out = Path(out).absolute()
     out.mkdir(parents=True, exist_ok=True)
     write_json_atomic(out / COLLECT_FILE, {"adpack_version": __version__, "folders": [str(f) for f in folders]})
     cases = write_outputs(out, records, f"{len(records)} collected runs", figure, stream)
     outcome = StudyOutcome(records, cases, skipped=len(folders) - analysed, analysed_only=analysed)
     outcome.failed = sum(1 for r in records if r.status != "ok")
+    outcome.merged, outcome.replaced = merged, replaced
     return outcome
 
 

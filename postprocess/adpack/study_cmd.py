@@ -7,6 +7,8 @@ Usage::
     adpack study --case 1e-6,0.5,0.03 --case 5e-6,0.5,0.03 ...  # explicit rp,U0,w (SI)
     adpack study ... --plan                                     # print the pending `adpack run` commands
     adpack study --collect RUN_DIR [RUN_DIR ...] --out DIR      # summarise run folders made elsewhere
+                                                                # (merged with an earlier --collect in DIR;
+                                                                # --force replaces it)
     adpack study --list-presets
 
 Exactly one of ``--preset``, ``--Ad`` and ``--case`` gives the cases.  Any other ``--NAME VALUE`` is a deck
@@ -52,7 +54,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="DIR",
         help="study folder (default studies/<preset-or-custom>-<timestamp>); reuse it to resume",
     )
-    parser.add_argument("--force", action="store_true", help="reuse an --out that holds a different study")
+    parser.add_argument(
+        "--force",
+        action="store_true",
+        help="reuse an --out that holds a different study; with --collect, replace the summary in --out instead of "
+        "merging with it",
+    )
     parser.add_argument(
         "--plan",
         action="store_true",
@@ -106,10 +113,16 @@ def _run(args: argparse.Namespace, forwarder: SignalForwarder) -> int:
         for folder in args.collect:
             study.check_run_folder(folder)
         out = args.out if args.out is not None else study.default_study_folder("collect")
-        outcome = study.collect(args.collect, out, options, figure=not args.no_figure)
+        outcome = study.collect(args.collect, out, options, figure=not args.no_figure, force=args.force)
+        if outcome.merged:
+            how = f"merged with the {outcome.merged} runs collected there before"
+        elif outcome.replaced:
+            how = f"replaced the earlier summary of {outcome.replaced} runs (--force)"
+        else:
+            how = "a new summary"
         print(
-            f"{len(outcome.records)} runs in {len(outcome.cases)} cases ({outcome.analysed_only} analysed now): "
-            f"{Path(out) / study.CASES_CSV}"
+            f"{len(outcome.records)} runs in {len(outcome.cases)} cases ({outcome.analysed_only} analysed now; "
+            f"{how}): {Path(out).absolute() / study.CASES_CSV}"
         )
         return 1 if outcome.failed else 0
 

@@ -530,6 +530,54 @@ def test_collect_with_cases_is_refused(tmp_path, capsys):
 # --- --collect into an existing summary; locks; bounds (issue 25 items 5 and 6) -------------------------------------
 
 
+def _scattered(tmp_path, n, first=0):
+    spec = small_spec(seeds=3)
+    folders = []
+    for i, job in enumerate(study.make_jobs(spec, tmp_path / "elsewhere")[first : first + n]):
+        folder = tmp_path / "scattered" / f"run{first + i}"
+        write_fake_run(folder, job.assignments, seed=first + i + 1)
+        folders.append(folder)
+    return folders
+
+
+def test_collect_into_an_earlier_summary_merges_and_says_so(tmp_path, capsys):
+    # before: the second --collect silently replaced the first summary (6 runs -> 2)
+    out = tmp_path / "summary"
+    earlier, later = _scattered(tmp_path, 4), _scattered(tmp_path, 2, first=4)
+    assert run_cli("--collect", *map(str, earlier), "--out", str(out), "--bootstrap", "0", "--no-figure") == 0
+    capsys.readouterr()
+    # one folder given again counts once
+    assert run_cli("--collect", *map(str, later + earlier[:1]), "--out", str(out), "--bootstrap", "0",
+                   "--no-figure") == 0  # fmt: skip
+    assert "6 runs in 2 cases (2 analysed now; merged with the 4 runs collected there before)" in (
+        capsys.readouterr().out
+    )
+    assert len((out / "study_runs.csv").read_text().splitlines()) == 1 + 6
+    assert json.loads((out / study.COLLECT_FILE).read_text())["folders"] == [str(f) for f in earlier + later]
+
+
+def test_collect_force_replaces_the_earlier_summary_and_says_so(tmp_path, capsys):
+    out = tmp_path / "summary"
+    earlier, later = _scattered(tmp_path, 4), _scattered(tmp_path, 2, first=4)
+    assert run_cli("--collect", *map(str, earlier), "--out", str(out), "--bootstrap", "0", "--no-figure") == 0
+    capsys.readouterr()
+    assert run_cli("--collect", *map(str, later), "--out", str(out), "--force", "--no-figure") == 0
+    assert "2 runs in 1 cases (2 analysed now; replaced the earlier summary of 4 runs (--force))" in (
+        capsys.readouterr().out
+    )
+    assert len((out / "study_runs.csv").read_text().splitlines()) == 1 + 2
+
+
+def test_collect_into_a_study_folder_is_refused_unless_forced(tmp_path, capsys):
+    out = tmp_path / "study"
+    study.run_study(small_spec(), out, 2, FakeLauncher(), options=FAST, figure=False)
+    before = (out / "study.csv").read_text()
+    folders = _scattered(tmp_path, 2)
+    assert run_cli("--collect", *map(str, folders), "--out", str(out), "--no-figure") == 2
+    assert f"--out {out} holds a study (study.json) that --collect would overwrite" in capsys.readouterr().err
+    assert (out / "study.csv").read_text() == before
+
+
 def _write_lock(folder: Path, pid: int) -> None:
     from adpack.run_lock import RUN_LOCK, process_start_time
 

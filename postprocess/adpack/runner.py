@@ -15,11 +15,12 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import shlex
 import subprocess
 import sys
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from datetime import datetime
 from pathlib import Path
 
@@ -36,7 +37,15 @@ ACCEPTS_EXTRA = True
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``adpack run``; scene parameters (``--NAME VALUE``) are taken from the leftovers."""
     parser.allow_abbrev = False  # --N must never be read as an abbreviation of --np
-    parser.add_argument("scene", help=f"one of: {', '.join(scenes.SCENE_DECKS)}")
+    parser.add_argument("scene", nargs="?", help=f"one of: {', '.join(scenes.SCENE_DECKS)} (not with --resume)")
+    parser.add_argument(
+        "--resume",
+        type=Path,
+        default=None,
+        metavar="RUN_DIR",
+        help="continue an interrupted deposition in RUN_DIR from its newest checkpoint (a run made with "
+        "--restart_every N; docs/notes/cli-resume.md); it ends where the uninterrupted run would",
+    )
     parser.add_argument("--engine", default=LAMMPS.name, metavar="NAME",
                         help="the DEM program: lammps (default, the decks of inputs/) or liggghts "
                         "(the decks of inputs/liggghts/; their own parameters, see --list-params)")  # fmt: skip
@@ -225,6 +234,8 @@ class RunReport:
     signal: str | None = None
     atoms: int | None = None
     inserted: int | None = None
+    resumed_from: dict | None = None  # --resume: the checkpoint ({"checkpoint", "step", "phase"})
+    earlier: list[dict] = field(default_factory=list)  # --resume: the run.json records of the earlier parts
 
     def write(self, folder: Path) -> None:
         """Write run.json atomically (a temporary file renamed over it: a reader never sees half of one)."""
@@ -305,6 +316,10 @@ def run(args: argparse.Namespace, forwarder: SignalForwarder | None = None) -> i
 
     ``forwarder`` records a SIGINT or SIGTERM and stops the program (default: one without handlers)."""
     forwarder = forwarder if forwarder is not None else SignalForwarder()
+    if getattr(args, "resume", None) is not None:
+        return resume(args, forwarder)
+    if args.scene is None:
+        raise RunError(f"give a scene ({', '.join(scenes.SCENE_DECKS)}), or --resume RUN_DIR")
     engine = engine_named(getattr(args, "engine", LAMMPS.name))
     engine.deck(args.scene)  # unknown scene -> ParameterError
     values = parse_scene_parameters(list(getattr(args, "extra", []) or []))
@@ -363,6 +378,135 @@ def run(args: argparse.Namespace, forwarder: SignalForwarder | None = None) -> i
         lock.release()
 
 
+@dataclass(frozen=True)
+class Checkpoint:
+    """A checkpoint the deposition deck wrote (restart.<slot> and restart.<slot>.state)."""
+
+    slot: str
+    step: int
+    phase: str
+
+    @property
+    def name(self) -> str:
+        return f"restart.{self.slot}"
+
+
+_STATE_STEP = re.compile(r"^variable resume_step equal (\d+)$", re.M)
+_STATE_PHASE = re.compile(r"^variable resume_phase string (\w+)$", re.M)
+
+
+def newest_checkpoint(folder: Path) -> Checkpoint | None:
+    """The newest complete checkpoint of a deposition run folder, or None.
+
+    The deck writes a checkpoint's restart file and its .state under temporary names and renames the restart file
+    first (inputs/deposition.lmp, label checkpoint), so the .state with the highest step names a complete one.
+    """
+    found = []
+    for slot in ("a", "b"):
+        try:
+            text = (folder / f"restart.{slot}.state").read_text()
+        except OSError:
+            continue
+        step, phase = _STATE_STEP.search(text), _STATE_PHASE.search(text)
+        if step and phase and (folder / f"restart.{slot}").is_file():
+            found.append(Checkpoint(slot, int(step.group(1)), phase.group(1)))
+    return max(found, key=lambda checkpoint: checkpoint.step) if found else None
+
+
+def _read_json_object(path: Path) -> dict | None:
+    try:
+        data = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+    return data if isinstance(data, dict) else None
+
+
+def _recorded_command(folder: Path) -> list[str]:
+    """The command line of the run in ``folder`` (command.txt, written before the program starts)."""
+    try:
+        lines = [line for line in (folder / "command.txt").read_text().splitlines() if not line.startswith("#")]
+    except OSError:
+        raise RunError(f"--resume {folder}: not an adpack run folder (no command.txt)") from None
+    if not lines or not lines[0].strip():
+        raise RunError(f"--resume {folder}: command.txt holds no command")
+    return shlex.split(lines[0])
+
+
+def resume(args: argparse.Namespace, forwarder: SignalForwarder) -> int:
+    """``adpack run --resume RUN_DIR``: continue a deposition from its newest checkpoint, in its own folder.
+
+    The command is the recorded one with ``-var resume <slot>`` (the deck reads the checkpoint's restart file and
+    loop counters) and its own log; the output goes to ``screen.resume-<k>.txt`` and ``log.resume-<k>.lammps``
+    (the earlier parts' files stay), run.json is the continued run's with the earlier records in ``earlier``.
+    """
+    folder = Path(args.resume)
+    extra = list(getattr(args, "extra", []) or [])
+    if args.scene is not None and args.scene not in scenes.SCENE_DECKS:
+        extra.append(args.scene)  # argparse gave the value of an unknown --NAME to the optional scene
+    given = [f"the scene {args.scene}"] if args.scene in scenes.SCENE_DECKS else []
+    if extra:
+        given.append(" ".join(extra))
+    for option, value, default in (("--out", args.out, None), ("--Ad", args.Ad, None), ("--np", args.np, 1),
+                                   ("--lmp", args.lmp, None), ("--plugin", args.plugin, None),
+                                   ("--liggghts", getattr(args, "liggghts", None), None),
+                                   ("--engine", getattr(args, "engine", LAMMPS.name), LAMMPS.name),
+                                   ("--fidelity", getattr(args, "fidelity", "fast"), "fast"),
+                                   ("--force", getattr(args, "force", False), False)):  # fmt: skip
+        if value != default:
+            given.append(option)
+    if given:
+        raise RunError(f"--resume {folder} continues the run as it was started: not with {', '.join(given)}")
+    if not folder.is_dir():
+        raise RunError(f"--resume {folder}: no such run folder")
+    folder = folder.resolve()
+    command = _recorded_command(folder)
+    deck = command[command.index("-in") + 1] if "-in" in command else ""
+    if Path(deck).name != scenes.SCENE_DECKS["deposition"]:
+        raise RunError(f"--resume {folder}: only a deposition continues from a checkpoint (this run's deck: {deck})")
+    lock = FolderLock.acquire(folder, RUN_LOCK, sys.stderr)
+    try:
+        record = _read_json_object(folder / "run.json")
+        if record is not None and record.get("status", "ok" if record.get("returncode") == 0 else "failed") == "ok":
+            raise RunError(f"--resume {folder}: the run has finished (run.json status ok): nothing to continue")
+        checkpoint = newest_checkpoint(folder)
+        if checkpoint is None:
+            raise RunError(
+                f"--resume {folder}: no checkpoint (restart.a/b with its .state): the run was started without "
+                "--restart_every N, or stopped before its first checkpoint; start it again"
+            )
+        part = 1 + sum(1 for _ in folder.glob("screen.resume-*.txt"))
+        command = [*command, "-var", "resume", checkpoint.slot, "-log", f"log.resume-{part}.lammps"]
+        screen = f"screen.resume-{part}.txt"
+        if args.dry_run:
+            print(shlex.join(command))
+            print(f"# run folder: {folder} (output {screen})")
+            return 0
+        earlier = (
+            list(record.get("earlier", [])) + [{k: v for k, v in record.items() if k != "earlier"}] if record else []
+        )
+        assignments = dict(record.get("assignments", {})) if record else _assignments_of(command)
+        np = int(command[command.index("-np") + 1]) if "-np" in command else 1
+        report = RunReport("deposition", assignments, record.get("Ad_requested") if record else None, np, command,
+                           0, 0.0, None, None, 0.0, None, LAMMPS.name,
+                           resumed_from={"checkpoint": checkpoint.name, "step": checkpoint.step,
+                                         "phase": checkpoint.phase},
+                           earlier=earlier)  # fmt: skip
+        print(
+            f"adpack run deposition: continuing {folder} from {checkpoint.name} (step {checkpoint.step}, "
+            f"{checkpoint.phase} phase); output in {screen}",
+            flush=True,
+        )
+        return _execute(LAMMPS, report, folder, forwarder, lock, screen)
+    finally:
+        lock.release()
+
+
+def _assignments_of(command: list[str]) -> dict[str, str]:
+    """The ``-var NAME VALUE`` pairs of a command that are scene parameters."""
+    pairs = {command[i + 1]: command[i + 2] for i, word in enumerate(command[:-2]) if word == "-var"}
+    return {name: value for name, value in pairs.items() if name not in scenes.RUNNER_VARIABLES}
+
+
 def _check_signal(forwarder: SignalForwarder, scene: str, folder: Path | None) -> None:
     """Raise :class:`Interrupted` if a signal came (before anything was started)."""
     if forwarder.received is not None:
@@ -402,10 +546,16 @@ def _execute(
         if progress.inserted is not None and "N" in progress.plan:
             state.append(f"{progress.inserted}/{int(progress.plan['N'])} inserted")
         where = f" ({', '.join(state)})" if state else ""
+        checkpoint = newest_checkpoint(folder) if scene == "deposition" else None
+        hint = (
+            f"; adpack run --resume {folder} continues it from {checkpoint.name} (step {checkpoint.step})"
+            if checkpoint is not None
+            else ""
+        )
         raise Interrupted(
             forwarder.received,
             f"adpack run {scene}: interrupted by {report.signal}{where} after {wall:.1f} s; run.json of {folder} "
-            "says status interrupted",
+            f"says status interrupted{hint}",
         )
     assert exit_status is not None
     # A deck that reports an ERROR line fails even if the program exits 0 (LIGGGHTS has no `quit N`).

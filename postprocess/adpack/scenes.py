@@ -59,8 +59,8 @@ LIGGGHTS_SCENE_DECKS: dict[str, str] = {
 #: the material snippet every LIGGGHTS deck includes
 LIGGGHTS_MATERIALS_SNIPPET = "materials.liggghts"
 
-#: deck variables the runner sets itself (paths), not user parameters
-RUNNER_VARIABLES = frozenset({"inputs", "plugin"})
+#: deck variables the runner sets itself (paths, the checkpoint of --resume), not user parameters
+RUNNER_VARIABLES = frozenset({"inputs", "plugin", "resume"})
 
 _INDEX_LINE = re.compile(r'^\s*variable\s+(\w+)\s+index\s+("[^"]*"|\S+)(?:\s*#\s*(.*))?')
 

@@ -51,6 +51,9 @@ class Engine:
     summary_prefixes : tuple of str
         Output lines starting with one of these are the run's summary, repeated after the run (and after them
         every distinct WARNING line the program printed).
+    builder : Path or None
+        A script that builds the program at ``executable_default`` (run as ``bash builder --build-dir DIR``),
+        for a program ``scripts/setup.sh`` does not build; ``builder_time`` says how long it takes.
     """
 
     name: str
@@ -67,6 +70,8 @@ class Engine:
     scene_rules: Mapping[str, Mapping[str, scenes.Rule]] = field(default_factory=dict)
     output_parser: Callable[[], RunProgress] = RunProgress
     summary_prefixes: tuple[str, ...] = ()
+    builder: Path | None = None
+    builder_time: str = ""
 
     @property
     def has_plugin(self) -> bool:
@@ -86,6 +91,14 @@ class Engine:
             return None
         assert self.plugin_env is not None and self.plugin_default is not None
         return Path(given) if given is not None else Path(os.environ.get(self.plugin_env, self.plugin_default))
+
+    def builds_itself(self, executable: Path | None = None) -> bool:
+        """Whether the program must be built first: it has a builder, none was named (``executable`` or
+        ``$<executable_env>``) and it is missing from its default place. A named program that is missing is an
+        error, never built."""
+        if self.builder is None or executable is not None or self.executable_env in os.environ:
+            return False
+        return not Path(self.executable_default).exists()
 
     def missing(self, executable: Path | None = None, plugin: Path | None = None) -> list[tuple[str, Path]]:
         """(what, path) of the program and plugin that do not exist, as looked up from ``executable``, ``plugin``."""
@@ -185,6 +198,9 @@ LIGGGHTS = _built_engine(
     snippets=(scenes.LIGGGHTS_MATERIALS_SNIPPET,),
     rules=scenes.LIGGGHTS_RULES,
     output_parser=LiggghtsProgress,
+    # scripts/setup.sh builds LAMMPS and the plugin only: the first LIGGGHTS run builds LIGGGHTS
+    builder=scenes.REPO_ROOT / "scripts" / "setup_liggghts.sh",
+    builder_time="about 4-6 min, once",
     summary_prefixes=(
         "adpack deposition (LIGGGHTS): N =",
         "adpack deposition (LIGGGHTS): all",

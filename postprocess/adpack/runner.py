@@ -24,7 +24,7 @@ from dataclasses import asdict, dataclass, field
 from datetime import datetime
 from pathlib import Path
 
-from adpack import formulas, scene_bounds, scenes
+from adpack import engine_build, formulas, scene_bounds, scenes
 from adpack.engine import ENGINES, LAMMPS, Engine, EngineError, engine_named
 from adpack.interrupts import Interrupted, SignalForwarder, signal_name
 from adpack.progress import ProgressDisplay, RunProgress
@@ -177,9 +177,10 @@ def _check_bounds(engine: Engine, args: argparse.Namespace, values: dict[str, st
         raise RunError(f"{exc}; or --force to run it anyway" if exc.forceable else str(exc)) from None
 
 
-def _tools(engine: Engine, args: argparse.Namespace) -> tuple[Path, Path | None]:
-    """The engine's program and plugin (given, else from the environment or the checkout); RunError if missing
-    or if an option names another engine's program."""
+def _tools(engine: Engine, args: argparse.Namespace) -> tuple[Path, Path | None, bool]:
+    """The engine's program and plugin (given, else from the environment or the checkout) and whether the program
+    must be built first (:meth:`adpack.engine.Engine.builds_itself`); RunError if one is missing (and will not be
+    built) or if an option names another engine's program."""
     for other in ENGINES.values():
         if other is not engine and getattr(args, other.executable_option, None) is not None:
             raise RunError(
@@ -188,9 +189,13 @@ def _tools(engine: Engine, args: argparse.Namespace) -> tuple[Path, Path | None]
             )
     given = getattr(args, engine.executable_option, None)
     plugin = engine.plugin(getattr(args, "plugin", None))  # EngineError for a --plugin it cannot take
+    to_build = engine.builds_itself(given)
     for what, path in engine.missing(given, plugin):
-        raise RunError(f"{what} not found at {path}: run `bash scripts/setup.sh` (or pass its path)")
-    return engine.executable(given).absolute(), None if plugin is None else plugin.absolute()
+        if to_build and path == engine.executable(given):
+            continue
+        setup = "scripts/setup.sh" if engine.builder is None else f"scripts/setup.sh or {engine.builder.name}"
+        raise RunError(f"{what} not found at {path}: run `bash {setup}` (or pass its path)")
+    return engine.executable(given).absolute(), None if plugin is None else plugin.absolute(), to_build
 
 
 def timestamped_folder(parent: str, name: str) -> Path:
@@ -342,7 +347,7 @@ def run(args: argparse.Namespace, forwarder: SignalForwarder | None = None) -> i
     if args.np < 1:
         raise RunError(f"--np {args.np}: must be >= 1")
     overridden = _check_bounds(engine, args, values, assignments)
-    executable, plugin = _tools(engine, args)
+    executable, plugin, to_build = _tools(engine, args)
     command = engine.command(args.scene, assignments, executable, plugin, args.np)
     folder = args.out if args.out is not None else default_run_folder(args.scene)
     if folder.exists() and (not folder.is_dir() or any(folder.iterdir())):
@@ -350,11 +355,15 @@ def run(args: argparse.Namespace, forwarder: SignalForwarder | None = None) -> i
     for note in overridden:
         print(f"adpack run {args.scene}: --force: running beyond a bound: {note}", file=sys.stderr)
     if args.dry_run:
+        if to_build:
+            print(f"# {engine_build.build_message(engine)} (the run does that first)")
         print(shlex.join(command))
         print(f"# run folder: {folder}")
         return 0
 
     _check_signal(forwarder, args.scene, None)
+    if to_build:
+        engine_build.build(engine, forwarder)
     folder.mkdir(parents=True, exist_ok=True)
     folder = folder.resolve()
     lock = FolderLock.acquire(folder, RUN_LOCK, sys.stderr)

@@ -42,11 +42,13 @@ from typing import TextIO
 
 import numpy as np
 
-from . import __version__, formulas, scenes
+from . import __version__, formulas, scene_bounds, scenes
 from .engine import LAMMPS
+from .interrupts import Interrupted, SignalForwarder, signal_name
 from .pipeline import AnalysisOptions, analyse_run, find_dump
 from .report import ANALYSIS_FILE, write_analysis
 from .results_io import write_csv_atomic, write_json_atomic
+from .run_lock import RUN_LOCK, STUDY_LOCK, FolderLock, FolderLocked, read_lock
 
 SCENE = "deposition"
 STUDY_FILE = "study.json"
@@ -520,12 +522,16 @@ def folder_state(job: Job) -> str:
     Returns
     -------
     str
-        ``"absent"`` (no folder), ``"done"`` (run.json returncode 0 and analysis.json), ``"finished"``
-        (returncode 0, not analysed), ``"unfinished"`` (anything else: no run.json, a non-zero returncode,
-        or a run.json whose assignments are not this job's).
+        ``"absent"`` (no folder), ``"running"`` (its run.lock names a live process: never touched),
+        ``"done"`` (run.json returncode 0 and analysis.json), ``"finished"`` (returncode 0, not analysed),
+        ``"unfinished"`` (anything else: no run.json, a non-zero returncode, or a run.json whose assignments are
+        not this job's).
     """
     if not job.folder.exists():
         return "absent"
+    lock = read_lock(job.folder, RUN_LOCK)
+    if lock is not None and lock.live_pids():
+        return "running"
     run = _read_json(job.folder / "run.json")
     if run is None or run.get("returncode") != 0:
         return "unfinished"
@@ -577,18 +583,27 @@ class SubprocessLauncher:
     lmp: Path | None
     plugin: Path | None
     log_dir: Path
+    forwarder: SignalForwarder = field(default_factory=SignalForwarder)
 
     def command(self, job: Job) -> list[str]:
         """The argument vector that runs ``job``."""
         return [sys.executable, "-m", "adpack.cli", *job.run_arguments(), *_tool_arguments(self.lmp, self.plugin)]
 
     def __call__(self, job: Job) -> int:
+        """Run ``job``; a signal to the study reaches it through ``forwarder`` (none is started after one)."""
+        if self.forwarder.received is not None:
+            return 128 + self.forwarder.received
         self.log_dir.mkdir(parents=True, exist_ok=True)
         env = dict(os.environ, PYTHONUNBUFFERED="1")
         with open(self.log_dir / f"{job.name}.log", "a") as log:
-            return subprocess.run(
+            process = subprocess.Popen(
                 self.command(job), stdout=log, stderr=subprocess.STDOUT, env=env, stdin=subprocess.DEVNULL
-            ).returncode
+            )
+            self.forwarder.add(process)
+            try:
+                return process.wait()
+            finally:
+                self.forwarder.discard(process)
 
 
 def _tool_arguments(lmp: Path | None, plugin: Path | None) -> list[str]:
@@ -606,6 +621,17 @@ def plan_commands(jobs: Iterable[Job], lmp: Path | None = None, plugin: Path | N
     return [shlex.join([program, *job.run_arguments(), *_tool_arguments(lmp, plugin)]) for job in jobs]
 
 
+def check_bounds(jobs: Iterable[Job]) -> None:
+    """Raise :class:`StudyError` for the first job whose values the scene cannot run (:mod:`adpack.scene_bounds`;
+    a study overrides no bound: run such a case alone with ``adpack run --force``)."""
+    for job in jobs:
+        try:
+            scene_bounds.check(SCENE, job.assignments, job.assignments)
+        except scene_bounds.BoundError as exc:
+            hint = " (a study overrides no bound: adpack run --force runs one case alone)" if exc.forceable else ""
+            raise StudyError(f"case {job.case.label} (seed {job.seed}): {exc}{hint}") from None
+
+
 def check_tools(lmp: Path | None, plugin: Path | None) -> None:
     """Raise :class:`StudyError` unless LAMMPS and the plugin exist (as ``adpack run`` would look them up)."""
     for what, path in LAMMPS.missing(lmp, plugin):
@@ -620,7 +646,8 @@ class RunRecord:
     """The headline numbers of one run of a study (a row of ``study_runs.csv``).
 
     ``status`` is ``ok``, ``failed`` (LAMMPS or ``adpack run`` exited non-zero), ``missing`` (the launcher left
-    no run.json) or ``analysis_failed``.
+    no run.json), ``analysis_failed``, ``interrupted`` (a signal stopped the study while it ran) or ``running``
+    (another live process holds its folder, which the study left alone).
     """
 
     label: str
@@ -845,6 +872,8 @@ class StudyOutcome:
     moved_aside: list[Path] = field(default_factory=list)
     launched: int = 0
     failed: int = 0
+    merged: int = 0  # --collect: runs of the earlier summary in --out kept beside the new ones
+    replaced: int = 0  # --collect --force: runs of the earlier summary in --out that were dropped
 
 
 def check_study_folder(out: Path, spec: StudySpec, force: bool) -> None:
@@ -918,6 +947,7 @@ def run_study(
     options: AnalysisOptions | None = None,
     figure: bool = True,
     stream: TextIO | None = None,
+    forwarder: SignalForwarder | None = None,
 ) -> StudyOutcome:
     """Run (or continue) a study in ``out`` and write its tables and figure.
 
@@ -940,26 +970,56 @@ def run_study(
         Write ``study_phi_Z_vs_Ad.png``.
     stream : text stream, optional
         Progress lines (default stdout).
+    forwarder : SignalForwarder, optional
+        Records SIGINT/SIGTERM and stops the default launcher's runs (default: one without handlers).
 
     Raises
     ------
     StudyError
-        ``jobs < 1``, a conflicting study folder or missing LAMMPS, before anything is created.
+        ``jobs < 1``, a conflicting study folder, values a run cannot take or missing LAMMPS, before anything is
+        created; a study folder in use by another live ``adpack study``.
+    Interrupted
+        After a signal: the runs it stopped have ``run.json`` status interrupted; no table is written.
     """
     stream = stream or sys.stdout
+    forwarder = forwarder if forwarder is not None else SignalForwarder()
     if jobs < 1:
         raise StudyError(f"--jobs {jobs}: must be >= 1")
     out = Path(out).absolute()
     check_study_folder(out, spec, force)
     all_jobs = make_jobs(spec, out)
+    check_bounds(all_jobs)
     states = {job: folder_state(job) for job in all_jobs}
     pending = [job for job in all_jobs if states[job] in ("absent", "unfinished")]
     if launcher is None:
         if pending:
             check_tools(lmp, plugin)
-        launcher = SubprocessLauncher(lmp, plugin, out / "logs")
+        launcher = SubprocessLauncher(lmp, plugin, out / "logs", forwarder)
 
     out.mkdir(parents=True, exist_ok=True)
+    try:
+        study_lock = FolderLock.acquire(out, STUDY_LOCK, stream)
+    except FolderLocked as exc:
+        raise StudyError(f"--out {exc}: another adpack study runs there") from None
+    try:
+        return _run_jobs(spec, out, all_jobs, states, pending, jobs, launcher, options, figure, stream, forwarder)
+    finally:
+        study_lock.release()
+
+
+def _run_jobs(
+    spec: StudySpec,
+    out: Path,
+    all_jobs: list[Job],
+    states: dict[Job, str],
+    pending: list[Job],
+    jobs: int,
+    launcher: Launcher,
+    options: AnalysisOptions | None,
+    figure: bool,
+    stream: TextIO,
+    forwarder: SignalForwarder,
+) -> StudyOutcome:
     write_json_atomic(out / STUDY_FILE, spec.description())
     outcome = StudyOutcome([], [])
     records: dict[Job, RunRecord] = {}
@@ -971,7 +1031,17 @@ def run_study(
         elif state == "finished":
             outcome.analysed_only += 1
             records[job] = _analyse_job(job, options, stream)
+        elif state == "running":
+            holder = read_lock(job.folder, RUN_LOCK)
+            pids = ", ".join(str(pid) for pid in holder.live_pids()) if holder else "?"
+            print(f"left alone: {job.folder} is still being run (PID {pids}, run.lock)", file=stream, flush=True)
+            records[job] = record_from_folder(job.folder, job.case.label, job.case, status="running")
+            outcome.failed += 1
         elif state == "unfinished":
+            stale = read_lock(job.folder, RUN_LOCK)
+            if stale is not None:
+                pids = ", ".join(str(p["pid"]) for p in stale.processes) or "unknown"
+                print(f"{job.folder / RUN_LOCK}: stale lock (PID {pids} no longer running)", file=stream, flush=True)
             target = move_aside(job.folder, out / "failed", job.name)
             outcome.moved_aside.append(target)
             print(f"moved unfinished {job.folder} aside to {target}", file=stream, flush=True)
@@ -991,18 +1061,26 @@ def run_study(
         code = launcher(job)
         return code, time.monotonic() - started
 
+    interrupted: list[Job] = []
     if pending:
         with ThreadPoolExecutor(max_workers=jobs) as pool:
             futures: dict[Future, Job] = {pool.submit(execute, job): job for job in pending}
             try:
                 remaining = set(futures)
                 while remaining:
-                    done, remaining = wait(remaining, return_when=FIRST_COMPLETED)
+                    done, remaining = wait(remaining, timeout=0.5, return_when=FIRST_COMPLETED)
+                    if forwarder.received is not None:
+                        # no new run after a signal; the running ones were sent SIGTERM and end by themselves
+                        remaining = {future for future in remaining if not future.cancel()}
                     for future in sorted(done, key=lambda f: pending.index(futures[f])):
                         job = futures[future]
                         code, wall = future.result()
                         outcome.launched += 1
-                        if code == 0 and folder_state(job) in ("finished", "done"):
+                        run = _read_json(job.folder / "run.json") or {}
+                        if run.get("status") == "interrupted" or (forwarder.received is not None and code != 0):
+                            interrupted.append(job)
+                            record = record_from_folder(job.folder, job.case.label, job.case, status="interrupted")
+                        elif code == 0 and folder_state(job) in ("finished", "done"):
                             record = _analyse_job(job, options, stream)
                         else:
                             status = "failed" if (job.folder / "run.json").exists() or code != 0 else "missing"
@@ -1015,6 +1093,14 @@ def run_study(
                 for future in futures:
                     future.cancel()
                 raise
+    if forwarder.received is not None:
+        not_started = sum(1 for job in pending if job not in records)
+        raise Interrupted(
+            forwarder.received,
+            f"adpack study {spec.name}: interrupted by {signal_name(forwarder.received)}: {len(interrupted)} runs "
+            f"stopped (run.json status interrupted), {outcome.launched - len(interrupted)} ended, {not_started} not "
+            f"started; the same command continues the study in {out}",
+        )
     outcome.records = [records[job] for job in all_jobs]
     outcome.cases = write_outputs(
         out, outcome.records, f"study {spec.name}: {len(spec.cases)} cases × {spec.seeds} seeds", figure, stream
@@ -1024,10 +1110,12 @@ def run_study(
 
 def _analyse_job(job: Job, options: AnalysisOptions | None, stream: TextIO) -> RunRecord:
     try:
-        analyse_folder(job.folder, options)
+        summary = analyse_folder(job.folder, options)
     except Exception as exc:  # noqa: BLE001 - any analysis failure is recorded, the study goes on
         print(f"analysis of {job.folder} failed: {exc}", file=stream, flush=True)
         return record_from_folder(job.folder, job.case.label, job.case, status="analysis_failed")
+    for warning in summary.get("warnings", []):
+        print(f"warning: {job.name}: {warning}", file=stream, flush=True)
     return record_from_folder(job.folder, job.case.label, job.case)
 
 
@@ -1124,23 +1212,60 @@ def collected_labels(folders: Sequence[Path]) -> list[str]:
     return [base + "".join(f"_{name}{own[name]}" for name in varying[base]) for base, own in zip(bases, values)]
 
 
+def earlier_collect(out: Path) -> list[Path] | None:
+    """The run folders of the summary ``--collect`` wrote into ``out`` before (its collected.json), or None."""
+    record = _read_json(Path(out) / COLLECT_FILE)
+    if record is None or not isinstance(record.get("folders"), list):
+        return None
+    return [Path(folder) for folder in record["folders"]]
+
+
 def collect(
     folders: Sequence[Path],
     out: Path,
     options: AnalysisOptions | None = None,
     figure: bool = True,
     stream: TextIO | None = None,
+    force: bool = False,
 ) -> StudyOutcome:
     """Gather finished run folders into a study summary in ``out``.
 
     Every folder is checked first (:func:`check_run_folder`); a bad one stops everything before anything is
     written.  Folders without analysis.json are analysed (written into the run folder).  Runs are grouped into
     cases by :func:`collected_labels`, in order of first appearance.
+
+    An ``out`` that holds an earlier collect's summary (collected.json) is merged with: its folders come first,
+    the new ones after (a folder given again counts once), and ``merged`` says how many were kept; with
+    ``force`` it is replaced instead (``replaced``). An ``out`` that holds a study (study.json) or another
+    summary (study.csv without collected.json) is refused unless ``force``: its tables would be overwritten.
     """
     stream = stream or sys.stdout
+    out = Path(out).absolute()
     folders = [Path(f).absolute() for f in folders]
     for folder in folders:
         check_run_folder(folder)
+    earlier = earlier_collect(out)
+    merged = replaced = 0
+    if earlier is None and not force:
+        for name, what in ((STUDY_FILE, "a study"), (CASES_CSV, "a summary")):
+            if (out / name).exists():
+                raise StudyError(
+                    f"--out {out} holds {what} ({name}) that --collect would overwrite: choose another --out, or "
+                    "--force to replace it"
+                )
+    if earlier is not None and force:
+        replaced = len(earlier)
+    elif earlier is not None:
+        for folder in earlier:
+            try:
+                check_run_folder(folder)
+            except StudyError as exc:
+                raise StudyError(
+                    f"cannot merge with the earlier summary in {out}: its {exc}; --force replaces that summary "
+                    "with the folders given"
+                ) from None
+        merged = len(earlier)
+        folders = list(dict.fromkeys([*earlier, *folders]))
     records = []
     analysed = 0
     for folder, label in zip(folders, collected_labels(folders)):
@@ -1153,12 +1278,12 @@ def collect(
                 print(f"analysis of {folder} failed: {exc}", file=stream, flush=True)
                 status = "analysis_failed"
         records.append(record_from_folder(folder, label, status=status))
-    out = Path(out).absolute()
     out.mkdir(parents=True, exist_ok=True)
     write_json_atomic(out / COLLECT_FILE, {"adpack_version": __version__, "folders": [str(f) for f in folders]})
     cases = write_outputs(out, records, f"{len(records)} collected runs", figure, stream)
     outcome = StudyOutcome(records, cases, skipped=len(folders) - analysed, analysed_only=analysed)
     outcome.failed = sum(1 for r in records if r.status != "ok")
+    outcome.merged, outcome.replaced = merged, replaced
     return outcome
 
 

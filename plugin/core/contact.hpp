@@ -25,6 +25,8 @@ struct ContactRules {
   // rolling and twisting springs back their physical stiffness; exactly 1 for the physical material.
   double rolling_stiffness_factor = 1.0;
   double twisting_stiffness_factor = 1.0;
+  // and on eta_Q (7.3), which the impact-similar reduced model needs at lambda^(2/5); 1 otherwise.
+  double twisting_damping_factor = 1.0;
   // (6.8): damping ratio ζ_R of the rolling spring (keyword rolling_damping); 0 = none, D4's default.
   // Read only where Fx::rolling_damping is compiled in.
   double rolling_damping_ratio = 0.0;
@@ -205,7 +207,8 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
   }
 
   if constexpr (Fx::twisting) {
-    const double eta_Q = twisting_damping_coefficient(tangential_damping_coefficient(eta_N), a);  // (7.3)
+    const double eta_Q = twisting_damping_coefficient(tangential_damping_coefficient(eta_N), a) *
+                         rules.twisting_damping_factor;  // (7.3)
     double spring = history[Fx::twisting_slot];
     const double M_t_crit = critical_twisting_torque(rules.twist_coeff, a, F_crit);
     const double M_t =

@@ -22,22 +22,43 @@
 namespace adpack {
 namespace core {
 
+// Which two-sphere quantities the reduced model keeps at their physical values (docs/reduced_stiffness.md).
+// - quasistatic (the default): the head-on impact (v*, so every e(V) and V_cr), and the limits and the
+//   rolling and twisting springs at equal x, in physical force units: a resting or sticking contact holds
+//   exactly as the physical one. An oblique impact's friction and rolling impulses are not kept: the limits
+//   act for the model's longer contact time, lambda^(-2/5) times the physical one.
+// - impact: the whole contact's dynamics, similar to the physical one with every contact force lambda^(2/5)
+//   of it and every contact time lambda^(-2/5) of it (velocities and spins kept): the head-on impact, the
+//   oblique impact's tangential and spin outcome, the rolling and twisting springs' dynamics; the limits
+//   are then lambda^(2/5) of the physical ones at equal x, so a resting contact holds as the physical one
+//   only if the external forces scale alike (external_force factor below: a deck multiplies its gravity by
+//   it). What it cannot keep is the geometry of the contact's displacements: overlaps, the elastic sliding
+//   range and the elastic rolling angle (theta -> lambda^(-2/5) theta) grow by lambda^(-2/5) relative to
+//   the sphere, as the motion during the longer contact does.
+enum class StiffnessSimilarity { quasistatic, impact };
+
 // The factors by which the reduced model's inputs differ from the physical material's.
 struct StiffnessScaling {
   double modulus;             // E_m / E = lambda
   double adhesion;            // w_m / w = lambda^(2/5)             (keeps v* and F_C delta_C)
-  double friction;            // mu_m / mu = lambda^(-2/5)           (keeps mu F_C)
-  double twist_coeff;         // c_t,m / c_t = lambda^(1/5)           (keeps c_t a F_crit, a ∝ lambda^(-1/5))
-  double rolling_stiffness;   // k_R,m / (4 F_C,m x^(3/2)) = lambda^(-2/5) (keeps k_R, so theta is kept)
-  double twisting_stiffness;  // k_Q,m / (4 G_m a_m^3) = lambda^(-2/5)  (keeps k_Q = 4 G a^3)
+  double friction;            // mu_m / mu: lambda^(-2/5) (quasistatic: keeps mu F_C) or 1 (impact)
+  double twist_coeff;         // c_t,m / c_t = lambda^(1/5)           (c_t a F_crit: kept, or lambda^(2/5) of it)
+  double rolling_stiffness;   // k_R,m / (4 F_C,m x^(3/2)): lambda^(-2/5) (physical k_R) or lambda^(2/5)
+  double twisting_stiffness;  // k_Q,m / (4 G_m a_m^3): lambda^(-2/5) (physical k_Q) or lambda^(2/5)
+  double rolling_angle;       // theta_m / theta: 1, or lambda^(-2/5) (impact: limit torque lambda^(2/5))
+  double twisting_damping;    // eta_Q,m / (eta_T,m a_m^2 / 2): 1, or lambda^(2/5) (impact)
+  double external_force;      // what the model's forces are of the physical ones: 1, or lambda^(2/5) (impact)
 };
 // (Time scales and the usable time step follow as t*_m / t* = lambda^(-2/5); tests check it through t*.)
 
-// lambda in (0, 1]; lambda = 1 gives factors of exactly 1.
-inline StiffnessScaling stiffness_scaling(double lambda) {
-  const double adhesion = std::pow(lambda, 0.4);
-  const double inverse = 1.0 / adhesion;
-  return {lambda, adhesion, inverse, std::pow(lambda, 0.2), inverse, inverse};
+// lambda in (0, 1]; lambda = 1 gives factors of exactly 1 for both similarities.
+inline StiffnessScaling stiffness_scaling(double lambda,
+                                          StiffnessSimilarity similarity = StiffnessSimilarity::quasistatic) {
+  const double force = std::pow(lambda, 0.4);  // F_C,m / F_C at equal x
+  const double inverse = 1.0 / force;
+  if (similarity == StiffnessSimilarity::impact)
+    return {lambda, force, 1.0, std::pow(lambda, 0.2), force, force, inverse, force, force};
+  return {lambda, force, inverse, std::pow(lambda, 0.2), inverse, inverse, 1.0, 1.0, 1.0};
 }
 
 // nullptr if lambda is acceptable, else the name of the keyword. Negated comparison rejects NaN.
@@ -45,24 +66,28 @@ inline const char* validate_stiffness_scale(double lambda) {
   return (lambda > 0.0 && lambda <= 1.0) ? nullptr : "stiffness_scale";
 }
 
-// The model material for a physical one (ν, e and θ are kept: the impact depends on α(e) only, G/E on ν
-// only, and θ with the rolling_stiffness factor of the rules keeps the rolling law).
-inline Material reduced_stiffness_material(const Material& physical, double lambda) {
-  const StiffnessScaling s = stiffness_scaling(lambda);
+// The model material for a physical one (nu and e are kept: the impact depends on alpha(e) only, G/E on nu
+// only; theta is kept (quasistatic: the rolling_stiffness factor keeps the rolling law) or widened (impact)).
+inline Material reduced_stiffness_material(const Material& physical, double lambda,
+                                           StiffnessSimilarity similarity = StiffnessSimilarity::quasistatic) {
+  const StiffnessScaling s = stiffness_scaling(lambda, similarity);
   Material m = physical;
   m.E = physical.E * s.modulus;
   m.w = physical.w * s.adhesion;
   m.mu = physical.mu * s.friction;
+  m.theta = physical.theta * s.rolling_angle;
   return m;
 }
 
-// The contact rules of the model: the user's c_t scaled, and the spring factors.
-inline ContactRules reduced_stiffness_rules(const ContactRules& physical, double lambda) {
-  const StiffnessScaling s = stiffness_scaling(lambda);
+// The contact rules of the model: the user's c_t scaled, and the spring and damping factors.
+inline ContactRules reduced_stiffness_rules(const ContactRules& physical, double lambda,
+                                            StiffnessSimilarity similarity = StiffnessSimilarity::quasistatic) {
+  const StiffnessScaling s = stiffness_scaling(lambda, similarity);
   ContactRules r = physical;
   r.twist_coeff = physical.twist_coeff * s.twist_coeff;
   r.rolling_stiffness_factor = physical.rolling_stiffness_factor * s.rolling_stiffness;
   r.twisting_stiffness_factor = physical.twisting_stiffness_factor * s.twisting_stiffness;
+  r.twisting_damping_factor = physical.twisting_damping_factor * s.twisting_damping;
   return r;
 }
 

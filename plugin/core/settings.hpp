@@ -32,14 +32,15 @@ namespace core {
 // model_material().
 struct ModelSettings {
   EffectFlags effects{true, true, true, true, true};
-  DampingRule damping_rule = DampingRule::exact;  // D2
-  ContactRules rules{};                           // D1, D3
-  double stiffness_scale = 1.0;                   // lambda in (0, 1]
-  ContactRules contact_rules() const { return reduced_stiffness_rules(rules, stiffness_scale); }
+  DampingRule damping_rule = DampingRule::exact;                      // D2
+  ContactRules rules{};                                               // D1, D3
+  double stiffness_scale = 1.0;                                       // lambda in (0, 1]
+  StiffnessSimilarity similarity = StiffnessSimilarity::quasistatic;  // what the reduced model keeps
+  ContactRules contact_rules() const { return reduced_stiffness_rules(rules, stiffness_scale, similarity); }
   // (6.8) is compiled in where its ratio is non-zero: the ratio is the one home of that choice
   bool rolling_damped() const { return effects.rolling && rules.rolling_damping_ratio > 0.0; }
   Material model_material(const Material& physical) const {
-    return reduced_stiffness_material(physical, stiffness_scale);
+    return reduced_stiffness_material(physical, stiffness_scale, similarity);
   }
 };
 
@@ -88,9 +89,9 @@ inline bool parse_on_off(const char* value, bool& flag) {
 
 // --- effects and rules ---------------------------------------------------------------------------------
 
-inline constexpr std::array<const char*, 9> model_keywords = {"adhesion",    "damping",         "sliding",
-                                                              "rolling",     "twisting",        "break",
-                                                              "twist_limit", "stiffness_scale", "rolling_damping"};
+inline constexpr std::array<const char*, 10> model_keywords = {
+    "adhesion", "damping",     "sliding",         "rolling",         "twisting",
+    "break",    "twist_limit", "stiffness_scale", "rolling_damping", "stiffness_similarity"};
 
 inline bool is_model_keyword(const char* keyword) {
   for (const char* name : model_keywords)
@@ -128,6 +129,12 @@ inline KeywordResult parse_model_keyword(const char* keyword, const char* value,
     settings.effects.damping = damping;
     settings.damping_rule = DampingRule::exact;
     return detail::used_keyword();
+  }
+  if (same(keyword, "stiffness_similarity")) {
+    if (same(value, "quasistatic"))
+      return settings.similarity = StiffnessSimilarity::quasistatic, detail::used_keyword();
+    if (same(value, "impact")) return settings.similarity = StiffnessSimilarity::impact, detail::used_keyword();
+    return bad_keyword("keyword stiffness_similarity expects quasistatic or impact, not '" + typed + "'");
   }
   if (same(keyword, "break")) {
     if (same(value, "neck")) return settings.rules.break_rule = BreakRule::neck, detail::used_keyword();
@@ -249,10 +256,11 @@ inline std::string check_material(const MaterialInput& input) {
 // The pair style's settings as doubles, for a host's restart file: a layout version first, then every
 // setting. decode() returns false (and leaves `settings` alone) for a record of another layout.
 // Version 2: the history gained the JKR root of (2.8) (effects.hpp), so a restart file of version 1
-// holds per-contact histories of the old length, which must not be read as the new layout. The last
-// slot, reserved (0) when version 2 began, holds rolling_damping: 0 there is the undamped spring.
-constexpr int settings_record_size = 12;
-constexpr double settings_record_version = 2.0;
+// holds per-contact histories of the old length, which must not be read as the new layout. Slot 11,
+// reserved (0) when version 2 began, holds rolling_damping: 0 there is the undamped spring. Version 3 adds
+// stiffness_similarity (slot 12), and the record grew by that slot: a version 2 file is refused.
+constexpr int settings_record_size = 13;
+constexpr double settings_record_version = 3.0;
 
 inline std::array<double, settings_record_size> encode(const PairStyleSettings& s) {
   const ModelSettings& m = s.model;
@@ -267,7 +275,8 @@ inline std::array<double, settings_record_size> encode(const PairStyleSettings& 
           m.rules.twist_coeff,
           m.stiffness_scale,
           s.impact_speed,
-          m.rules.rolling_damping_ratio};
+          m.rules.rolling_damping_ratio,
+          m.similarity == StiffnessSimilarity::impact ? 1.0 : 0.0};
 }
 
 inline bool decode(const std::array<double, settings_record_size>& r, PairStyleSettings& s) {
@@ -280,6 +289,7 @@ inline bool decode(const std::array<double, settings_record_size>& r, PairStyleS
   d.model.stiffness_scale = r[9];
   d.impact_speed = r[10];
   d.model.rules.rolling_damping_ratio = r[11];  // 0 in a record written before rolling_damping existed
+  d.model.similarity = r[12] != 0.0 ? StiffnessSimilarity::impact : StiffnessSimilarity::quasistatic;
   s = d;
   return true;
 }

@@ -164,6 +164,7 @@ RULES: dict[str, Rule] = {
     "dt_factor": Rule("float", low=0.0, low_open=True, words=("auto", AUTO_VALUE)),
     "skin_factor": _positive(),
     "stiffness_scale": Rule("float", low=0.0, high=1.0, low_open=True, words=("auto", AUTO_VALUE)),
+    "stiffness_similarity": Rule("choice", choices=("quasistatic", "impact")),
     # deposition
     "N": Rule("int", low=1),
     "rp": _positive(),

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "core/contact.hpp"
+#include "core/contact_inputs.hpp"
 #include "core/reduced_stiffness.hpp"
 #include "test_support.hpp"
 
@@ -210,4 +211,107 @@ TEST(ReducedStiffness, PhysicalRulesAreBitwiseUnchangedAtLambdaOne) {
   EXPECT_EQ(m.w, w.w);
   EXPECT_EQ(m.mu, w.mu);
   EXPECT_EQ(m.theta, w.theta);
+}
+
+// ---- bouncing impacts: what each similarity keeps (docs/reduced_stiffness.md, "Impacts that bounce") ----
+
+namespace {
+
+using All = Effects<true, true, true, true, true>;
+
+struct ImpactOutcome {
+  Vec3 velocity_i, omega_i;  // of the moving sphere after the impact (the other starts at rest)
+};
+
+// An oblique impact of two worked-example spheres integrated like LAMMPS's velocity Verlet (fix nve/sphere):
+// sphere i approaches j along -z with normal speed Vn, slides along x at Vt and spins about y at Omega; the
+// run ends once the pair has separated. Every effect on.
+ImpactOutcome oblique_impact(const PairParameters& p, const ContactRules& rules, double Vn, double Vt, double Omega) {
+  const double r = worked_example_radius, m = sphere_mass(r, worked_example_density), I = 0.4 * m * r * r;
+  const double t_star = characteristic_time(p.E_eff, p.w, R, m_eff);
+  const double dt = 2e-3 * t_star;
+  SphereState si{{0.0, 0.0, 2.0 * r + 1e-3 * r}, {Vt, 0.0, -Vn}, {0.0, Omega, 0.0}, r, m};
+  SphereState sj{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, r, m};
+  HistoryBuffer<All> history{};
+  bool touching = false, touched = false;
+  Vec3 fi{0, 0, 0}, ti{0, 0, 0}, tj{0, 0, 0};
+  for (int step = 0; step < 20000000; ++step) {
+    // half kick, drift (as nve/sphere: forces of the last step)
+    si.velocity = si.velocity + fi * (0.5 * dt / m);
+    sj.velocity = sj.velocity - fi * (0.5 * dt / m);
+    si.omega = si.omega + ti * (0.5 * dt / I);
+    sj.omega = sj.omega + tj * (0.5 * dt / I);
+    si.position = si.position + si.velocity * dt;
+    sj.position = sj.position + sj.velocity * dt;
+    ContactInput in = sphere_pair_input(si, sj, touching, dt);
+    fi = ti = tj = Vec3{0, 0, 0};
+    if (touching || in.overlap >= 0.0) {
+      const ContactOutput out = host_step<All>(in, p, rules, history.data(), touching);
+      if (out.touching) fi = out.force_i, ti = out.torque_i, tj = out.torque_j, touched = true;
+    }
+    si.velocity = si.velocity + fi * (0.5 * dt / m);
+    sj.velocity = sj.velocity - fi * (0.5 * dt / m);
+    si.omega = si.omega + ti * (0.5 * dt / I);
+    sj.omega = sj.omega + tj * (0.5 * dt / I);
+    if (touched && !touching) return {si.velocity - sj.velocity, si.omega};
+  }
+  ADD_FAILURE() << "the impact did not end";
+  return {};
+}
+
+PairParameters reduced(double lambda, StiffnessSimilarity similarity, double theta) {
+  return same_material(reduced_stiffness_material(worked_example_material(0.7, 0.3, theta), lambda, similarity),
+                       DampingRule::exact);
+}
+
+}  // namespace
+
+TEST(ReducedStiffness, FactorsOfTheImpactSimilarity) {
+  const double lambda = 0.01, force = std::pow(lambda, 0.4);
+  const StiffnessScaling s = stiffness_scaling(lambda, StiffnessSimilarity::impact);
+  EXPECT_EQ(s.modulus, lambda);
+  EXPECT_DOUBLE_EQ(s.adhesion, force);
+  EXPECT_EQ(s.friction, 1.0);  // mu kept: the friction impulse of an impact scales with its normal impulse
+  EXPECT_DOUBLE_EQ(s.rolling_stiffness, force);  // k_R,m = lambda^(4/5) k_R, as every contact spring
+  EXPECT_DOUBLE_EQ(s.twisting_stiffness, force);
+  EXPECT_DOUBLE_EQ(s.rolling_angle, 1.0 / force);
+  EXPECT_DOUBLE_EQ(s.twisting_damping, force);
+  EXPECT_DOUBLE_EQ(s.external_force, force);
+  const StiffnessScaling one = stiffness_scaling(1.0, StiffnessSimilarity::impact);
+  for (double f : {one.modulus, one.adhesion, one.friction, one.twist_coeff, one.rolling_stiffness,
+                   one.twisting_stiffness, one.rolling_angle, one.twisting_damping, one.external_force})
+    EXPECT_EQ(f, 1.0);
+}
+
+// A bouncing oblique impact with spin (4 V_cr normal, as fast along the plane, 2e5 rad/s): the impact
+// similarity keeps its outcome — normal restitution, tangential velocity and spin — to within the geometry
+// of the longer contact (the pair moves lambda^(-2/5) farther while in contact); the quasistatic one keeps
+// the normal restitution but not the tangential outcome, because its limits, kept in physical force units,
+// act for the lambda^(-2/5) times longer contact. So no similarity of this law keeps both an oblique impact
+// and the physical limits at equal x: a resting contact and a bouncing impact ask for different mu, k_R, theta.
+TEST(ReducedStiffness, ImpactSimilarityKeepsABouncingObliqueImpactAndQuasistaticDoesNot) {
+  const double v_star = characteristic_velocity(physical().E_eff, physical().w, R, m_eff);
+  const double Vn = 4.0 * 3.3628 * v_star, Vt = Vn, Omega = 2e5;
+  for (double theta : {0.01, 0.1}) {
+    const ImpactOutcome phys = oblique_impact(
+        same_material(worked_example_material(0.7, 0.3, theta), DampingRule::exact), ContactRules{}, Vn, Vt, Omega);
+    ASSERT_GT(phys.velocity_i.z, 0.05 * Vn) << "the physical impact must bounce";
+    const double lambda = 0.1;
+    double error[2] = {0.0, 0.0};
+    for (int k = 0; k < 2; ++k) {
+      const StiffnessSimilarity similarity = k == 0 ? StiffnessSimilarity::impact : StiffnessSimilarity::quasistatic;
+      const ImpactOutcome red =
+          oblique_impact(reduced(lambda, similarity, theta),
+                         reduced_stiffness_rules(ContactRules{}, lambda, similarity), Vn, Vt, Omega);
+      // the normal restitution: kept by both (v* kept; head-on to 1 %, DampedStickingVelocityKept), here to the
+      // geometry: the pair slides Vt t_c ~ 0.06 r while in contact physically, 2.5 times that at lambda = 0.1,
+      // and the normal turns with it (measured: 0.95 of the physical rebound for both)
+      EXPECT_NEAR(red.velocity_i.z / phys.velocity_i.z, 1.0, 0.06) << "theta " << theta << ", similarity " << k;
+      error[k] = std::fmax(std::fabs(red.velocity_i.x - phys.velocity_i.x) / Vt,
+                           std::fabs(red.omega_i.y - phys.omega_i.y) * worked_example_radius / Vt);
+    }
+    // measured: 0.015 of Vt (impact) against 0.075 (quasistatic), at both theta
+    EXPECT_LT(error[0], 0.025) << "impact similarity, theta " << theta;
+    EXPECT_GT(error[1], 3.0 * error[0]) << "quasistatic similarity, theta " << theta;
+  }
 }

@@ -37,6 +37,7 @@ void expect_same(const ModelSettings& a, const ModelSettings& b, const std::stri
   EXPECT_EQ(a.rules.rolling_stiffness_factor, b.rules.rolling_stiffness_factor) << what;
   EXPECT_EQ(a.rules.twisting_stiffness_factor, b.rules.twisting_stiffness_factor) << what;
   EXPECT_EQ(a.stiffness_scale, b.stiffness_scale) << what;
+  EXPECT_EQ(a.similarity, b.similarity) << what;
 }
 
 void expect_same(const PairStyleSettings& a, const PairStyleSettings& b, const std::string& what) {
@@ -197,6 +198,11 @@ TEST(ModelKeywords, BreakTwistLimitAndStiffnessScale) {
   EXPECT_EQ(s.stiffness_scale, 1.0);
   accept("stiffness_scale", "1e-300", s);
   EXPECT_EQ(s.stiffness_scale, 1e-300);
+  EXPECT_EQ(s.similarity, StiffnessSimilarity::quasistatic);  // the default
+  accept("stiffness_similarity", "impact", s);
+  EXPECT_EQ(s.similarity, StiffnessSimilarity::impact);
+  accept("stiffness_similarity", "quasistatic", s);
+  EXPECT_EQ(s.similarity, StiffnessSimilarity::quasistatic);
 }
 
 TEST(ModelKeywords, StiffnessScaleDrivesTheModelRulesAndMaterial) {
@@ -238,6 +244,7 @@ TEST(ModelKeywords, RejectsBadValuesNamingTheKeywordAndEchoingTheValue) {
       {"damping", "tsuji", "keyword damping expects on, off or marshall, not 'tsuji'"},
       {"break", "snap", "keyword break expects neck or pulloff, not 'snap'"},
       {"stiffness_scale", "0", "stiffness_scale = 0 must be in (0, 1]"},
+      {"stiffness_similarity", "dynamic", "keyword stiffness_similarity expects quasistatic or impact, not 'dynamic'"},
       {"stiffness_scale", "-0.5", "stiffness_scale = -0.5 must be in (0, 1]"},
       {"stiffness_scale", "1.0000001", "stiffness_scale = 1.0000001 must be in (0, 1]"},
       {"stiffness_scale", "nan", "stiffness_scale = nan must be in (0, 1]"},
@@ -324,7 +331,7 @@ TEST(ModelKeywords, OtherWordsAreNotUsed) {
     EXPECT_FALSE(is_model_keyword(word)) << word;
   }
   for (const char* keyword : model_keywords) EXPECT_TRUE(is_model_keyword(keyword)) << keyword;
-  EXPECT_EQ(model_keywords.size(), 9u);
+  EXPECT_EQ(model_keywords.size(), 10u);
 }
 
 TEST(PairStyleKeywords, ImpactSpeedAndTheModelKeywords) {
@@ -553,6 +560,7 @@ TEST(RestartRecord, SettingsRoundTrip) {
                                                                                {"break", "pulloff"},
                                                                                {"twist_limit", "0.1"},
                                                                                {"stiffness_scale", "0.5"},
+                                                                               {"stiffness_similarity", "impact"},
                                                                                {"rolling_damping", "1.25"},
                                                                                {"impact_speed", "12"}})
       EXPECT_TRUE(parse_pair_style_keyword(k, v, s).ok()) << k;

@@ -179,3 +179,35 @@ def test_deposition_auto_scale_follows_the_sticking_speed(lammps, tmp_path, caps
     assert p["stiffness_rule"] == "auto" and p["stiffness_scale"] == expected
     assert (p["U"] <= 3.3628 * p["v_star"]) == (expected < 1)
     assert p["E_model"] == pytest.approx(expected * p["E"], rel=1e-12)
+
+
+def test_impact_similarity_keeps_a_bouncing_oblique_impact(lammps, tmp_path, capsys):
+    """An oblique, spinning impact that bounces (V = 2 m/s, about 4 V_cr, b = 0.5, omega1z = 2e5 rad/s) through
+    the collision deck: with ``stiffness_similarity impact`` at lambda = 0.1 its tangential rebound and spins
+    are the physical ones to a few % of V (the geometry of the 2.5 times longer contact), with the default
+    ``quasistatic`` they are not (its limits act for the longer contact) (docs/reduced_stiffness.md,
+    "Impacts that bounce"; the core's twin is ReducedStiffness.ImpactSimilarity... in tests/core)."""
+    common = ["--V", "2.0", "--b", "0.5", "--omega1z", "2e5", "--e", "0.7", "--dt_factor", "0.005"]
+    results = {}
+    for name, extra in (
+        ("physical", ["--stiffness_scale", "1"]),
+        ("impact", ["--stiffness_scale", "0.1", "--stiffness_similarity", "impact"]),
+        ("quasistatic", ["--stiffness_scale", "0.1", "--stiffness_similarity", "quasistatic"]),
+    ):
+        out = tmp_path / name
+        params = run_deck(lammps, capsys, "collision", out, *common, *extra)
+        results[name] = json.loads((out / "result.json").read_text())
+        results[name]["mu_model"] = params["mu_model"]
+    phys = results["physical"]
+    assert phys["stuck"] == 0 and phys["e_n"] > 0.05
+    assert results["impact"]["mu_model"] == pytest.approx(MU) and results["quasistatic"]["mu_model"] > MU
+
+    def error(name: str) -> float:
+        got = results[name]
+        spin = max(abs(a - b) for a, b in zip(got["omega1_final"] + got["omega2_final"],
+                                              phys["omega1_final"] + phys["omega2_final"]))  # fmt: skip
+        return max(abs(got["vt_final"] - phys["vt_final"]) / 2.0, spin * RADIUS / 2.0)
+
+    assert results["impact"]["e_n"] == pytest.approx(phys["e_n"], rel=0.06)
+    assert error("impact") < 0.03
+    assert error("quasistatic") > 2.0 * error("impact")

@@ -24,6 +24,7 @@ from .analysis.coordination import (
     network_coordination,
     slab_selection,
 )
+from .analysis.coordination_definitions import ZDefinitions, z_definitions
 from .analysis.forces import DEFAULT_LARGE_RANGE, DEFAULT_SMALL_RANGE, ForceAnalysis, analyse_contact_forces
 from .analysis.packing import PackingResult, analyse_packing
 from .analysis.rdf import RDFResult, radial_distribution
@@ -94,6 +95,8 @@ class RunAnalysis:
         Z of the live contacts, their statistics and the force distributions.
     sizes : SizeStatistics or None
         The radius distribution and Z per size class, for spheres of unequal radii (None if all are equal).
+    z_definitions : ZDefinitions or None
+        Z under each reading of the seed's definition (:mod:`adpack.analysis.coordination_definitions`).
     """
 
     atoms_path: str
@@ -116,6 +119,7 @@ class RunAnalysis:
     network: CoordinationStatistics | None = None
     forces: ForceAnalysis | None = None
     sizes: SizeStatistics | None = None
+    z_definitions: ZDefinitions | None = None
 
     @cached_property
     def summary(self) -> dict:
@@ -229,6 +233,7 @@ def analyse_run(
         run.forces = analyse_contact_forces(
             run.contacts, options.small_force_range, options.large_force_range, options.n_bootstrap, options.seed
         )
+    run.z_definitions = z_definitions(frame, in_slab, z_geometric, run.z_network, options.contact_tolerance)
     if is_polydisperse(frame.radii):
         run.sizes = size_statistics(frame.radii, z_geometric, in_slab, run.z_network)
     return run

@@ -138,6 +138,7 @@ def analysis_summary(run: RunAnalysis) -> dict:
     if run.network is not None and run.forces is not None:
         summary.update(_z_keys("Z_network", run.network))
         summary.update(_force_keys(run.forces))
+    _add_seed_conventions(summary, run)
     if run.sizes is not None:
         summary["definitions"]["sizes"] = (
             "unequal radii: phi_slab counts each sphere's own volume; Z per size class is the mean over the class's "
@@ -147,6 +148,25 @@ def analysis_summary(run: RunAnalysis) -> dict:
         summary["sizes"] = run.sizes.as_dict()
         summary["Ad_sauter"] = sauter_adhesion_number(run.params, run.sizes.sauter_radius)
     return summary
+
+
+#: the definitions text of the keys :func:`_add_seed_conventions` adds
+CONVENTION_DEFINITIONS = {
+    "Z_definitions": "Z under each reading of the seed's definition (adpack.analysis.coordination_definitions): "
+    "each entry's 'definition' says which spheres and which contact rule; mean, sem (standard error over its n "
+    "spheres, not over seeds), n, sample variance, and the least-squares normal fit of P(Z) (fit_mean, "
+    "fit_variance, fit_sigma = sqrt(fit_variance))",
+}
+
+
+def _add_seed_conventions(summary: dict, run: RunAnalysis) -> None:
+    """Add ``Z_definitions`` (issue 26 item 4) to ``summary``.
+
+    The keys are new; none of the earlier keys or their values change.
+    """
+    if run.z_definitions is not None:
+        summary["definitions"]["Z_definitions"] = CONVENTION_DEFINITIONS["Z_definitions"]
+        summary["Z_definitions"] = run.z_definitions.as_dict()
 
 
 def _best_error(bootstrap: float | None, fisher: float | None) -> float | None:

@@ -26,6 +26,7 @@ from .analysis.coordination import (
 )
 from .analysis.coordination_definitions import ZDefinitions, z_definitions
 from .analysis.forces import DEFAULT_LARGE_RANGE, DEFAULT_SMALL_RANGE, ForceAnalysis, analyse_contact_forces
+from .analysis.logbin_counts import LogBinCountAnalysis, analyse_logbin_counts
 from .analysis.packing import PackingResult, analyse_packing
 from .analysis.rdf import RDFResult, radial_distribution
 from .analysis.sizes import SizeStatistics, is_polydisperse, size_statistics
@@ -97,6 +98,9 @@ class RunAnalysis:
         The radius distribution and Z per size class, for spheres of unequal radii (None if all are equal).
     z_definitions : ZDefinitions or None
         Z under each reading of the seed's definition (:mod:`adpack.analysis.coordination_definitions`).
+    forces_logbin_counts : LogBinCountAnalysis or None
+        P(f) as counts per logarithmic bin and its exponents (:mod:`adpack.analysis.logbin_counts`), with a
+        contact dump.
     """
 
     atoms_path: str
@@ -120,6 +124,7 @@ class RunAnalysis:
     forces: ForceAnalysis | None = None
     sizes: SizeStatistics | None = None
     z_definitions: ZDefinitions | None = None
+    forces_logbin_counts: LogBinCountAnalysis | None = None
 
     @cached_property
     def summary(self) -> dict:
@@ -232,6 +237,9 @@ def analyse_run(
         run.network = coordination_statistics(run.z_network, in_slab)
         run.forces = analyse_contact_forces(
             run.contacts, options.small_force_range, options.large_force_range, options.n_bootstrap, options.seed
+        )
+        run.forces_logbin_counts = analyse_logbin_counts(
+            run.contacts, options.small_force_range, options.large_force_range
         )
     run.z_definitions = z_definitions(frame, in_slab, z_geometric, run.z_network, options.contact_tolerance)
     if is_polydisperse(frame.radii):

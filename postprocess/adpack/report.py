@@ -156,17 +156,44 @@ CONVENTION_DEFINITIONS = {
     "each entry's 'definition' says which spheres and which contact rule; mean, sem (standard error over its n "
     "spheres, not over seeds), n, sample variance, and the least-squares normal fit of P(Z) (fit_mean, "
     "fit_variance, fit_sigma = sqrt(fit_variance))",
+    "fn_theta_logbin_counts, fn_beta_logbin_counts, ft_theta_logbin_counts, ft_beta_logbin_counts": "exponents of "
+    "a plot of COUNTS PER LOGARITHMIC BIN (10 bins a decade of f = |F| / mean |F|), not of the density: a power "
+    "law c ~ f^theta on the bins centred in the theta range, an exponential c ~ exp(-beta f) on those centred in "
+    "the beta range, each by Poisson maximum likelihood of the counts (least squares of ln c weighted by the "
+    "expected count); a density that is a power law f^t over the theta range gives counts f^(t+1), and an "
+    "exponential density exp(-b f) gives counts f exp(-b f), fitted with a rate below b "
+    "(adpack.analysis.logbin_counts)",
 }
 
 
 def _add_seed_conventions(summary: dict, run: RunAnalysis) -> None:
-    """Add ``Z_definitions`` (issue 26 item 4) to ``summary``.
+    """Add ``Z_definitions`` and the log-bin count exponents of P(f) (issue 26 items 4 and 5) to ``summary``.
 
     The keys are new; none of the earlier keys or their values change.
     """
     if run.z_definitions is not None:
         summary["definitions"]["Z_definitions"] = CONVENTION_DEFINITIONS["Z_definitions"]
         summary["Z_definitions"] = run.z_definitions.as_dict()
+    counts = run.forces_logbin_counts
+    if counts is None:
+        return
+    key = "fn_theta_logbin_counts, fn_beta_logbin_counts, ft_theta_logbin_counts, ft_beta_logbin_counts"
+    summary["definitions"][key] = CONVENTION_DEFINITIONS[key]
+    # a copy: summary["units"] is the module's UNITS, shared by every summary
+    summary["units"] = {
+        **summary["units"],
+        "theta_logbin_counts, beta_logbin_counts": "1 (exponents of counts per log bin in f)",
+    }
+    for prefix, fit in (("fn", counts.normal), ("ft", counts.tangential)):
+        summary[f"{prefix}_theta_logbin_counts"] = fit.theta if fit else None
+        summary[f"{prefix}_theta_logbin_counts_error"] = fit.theta_error if fit else None
+        summary[f"{prefix}_beta_logbin_counts"] = fit.beta if fit else None
+        summary[f"{prefix}_beta_logbin_counts_error"] = fit.beta_error if fit else None
+    summary["force_fits_logbin_counts"] = {
+        "normal": counts.normal.as_dict(),
+        "tangential": counts.tangential.as_dict() if counts.tangential else None,
+    }
+    summary["force_distributions_logbin_counts"] = counts.histograms
 
 
 def _best_error(bootstrap: float | None, fisher: float | None) -> float | None:

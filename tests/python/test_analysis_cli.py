@@ -25,7 +25,14 @@ DESIGN_KEYS = (
     "ft_theta",
     "ft_beta",
 )
-FIGURES = ("packing_Z.png", "Z_distribution.png", "gr.png", "force_distribution.png", "phi_Z_vs_Ad.png")
+FIGURES = (
+    "packing_Z.png",
+    "Z_distribution.png",
+    "gr.png",
+    "force_distribution.png",
+    "force_distribution_logbin_counts.png",
+    "phi_Z_vs_Ad.png",
+)
 
 
 def make_run(folder, U0=1.0, seed=4, with_contacts=True, names=("final_atoms.dump", "final_contacts.dump")):

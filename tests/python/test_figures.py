@@ -81,9 +81,19 @@ def run_analysis(tmp_path_factory):
 
 def test_per_run_figures_explain_every_line(run_analysis):
     figures = run_figures(run_analysis)
-    assert set(figures) == {"packing", "coordination", "rdf", "forces", "adhesion"}
+    assert set(figures) == {"packing", "coordination", "rdf", "forces", "forces_logbin_counts", "adhesion"}
     for figure in figures.values():
         check_figure(figure)
+
+
+def test_each_force_figure_names_its_convention(run_analysis):
+    """P(f) as a density and as counts per log bin differ by one power of f: each figure says which it shows."""
+    figures = run_figures(run_analysis)
+    for axes in figures["forces"].axes:
+        assert axes.get_ylabel() == "P(f): probability density per unit f" and "density" in axes.get_title()
+    for axes in figures["forces_logbin_counts"].axes:
+        assert "per log bin" in axes.get_ylabel() and "counts per log bin" in axes.get_title()
+        assert any("counts ∝ f^θ" in label for label in axes.get_legend_handles_labels()[1])
 
 
 def test_length_axes_state_their_unit(run_analysis):

@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from .adhesion_map import adhesion_figure
-from .distributions import coordination_figure, force_figure, rdf_figure
+from .distributions import coordination_figure, force_figure, force_logbin_counts_figure, rdf_figure
 from .packing_view import packing_figure
 from .style import save_png_atomic, save_pngs_atomic
 
@@ -15,6 +15,7 @@ FIGURE_NAMES = {
     "coordination": "Z_distribution.png",
     "rdf": "gr.png",
     "forces": "force_distribution.png",
+    "forces_logbin_counts": "force_distribution_logbin_counts.png",
     "adhesion": "phi_Z_vs_Ad.png",
 }
 
@@ -46,6 +47,8 @@ def run_figures(run) -> dict:
         figures["rdf"] = rdf_figure(run.rdf)
     if run.forces is not None and run.forces.n_contacts:
         figures["forces"] = force_figure(run.forces)
+    if run.forces_logbin_counts is not None and run.forces is not None and run.forces.n_contacts:
+        figures["forces_logbin_counts"] = force_logbin_counts_figure(run.forces_logbin_counts)
     return figures
 
 
@@ -60,6 +63,7 @@ __all__ = [
     "adhesion_figure",
     "coordination_figure",
     "force_figure",
+    "force_logbin_counts_figure",
     "packing_figure",
     "rdf_figure",
     "run_figures",

@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from adpack import study
-from adpack.analysis import coordination, forces
+from adpack.analysis import coordination, forces, logbin_counts
 from adpack.cli import main
 from dump_text_writer import atoms_frame_text, local_frame_text, sphere_columns, synthetic_contacts
 from packings import random_sequential_addition
@@ -97,10 +97,14 @@ def _outputs(tmp_path: Path) -> dict:
 #:   NORMAL_FIT_TOLERANCE of the parameters, so they are known to about ten times that, relative;
 #: - the exponents theta and beta of P(f) and everything computed from them (their errors, bootstrap spreads):
 #:   the theta-beta alternation stops at changes below EXPONENT_CONVERGENCE, so they are known to about ten
-#:   times that, absolute; the number of alternations it took may differ by one;
+#:   times that, absolute; the number of alternations it took may differ by one; the log-bin count exponents
+#:   are known better than that, their amplitudes to LOGBIN_RELATIVE;
 #: - everything else is arithmetic on the dumps (sums, means, histograms, g(r)): summation order only.
 FIT_RELATIVE = 10 * coordination.NORMAL_FIT_TOLERANCE
 EXPONENT_ABSOLUTE = 10 * forces.EXPONENT_CONVERGENCE
+#: the Poisson fits of the log-bin counts (their exponents fall under EXPONENT_ABSOLUTE): Newton's method stops
+#: at steps below POISSON_FIT_TOLERANCE (1 + the largest parameter), so the amplitudes are known to ten times that
+LOGBIN_RELATIVE = 10 * logbin_counts.POISSON_FIT_TOLERANCE
 ARITHMETIC_RELATIVE = 1e-12
 
 
@@ -111,6 +115,10 @@ def _tolerance(where: str) -> tuple[float, float]:
         return 0.0, EXPONENT_ABSOLUTE
     if "_fit." in where and name in ("mean", "variance", "mean_error", "variance_error"):
         return FIT_RELATIVE, 0.0
+    if ".Z_definitions." in where and name in ("fit_mean", "fit_variance", "fit_sigma"):
+        return FIT_RELATIVE, 0.0
+    if "logbin_counts" in where and name.startswith("log_amplitude"):
+        return LOGBIN_RELATIVE, 0.0
     return ARITHMETIC_RELATIVE, 0.0
 
 

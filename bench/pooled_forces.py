@@ -1,74 +1,72 @@
-"""P(f) exponents of several packings pooled (docs/notes/reproduction-findings.md, finding 11; seed Table III).
+"""P(f) exponents and Z of several packings pooled, case by case (seed Table III, §3.4 and Fig. 8).
 
-Each run's live contacts (final_contacts.dump) are normalised by that run's own mean force, f = |F| / <|F|>
-(seed §3.4), separately for the normal and the tangential force; the normalised forces of all runs are then
-pooled and fitted with adpack's estimator (postprocess/adpack/analysis/forces.py: P(f) ∝ f^θ e^{-βf}, θ on
-0 < f <= 0.5, β on f >= 1.5, maximum likelihood, bootstrap errors). One packing of N = 1000 has a few hundred
-contacts; the seed fits thousands.
+Each run's live contacts are normalised by that run's own mean force, f = |F| / <|F|>, normal and tangential
+separately; the normalised forces of a case's runs (and of all runs, group ``all``) are pooled and fitted under
+both conventions: as a density (adpack's maximum likelihood of f^θ e^{-βf}, θ on 0 < f <= 0.5, β on f >= 1.5,
+bootstrap errors) and as counts per logarithmic bin (a power law on the small-force bins, an exponential on the
+large-force bins, Poisson maximum likelihood; postprocess/adpack/analysis/logbin_counts.py). Beside them, every
+Z definition of postprocess/adpack/analysis/coordination_definitions.py as mean ± s.e. over the runs, and the
+share of attractive contacts. One packing of N = 1000 has a few hundred to two thousand contacts; the seed fits
+thousands.
 
-    .venv/bin/python bench/pooled_forces.py RUN_DIR [RUN_DIR ...] [--bootstrap 200] [--json OUT]
+    .venv/bin/python bench/pooled_forces.py INPUT [INPUT ...] [--bootstrap 200] [--json OUT.json] [--csv PREFIX]
+
+INPUT: study folders (grouped by their cases), collected folders or run folders (grouped by their physics).
+``--csv PREFIX`` writes PREFIX_exponents.csv and PREFIX_Z.csv.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
-import numpy as np
-from adpack.analysis.forces import fit_exponents
-from adpack.readers.contacts import read_last_contact_frame
+from adpack import study
+from adpack.reproduction import pooled
+from adpack.reproduction.runs import InputError, load_inputs
+from adpack.results_io import write_csv_atomic, write_json_atomic
 
-SEED_EXPONENTS = {"normal": (0.879, 0.839), "tangential": (0.848, 0.888)}  # seed §3.4 (θ, β)
 
-
-def normalised_forces(run: Path) -> dict[str, np.ndarray]:
-    """|F| / <|F|> of the live contacts of one run, normal and tangential."""
-    path = run / "final_contacts.dump"
-    if not path.is_file():
-        raise SystemExit(f"pooled_forces: {run} has no final_contacts.dump (not a finished deposition run folder)")
-    frame = read_last_contact_frame(path)
-    alive = frame.alive()
-    out = {}
-    for kind, column in (("normal", "normal_force"), ("tangential", "tangential_force")):
-        values = np.abs(frame.quantities[column][alive])
-        values = values[values > 0]
-        out[kind] = values / values.mean() if values.size else values
-    return out
+def _case_name(case) -> str:
+    name = study.collected_label(case.runs[0].folder)
+    return f"{name} [{case.variant}]" if case.variant else name
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("runs", nargs="+", type=Path, help="deposition run folders")
-    parser.add_argument("--bootstrap", type=int, default=200, help="bootstrap resamples (default 200)")
+    parser.add_argument("inputs", nargs="+", type=Path, help="study folders, collected folders or run folders")
+    parser.add_argument("--bootstrap", type=int, default=pooled.DEFAULT_BOOTSTRAP, help="bootstrap resamples")
     parser.add_argument("--json", type=Path, help="also write the numbers here")
+    parser.add_argument("--csv", help="also write PREFIX_exponents.csv and PREFIX_Z.csv")
     args = parser.parse_args(argv)
-    pooled: dict[str, list[np.ndarray]] = {"normal": [], "tangential": []}
-    for run in args.runs:
-        for kind, values in normalised_forces(run).items():
-            pooled[kind].append(values)
-    result = {"runs": [str(r) for r in args.runs]}
-    for kind, parts in pooled.items():
-        forces = np.concatenate(parts)
-        fit = fit_exponents(forces, normalise=False, n_bootstrap=args.bootstrap, seed=1)
-        theta_seed, beta_seed = SEED_EXPONENTS[kind]
-        result[kind] = {
-            "n_forces": int(forces.size),
-            "theta": fit.theta,
-            "theta_error": fit.theta_error_bootstrap,
-            "beta": fit.beta,
-            "beta_error": fit.beta_error_bootstrap,
-            "seed_theta": theta_seed,
-            "seed_beta": beta_seed,
-        }
-        print(
-            f"{kind:10s} {forces.size:6d} forces from {len(parts)} runs: "
-            f"theta {fit.theta:.3f} +- {fit.theta_error_bootstrap:.3f} (seed {theta_seed}), "
-            f"beta {fit.beta:.3f} +- {fit.beta_error_bootstrap:.3f} (seed {beta_seed})"
-        )
+    if args.bootstrap < 0:
+        print(f"pooled_forces: --bootstrap must be >= 0, got {args.bootstrap}", file=sys.stderr)
+        return 2
+    if any(path.suffix == ".csv" for path in args.inputs):
+        print("pooled_forces: a study.csv holds no forces; give study or run folders", file=sys.stderr)
+        return 2
+    try:
+        index = load_inputs(args.inputs)
+        groups = {_case_name(case): case.runs for case in index.cases}
+        if len(groups) > 1:
+            groups["all"] = index.runs()
+        report = pooled.pooled_report(groups, args.bootstrap)
+    except InputError as exc:
+        print(f"pooled_forces: {exc}", file=sys.stderr)
+        return 2
+    for group, content in report.items():
+        for line in pooled.describe_exponents(group, content["exponents"]):
+            print(line)
+        default = content["Z_definitions"].get("geometric_slab", {}).get("mean")
+        if default:
+            print(
+                f"{group:>14s} Z geometric_slab {default['mean']:.3f} ± {default['sem'] or 0:.3f} ({default['n']} runs)"
+            )
     if args.json:
-        args.json.write_text(json.dumps(result, indent=2) + "\n")
+        write_json_atomic(args.json, {"inputs": [str(p) for p in args.inputs], "groups": report})
+    if args.csv:
+        write_csv_atomic(f"{args.csv}_exponents.csv", *pooled.exponent_rows(report))
+        write_csv_atomic(f"{args.csv}_Z.csv", *pooled.z_rows(report))
     return 0
 
 

@@ -122,7 +122,7 @@ def test_each_row_is_the_mean_over_the_runs_of_its_case(table3_study, tmp_path):
     # the page keeps its own text and gets both tables
     text = page.read_text()
     assert text.startswith("# Reproducing\n\nintro\n\n<!-- seed-checks:begin -->\n") and "\nmiddle\n" in text
-    assert "| 13 | phi of case a (Ad 48) |" in text and "\nold\n" not in text
+    assert "| 13 | φ of case a (Ad 48) |" in text and "\nold\n" not in text
     assert "| `geometric_all_floor_as_neighbour` |" in text and text.endswith("end\n")
     assert out_csv.read_text().splitlines()[0].startswith("id,source,quantity,paper")
 

@@ -111,9 +111,13 @@ def compare(
     needs: str,
     digits: int = 3,
     note: str = "",
+    paper_text: str | None = None,
 ) -> CheckRow:
-    """A number against the paper's: pass when |adpack − paper| ≤ band (TBD without a statistic)."""
-    paper = f"{paper_value:g}"
+    """A number against the paper's: pass when |adpack − paper| ≤ band (TBD without a statistic).
+
+    ``paper_text`` is the paper's value as printed (default ``paper_value`` in ``%g``).
+    """
+    paper = paper_text if paper_text is not None else f"{paper_value:g}"
     if stat is None:
         return _tbd(row_id, source, quantity, paper, paper_value, f"±{band:g}", runs, needs)
     difference = stat.mean - paper_value
@@ -176,13 +180,14 @@ def _table1_rows(index: CaseIndex) -> list[CheckRow]:
                 compare(
                     f"I.{name}.{quantity}",
                     "Table I",
-                    f"{quantity} of row {name} (r_p {rp_um:g} µm, N {N}, L {L_rp:g} r_p)",
+                    f"{'φ' if quantity == 'phi' else 'Z'} of row {name} (r_p {rp_um:g} µm, N {N}, L {L_rp:g} r_p)",
                     float(entry[column]),
                     stat,
                     band,
                     runs,
                     needs,
                     digits,
+                    paper_text=entry[column],
                 )
             )
     return rows
@@ -210,25 +215,27 @@ def _table3_rows(index: CaseIndex) -> list[CheckRow]:
             compare(
                 f"III.{letter}.phi",
                 "Table III",
-                f"phi of {where}",
+                f"φ of {where}",
                 float(entry["phi"]),
                 case.statistic(phi_of, "phi_slab") if case else None,
                 BAND_TABLE_PHI,
                 "table3",
                 needs,
+                paper_text=entry["phi"],
             )
         )
         rows.append(
             compare(
                 f"III.{letter}.Z",
                 "Table III",
-                f"Z of {where} (geometric, slab)",
+                f"Z (geometric, slab) of {where}",
                 float(entry["Z"]),
                 case.statistic(z_of, "Z_geometric_mean") if case else None,
                 BAND_TABLE_Z,
                 "table3",
                 needs,
                 2,
+                paper_text=entry["Z"],
             )
         )
         fit_mean = case.statistic(z_definition("geometric_slab", "fit_mean")) if case else None
@@ -242,6 +249,7 @@ def _table3_rows(index: CaseIndex) -> list[CheckRow]:
                 BAND_TABLE_Z,
                 "table3",
                 needs,
+                paper_text=entry["Z_fit_mean"],
             )
         )
         variance = case.statistic(z_definition("geometric_slab", "fit_variance")) if case else None
@@ -261,6 +269,7 @@ def _table3_rows(index: CaseIndex) -> list[CheckRow]:
                 "table3",
                 needs,
                 note=note,
+                paper_text=entry["Z_fit_variance"],
             )
         )
     return rows
@@ -297,7 +306,7 @@ def _speed_rows(index: CaseIndex) -> list[CheckRow]:
         compare(
             "3.1.phi",
             "§3.1",
-            "phi at r_p 1 µm, U0 10 m/s, w 30 mJ/m² (Ad 0.12)",
+            "φ at r_p 1 µm, U0 10 m/s, w 30 mJ/m² (Ad 0.12)",
             0.582,
             phi_fast,
             BAND_TEXT_PHI,
@@ -353,7 +362,7 @@ def _floor_rows(index: CaseIndex) -> list[CheckRow]:
             compare(
                 f"3.1.floor.{quantity}",
                 "§3.1–3.2, Fig. 3–4",
-                f"lowest {quantity} at Ad ≥ {FLOOR_AD:g}",
+                f"lowest {'φ' if quantity == 'phi' else 'Z'} at Ad ≥ {FLOOR_AD:g}",
                 paper,
                 lowest[1] if lowest else None,
                 band,
@@ -373,7 +382,7 @@ def _floor_rows(index: CaseIndex) -> list[CheckRow]:
             compare(
                 f"4.plateau.{quantity}",
                 "§4",
-                f"{quantity} approached at Ad > 20 (mean over cases)",
+                f"{'φ' if quantity == 'phi' else 'Z'} approached at Ad > 20 (mean over cases)",
                 paper,
                 _over_cases(pairs),
                 band,
@@ -423,7 +432,7 @@ def _regime_rows(index: CaseIndex) -> list[CheckRow]:
             CheckRow(
                 "3.1.below_rlp",
                 "§3.1",
-                "every Ad > 1 below RLP: the largest phi",
+                "every Ad > 1 below RLP: the largest φ",
                 "< 0.55",
                 0.55,
                 stat.mean,
@@ -442,7 +451,7 @@ def _regime_rows(index: CaseIndex) -> list[CheckRow]:
             _tbd(
                 "3.1.below_rlp",
                 "§3.1",
-                "every Ad > 1 below RLP: the largest phi",
+                "every Ad > 1 below RLP: the largest φ",
                 "< 0.55",
                 0.55,
                 "bound",
@@ -451,16 +460,14 @@ def _regime_rows(index: CaseIndex) -> list[CheckRow]:
             )
         )
     inertial = [case for case in sweep if ad_between(case, 0.0, 1.0)]
-    rows.append(
-        _range_row("3.1.inertial.phi", "Ad < 1: phi", inertial, phi_of, "phi_slab", 0.50, 0.64, BAND_TEXT_PHI, 3)
-    )
+    rows.append(_range_row("3.1.inertial.phi", "Ad < 1: φ", inertial, phi_of, "phi_slab", 0.50, 0.64, BAND_TEXT_PHI, 3))
     rows.append(_range_row("3.2.inertial.Z", "Ad < 1: Z", inertial, z_of, "Z_geometric_mean", 4.0, 6.0, BAND_TEXT_Z, 2))
     near_rlp = _case_means([case for case in sweep if ad_between(case, 0.05, 0.2, True)], phi_of, "phi_slab")
     rows.append(
         compare(
             "3.1.rlp",
             "§3.1",
-            "RLP near Ad 0.1: phi at 0.05 ≤ Ad ≤ 0.2 (mean over cases)",
+            "RLP near Ad 0.1: φ at 0.05 ≤ Ad ≤ 0.2 (mean over cases)",
             0.55,
             _over_cases(near_rlp),
             BAND_TEXT_PHI,
@@ -473,7 +480,7 @@ def _regime_rows(index: CaseIndex) -> list[CheckRow]:
         compare(
             "3.1.rcp",
             "§3.1",
-            "RCP regime: phi at Ad ≤ 0.01 (mean over cases)",
+            "RCP regime: φ at Ad ≤ 0.01 (mean over cases)",
             0.64,
             _over_cases(rcp),
             BAND_TEXT_PHI,
@@ -487,7 +494,7 @@ def _regime_rows(index: CaseIndex) -> list[CheckRow]:
         compare(
             "eq10",
             "Eq. 10, Fig. 3",
-            "phi − (0.64 − 0.134 Ad^0.513), 0.01 < Ad < 20 (mean over cases)",
+            "φ − (0.64 − 0.134 Ad^0.513), 0.01 < Ad < 20 (mean over cases)",
             0.0,
             residual,
             BAND_TEXT_PHI,
@@ -606,7 +613,7 @@ def _gr_rows(index: CaseIndex) -> list[CheckRow]:
     rows = [
         _count_row(
             "3.3.loose.dip",
-            "phi < 0.3 (a, b): g < 1 just after the first peak",
+            "φ < 0.3 (a, b): g < 1 just after the first peak",
             "yes",
             loose,
             loose_cases,
@@ -619,7 +626,7 @@ def _gr_rows(index: CaseIndex) -> list[CheckRow]:
     row = compare(
         "3.3.loose.2d",
         "§3.3, Fig. 6",
-        "phi < 0.3 (a, b): second peak at 2 d",
+        "φ < 0.3 (a, b): second peak at 2 d",
         2.0,
         stat,
         BAND_PEAK,
@@ -633,7 +640,7 @@ def _gr_rows(index: CaseIndex) -> list[CheckRow]:
     rows.append(
         _count_row(
             "3.3.middle.no_dip",
-            "0.3 < phi < 0.55 (c, d, e): no g < 1 after the first peak",
+            "0.3 < φ < 0.55 (c, d, e): no g < 1 after the first peak",
             "yes",
             middle,
             middle_cases,

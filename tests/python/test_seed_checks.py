@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from adpack.analysis.forces import fit_exponents
+from adpack.analysis.rdf_features import features_of_gr
 from adpack.pipeline import AnalysisOptions, analyse_run
 from adpack.reproduction.runs import CaseKey
 from dump_text_writer import atoms_frame_text, local_frame_text, sphere_columns, synthetic_contacts
@@ -117,6 +118,11 @@ def test_each_row_is_the_mean_over_the_runs_of_its_case(table3_study, tmp_path):
     assert f"pooled {forces.size} forces" in rows["fig8.theta_n.density"]["note"]
     # the synthetic normal forces are gamma distributed with theta = 0.879: as counts per log bin, about one more
     assert rows["fig8.theta_n.logbin_counts"]["value"] > rows["fig8.theta_n.density"]["value"] + 0.5
+    # g(r): the detector on each run of g, counted
+    dips = sum(bool(features_of_gr(s["gr"]).dips_below_one) for s in g)
+    assert rows["3.3.dense.dip"]["adpack"] == f"{dips} of 2 runs"
+    assert rows["3.3.dense.dip"]["verdict"] == ("pass" if dips == 2 else "miss")
+    assert rows["3.3.middle.no_dip"]["verdict"] == "TBD"  # no run of c, d or e
     # §2.2: the largest dU of the four runs (0.01 seed)
     assert rows["2.2.dU"]["value"] == pytest.approx(0.02) and rows["2.2.dU"]["verdict"] == "pass"
     # the page keeps its own text and gets both tables

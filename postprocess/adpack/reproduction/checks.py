@@ -94,7 +94,9 @@ def _with_error(stat: Statistic, digits: int) -> str:
     return f"{stat.mean:.{digits}f}"
 
 
-def _tbd(row_id: str, source: str, quantity: str, paper: str, paper_value, band: str, runs: str, needs: str):
+def _tbd(
+    row_id: str, source: str, quantity: str, paper: str, paper_value: float | None, band: str, runs: str, needs: str
+) -> CheckRow:
     return CheckRow(
         row_id, source, quantity, paper, paper_value, None, None, None, "TBD", None, band, "TBD", runs, f"needs {needs}"
     )
@@ -326,7 +328,10 @@ def _speed_rows(index: CaseIndex) -> list[CheckRow]:
     ]
 
 
-def _case_means(cases: Sequence[Case], getter, quantity: str) -> list[tuple[Case, Statistic]]:
+Getter = Callable[[RunData], float | None]
+
+
+def _case_means(cases: Sequence[Case], getter: Getter, quantity: str) -> list[tuple[Case, Statistic]]:
     out = []
     for case in cases:
         stat = case.statistic(getter, quantity)
@@ -335,7 +340,10 @@ def _case_means(cases: Sequence[Case], getter, quantity: str) -> list[tuple[Case
     return out
 
 
-def _over_cases(pairs: Sequence[tuple[Case, Statistic]], transform=lambda case, mean: mean) -> Statistic | None:
+def _over_cases(
+    pairs: Sequence[tuple[Case, Statistic]],
+    transform: Callable[[Case, float], float] = lambda case, mean: mean,
+) -> Statistic | None:
     """Mean ± s.e. over cases of transform(case mean) (of one case: its own s.e.); n is the total number of seeds."""
     if not pairs:
         return None
@@ -395,7 +403,18 @@ def _floor_rows(index: CaseIndex) -> list[CheckRow]:
     return rows
 
 
-def _range_row(row_id, quantity, cases, getter, column, low, high, band, digits) -> CheckRow:
+def _range_row(
+    row_id: str,
+    quantity: str,
+    cases: Sequence[Case],
+    getter: Getter,
+    column: str,
+    low: float,
+    high: float,
+    band: float,
+    digits: int,
+) -> CheckRow:
+    """Whether every case mean lies in [low, high] (to the band), as the range of the case means."""
     pairs = _case_means(cases, getter, column)
     paper = f"{low:g}–{high:g}"
     if not pairs:
@@ -533,7 +552,16 @@ def _runs_of(index: CaseIndex, letters: Sequence[str]) -> tuple[list[RunData], l
     return runs, present
 
 
-def _count_row(row_id, quantity, paper, runs, present, flag, needs) -> CheckRow:
+def _count_row(
+    row_id: str,
+    quantity: str,
+    paper: str,
+    runs: Sequence[RunData],
+    present: Sequence[str],
+    flag: Callable[[RunData], bool | None],
+    needs: str,
+) -> CheckRow:
+    """How many runs show a g(r) feature: pass when all do."""
     flags = [flag(run) for run in runs]
     flags = [f for f in flags if f is not None]
     if not flags:
@@ -557,9 +585,11 @@ def _count_row(row_id, quantity, paper, runs, present, flag, needs) -> CheckRow:
     )
 
 
-def _peak_row(row_id, name, runs, present, needs) -> CheckRow:
+def _peak_row(
+    row_id: str, name: str, runs: Sequence[RunData], present: Sequence[str], needs: str, quantity: str
+) -> CheckRow:
+    """The mean position of the peak nearest one of the seed's distances: pass when every run has it, in band."""
     distance = SEED_PEAKS[name]
-    quantity = f"dense (f, g): peak at {name.replace('sqrt', '√')} d = {distance:.3f} d"
     if not runs:
         return _tbd(row_id, "§3.3, Fig. 6", quantity, f"{distance:.3f}", distance, f"±{BAND_PEAK:g} d", "table3", needs)
     found = [run.gr_features().nearest_peak.get(name) for run in runs]
@@ -593,6 +623,7 @@ def _peak_row(row_id, name, runs, present, needs) -> CheckRow:
         needs,
         note=f"found in {k} of {len(runs)} runs; cases {', '.join(present)}",
     )
+    row.band = f"±{BAND_PEAK:g} d"
     if k < len(runs):
         row.verdict = "miss"
     return row
@@ -603,10 +634,10 @@ def _gr_rows(index: CaseIndex) -> list[CheckRow]:
     middle, middle_cases = _runs_of(index, "cde")
     dense, dense_cases = _runs_of(index, "fg")
 
-    def dips(run):
+    def dips(run: RunData) -> bool | None:
         return run.gr_features().dips_below_one
 
-    def no_dip(run):
+    def no_dip(run: RunData) -> bool | None:
         value = run.gr_features().dips_below_one
         return None if value is None else not value
 
@@ -621,22 +652,11 @@ def _gr_rows(index: CaseIndex) -> list[CheckRow]:
             "runs of Table III a, b",
         ),
     ]
-    second = [run.gr_features().nearest_peak.get("2") for run in loose]
-    stat = statistic(second)
-    row = compare(
-        "3.3.loose.2d",
-        "§3.3, Fig. 6",
-        "φ < 0.3 (a, b): second peak at 2 d",
-        2.0,
-        stat,
-        BAND_PEAK,
-        "table3",
-        "runs of Table III a, b",
-        note=f"found in {sum(v is not None for v in second)} of {len(second)} runs" if second else "",
+    rows.append(
+        _peak_row(
+            "3.3.loose.2d", "2", loose, loose_cases, "runs of Table III a, b", "φ < 0.3 (a, b): second peak at 2 d"
+        )
     )
-    if stat is not None and any(v is None for v in second):
-        row.verdict = "miss"
-    rows.append(row)
     rows.append(
         _count_row(
             "3.3.middle.no_dip",
@@ -660,7 +680,8 @@ def _gr_rows(index: CaseIndex) -> list[CheckRow]:
         )
     )
     for name in ("sqrt3", "sqrt7", "sqrt13"):
-        rows.append(_peak_row(f"3.3.dense.{name}", name, dense, dense_cases, "runs of Table III f, g"))
+        quantity = f"dense (f, g): peak at {name.replace('sqrt', '√')} d = {SEED_PEAKS[name]:.3f} d"
+        rows.append(_peak_row(f"3.3.dense.{name}", name, dense, dense_cases, "runs of Table III f, g", quantity))
     return rows
 
 

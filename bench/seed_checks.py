@@ -16,13 +16,28 @@ outputs are built first and written atomically at the end: a bad input writes no
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
 from adpack.reproduction import checks, pooled, tables
 from adpack.reproduction.runs import AmbiguousCase, InputError, load_inputs
-from adpack.results_io import to_json_ready, write_csv_atomic, write_json_atomic, write_text_atomic
+from adpack.results_io import write_csv_atomic, write_json_atomic, write_text_atomic
+
+
+def _json_content(args: argparse.Namespace, index, rows: list) -> dict:
+    """Every row, and the Table III runs pooled by case (P(f) under both conventions, Z under each definition)."""
+    table3_runs = {}
+    for letter, preset_case in checks.table3_cases():
+        case = index.find(preset_case.rp, preset_case.U0, preset_case.w)
+        if case is not None and case.runs:
+            table3_runs[letter] = case.runs
+    return {
+        "inputs": [str(path) for path in args.inputs],
+        "n_runs": len(index.runs()),
+        "rows": [row.as_dict() for row in rows],
+        "table3": pooled.pooled_report(table3_runs, args.bootstrap) if table3_runs else {},
+        "studies": checks.STUDIES,
+    }
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -41,26 +56,13 @@ def main(argv: list[str] | None = None) -> int:
         index = load_inputs(args.inputs, args.reanalyse)
         rows = checks.evaluate(index, args.bootstrap)
         page = tables.updated_page(args.docs, rows, index) if args.docs else None
+        content = _json_content(args, index, rows) if args.json else None
     except (InputError, AmbiguousCase, ValueError, OSError) as exc:
         print(f"seed_checks: {exc}", file=sys.stderr)
         return 2
-    table = tables.checks_table(rows)
-    print(table)
-    if args.json:
-        runs = [run for case in index.cases for run in case.runs]
-        table3_runs = {}
-        for letter, preset_case in checks.table3_cases():
-            case = index.find(preset_case.rp, preset_case.U0, preset_case.w)
-            if case is not None and case.runs:
-                table3_runs[letter] = case.runs
-        content = {
-            "inputs": [str(path) for path in args.inputs],
-            "n_runs": len(runs),
-            "rows": [row.as_dict() for row in rows],
-            "table3": pooled.pooled_report(table3_runs, args.bootstrap) if table3_runs else {},
-            "studies": checks.STUDIES,
-        }
-        write_json_atomic(args.json, json.loads(json.dumps(to_json_ready(content))))
+    print(tables.checks_table(rows))
+    if content is not None:
+        write_json_atomic(args.json, content)
     if args.csv:
         header = list(rows[0].as_dict()) if rows else []
         write_csv_atomic(args.csv, header, [list(row.as_dict().values()) for row in rows])

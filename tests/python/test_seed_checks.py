@@ -187,3 +187,16 @@ def test_pooled_forces_groups_by_case_and_fits_both_conventions(table3_study, tm
 def test_a_case_key_needs_numbers():
     with pytest.raises(Exception, match="params rp = 'x' is not a number"):
         CaseKey.from_params({"rp": "x", "U0": 1, "w": 0.03})
+
+
+def test_runs_without_a_contact_dump_give_no_forces_but_every_other_row(tmp_path):
+    root = write_study(tmp_path / "study", {"a-Ad48": (1e-6, 0.5, 0.03)})
+    for folder in (root / "runs" / "a-Ad48").glob("seed-*"):
+        (folder / "final_contacts.dump").unlink()
+    out = tmp_path / "checks.json"
+    assert _bench("seed_checks").main([str(root), "--json", str(out), "--bootstrap", "0"]) == 0
+    content = json.loads(out.read_text())
+    rows = {row["id"]: row for row in content["rows"]}
+    assert rows["III.a.phi"]["seeds"] == 2 and rows["fig8.theta_n.density"]["verdict"] == "TBD"
+    assert rows["fig7.a"]["verdict"] == "TBD"  # no contacts, no attractive share
+    assert content["table3"]["a"]["n_runs_without_contacts"] == 2

@@ -751,7 +751,7 @@ def _share_rows(index: CaseIndex) -> list[CheckRow]:
 
 def _force_rows(index: CaseIndex, n_bootstrap: int) -> list[CheckRow]:
     runs, present = _runs_of(index, "abcdefg")
-    runs = [run for run in runs if run.summary.get("n_contacts")]
+    runs = [run for run in runs if run.has_contacts()]
     fits = pool_exponents(runs, n_bootstrap) if runs else {}
     rows = []
     for kind, (seed_theta, seed_beta) in SEED_EXPONENTS.items():

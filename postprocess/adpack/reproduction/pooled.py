@@ -124,7 +124,8 @@ def attractive_share(run: RunData) -> float | None:
 
 
 def pooled_report(groups: dict[str, Sequence[RunData]], n_bootstrap: int = DEFAULT_BOOTSTRAP) -> dict:
-    """For each named group of runs: the pooled exponents, Z over runs and the attractive share.
+    """For each named group of runs: the pooled exponents (of the runs with a contact dump), Z over runs and the
+    attractive share.
 
     Raises
     ------
@@ -136,10 +137,12 @@ def pooled_report(groups: dict[str, Sequence[RunData]], n_bootstrap: int = DEFAU
         if not runs:
             raise InputError(f"group {name}: no runs")
         share = statistic(attractive_share(run) for run in runs)
+        with_contacts = [run for run in runs if run.has_contacts()]
         report[name] = {
             "n_runs": len(runs),
+            "n_runs_without_contacts": len(runs) - len(with_contacts),
             "folders": [str(run.folder) for run in runs],
-            "exponents": {kind: fit.as_dict() for kind, fit in pool_exponents(runs, n_bootstrap).items()},
+            "exponents": {kind: fit.as_dict() for kind, fit in pool_exponents(with_contacts, n_bootstrap).items()},
             "Z_definitions": z_definitions_over_runs(runs),
             "attractive_share": asdict(share) if share else None,
         }

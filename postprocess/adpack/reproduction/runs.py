@@ -153,6 +153,10 @@ class RunData:
             self._gr_features = features_of_gr(self.summary.get("gr", {}))
         return self._gr_features
 
+    def has_contacts(self) -> bool:
+        """Whether the run folder holds a contact dump (the forces and the network Z need one)."""
+        return find_dump(self.folder, "final_contacts.dump", "*contacts*.dump") is not None
+
     def normalised_forces(self) -> dict[str, np.ndarray]:
         """f = |F| / <|F|> of the live contacts, normal and tangential (each by its own mean), from the dump.
 

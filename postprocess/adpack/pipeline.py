@@ -24,8 +24,10 @@ from .analysis.coordination import (
     network_coordination,
     slab_selection,
 )
+from .analysis.coordination_definitions import ZDefinitions, z_definitions
 from .analysis.deposit import DepositCheck, check_deposit
 from .analysis.forces import DEFAULT_LARGE_RANGE, DEFAULT_SMALL_RANGE, ForceAnalysis, analyse_contact_forces
+from .analysis.logbin_counts import LogBinCountAnalysis, analyse_logbin_counts
 from .analysis.packing import PackingResult, analyse_packing
 from .analysis.rdf import RDFResult, radial_distribution
 from .analysis.sizes import SizeStatistics, is_polydisperse, size_statistics
@@ -97,6 +99,11 @@ class RunAnalysis:
         The radius distribution and Z per size class, for spheres of unequal radii (None if all are equal).
     deposit : DepositCheck or None
         Whether the packing is a floor deposit the slab can measure (:mod:`adpack.analysis.deposit`).
+    z_definitions : ZDefinitions or None
+        Z under each reading of the seed's definition (:mod:`adpack.analysis.coordination_definitions`).
+    forces_logbin_counts : LogBinCountAnalysis or None
+        P(f) as counts per logarithmic bin and its exponents (:mod:`adpack.analysis.logbin_counts`), with a
+        contact dump.
     """
 
     atoms_path: str
@@ -120,6 +127,8 @@ class RunAnalysis:
     forces: ForceAnalysis | None = None
     sizes: SizeStatistics | None = None
     deposit: DepositCheck | None = None
+    z_definitions: ZDefinitions | None = None
+    forces_logbin_counts: LogBinCountAnalysis | None = None
 
     @property
     def warnings(self) -> list[str]:
@@ -245,6 +254,10 @@ def analyse_run(
         run.forces = analyse_contact_forces(
             run.contacts, options.small_force_range, options.large_force_range, options.n_bootstrap, options.seed
         )
+        run.forces_logbin_counts = analyse_logbin_counts(
+            run.contacts, options.small_force_range, options.large_force_range
+        )
+    run.z_definitions = z_definitions(frame, in_slab, z_geometric, run.z_network, options.contact_tolerance)
     if is_polydisperse(frame.radii):
         run.sizes = size_statistics(frame.radii, z_geometric, in_slab, run.z_network)
     return run

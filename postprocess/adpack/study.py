@@ -615,10 +615,20 @@ def _tool_arguments(lmp: Path | None, plugin: Path | None) -> list[str]:
     return argv
 
 
+def plan_argument_lists(jobs: Iterable[Job], lmp: Path | None = None, plugin: Path | None = None) -> list[list[str]]:
+    """The ``adpack run deposition ... --out FOLDER`` command of each job, program first."""
+    program = adpack_executable()
+    return [[program, *job.run_arguments(), *_tool_arguments(lmp, plugin)] for job in jobs]
+
+
 def plan_commands(jobs: Iterable[Job], lmp: Path | None = None, plugin: Path | None = None) -> list[str]:
     """One shell-quoted ``adpack run deposition ... --out FOLDER`` line per job."""
-    program = adpack_executable()
-    return [shlex.join([program, *job.run_arguments(), *_tool_arguments(lmp, plugin)]) for job in jobs]
+    return [shlex.join(argv) for argv in plan_argument_lists(jobs, lmp, plugin)]
+
+
+def job_spheres(job: Job) -> int:
+    """N of a job's deposition (its own value, else the deck's default)."""
+    return int(job.assignments.get("N", scenes.deck_variables(SCENE)["N"]))
 
 
 def check_bounds(jobs: Iterable[Job]) -> None:

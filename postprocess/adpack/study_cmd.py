@@ -24,7 +24,7 @@ import os
 import sys
 from pathlib import Path
 
-from . import study
+from . import study, study_plan
 from .interrupts import Interrupted, SignalForwarder
 from .pipeline import AnalysisOptions
 
@@ -62,8 +62,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--plan",
-        action="store_true",
-        help="print one `adpack run` command per pending run and exit (nothing is created)",
+        nargs="?",
+        const="commands",
+        choices=("commands", "slurm"),
+        default=None,
+        help="commands (the default): print one `adpack run` command per pending run and exit (nothing is "
+        "created); slurm: write them with --np K as a Slurm job array, OUT/plan/jobs.txt and OUT/plan/study.slurm",
+    )
+    parser.add_argument(
+        "--ranks",
+        type=int,
+        default=None,
+        metavar="K",
+        help="--plan slurm: MPI ranks per run (default: one per 16 000 spheres, at least 1; docs/performance.md)",
     )
     parser.add_argument(
         "--collect",
@@ -144,6 +155,20 @@ def _run(args: argparse.Namespace, forwarder: SignalForwarder) -> int:
             f"run the same adpack study command with --out {Path(out).absolute()} to analyse and summarise them",
             file=sys.stderr,
         )
+        if args.plan == "slurm":
+            if not jobs:
+                print("adpack study --plan slurm: no pending runs", file=sys.stderr)
+                return 0
+            if args.ranks is not None and args.ranks < 1:
+                raise study.StudyError(f"--ranks {args.ranks}: must be >= 1")
+            script, ranks = study_plan.write_slurm_plan(
+                study.plan_argument_lists(jobs, args.lmp, args.plugin),
+                [study.job_spheres(job) for job in jobs],
+                Path(out).absolute() / "plan",
+                args.ranks,
+            )
+            print(f"adpack study --plan slurm: {len(jobs)} runs on {ranks} rank(s) each; submit with: sbatch {script}")
+            return 0
         for line in study.plan_commands(jobs, args.lmp, args.plugin):
             print(line)
         return 0

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from adpack import cli, study
+from adpack import cli, study, study_plan
 from adpack.analysis.adhesion import SEED_TABLE_III
 from adpack.pipeline import AnalysisOptions
 from dump_text_writer import atoms_frame_text, local_frame_text, sphere_columns, synthetic_contacts
@@ -690,3 +690,30 @@ def test_a_signal_stops_the_study_after_its_running_runs_and_starts_no_new_one(t
         stopped.value
     )
     assert not (out / "study.csv").exists()
+
+
+# --- --plan slurm (issue 27 item 5) -----------------------------------------------------------------------------
+
+
+def test_ranks_follow_the_size_of_the_deposition():
+    assert study_plan.ranks_for(1000) == 1 and study_plan.ranks_for(16000) == 1
+    assert study_plan.ranks_for(64000) == 4 and study_plan.ranks_for(100000) == 6
+    assert study_plan.ranks_for(10**9, most=8) == 8
+
+
+def test_plan_slurm_writes_a_job_array_of_the_pending_runs(tmp_path, capsys):
+    out = tmp_path / "study"
+    assert run_cli("--case", "1e-6,0.5,0.03", "--case", "5e-6,0.5,0.03", "--seeds", "2", "--N", "64000",
+                   "--L_rp", "160", "--plan", "slurm", "--out", str(out)) == 0  # fmt: skip
+    script = (out / "plan" / "study.slurm").read_text()
+    jobs = (out / "plan" / "jobs.txt").read_text().splitlines()
+    assert len(jobs) == 4 and all(line.endswith("--np 4") for line in jobs)  # 64 000 spheres: 4 ranks
+    assert "#SBATCH --array=1-4" in script and "#SBATCH --ntasks=4" in script
+    assert all("--N 64000" in line and "run deposition --out" in line for line in jobs)
+    assert "sbatch" in capsys.readouterr().out
+    assert not (out / "runs").exists()  # nothing run
+    # --ranks fixes K
+    assert run_cli("--case", "1e-6,0.5,0.03", "--seeds", "1", "--plan", "slurm", "--ranks", "3",
+                   "--out", str(tmp_path / "other")) == 0  # fmt: skip
+    assert (tmp_path / "other" / "plan" / "jobs.txt").read_text().strip().endswith("--np 3")
+    assert "#SBATCH --ntasks=3" in (tmp_path / "other" / "plan" / "study.slurm").read_text()

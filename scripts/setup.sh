@@ -125,17 +125,53 @@ else
 fi
 grep -q "$lammps_date" "$lammps_src/version.h" || echo "adpack setup: warning: $lammps_src is not LAMMPS $lammps_date" >&2
 
-# 3. LAMMPS build (cached, keyed by version and options) ------------------------
+# 3. Python package (in the background while LAMMPS builds; waited for in 5) ----------------------
+# The exact versions the tests were made with (postprocess/constraints.txt, pip -c). A change to the package's
+# dependencies or to the pins rebuilds .venv from scratch, so that it holds exactly the pinned set.
+# ADPACK_UNPINNED=1 installs the newest versions pyproject.toml admits instead (scripts/update_python_lock.sh).
+# It needs neither LAMMPS nor the compilers, so it runs while LAMMPS builds (about 30 s of a cold setup).
+make_venv() {
+  stamp=$here/.venv/.adpack-installed
+  constraints=$here/postprocess/constraints.txt
+  if [ "${ADPACK_UNPINNED:-0}" = 1 ]; then
+    pins=()
+    want=unpinned-$(sha256sum "$here/postprocess/pyproject.toml" | cut -c1-16)
+  else
+    pins=(-c "$constraints")
+    want=$(cat "$here/postprocess/pyproject.toml" "$constraints" | sha256sum | cut -c1-16)
+  fi
+  if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
+    [ -d "$here/.venv" ] && echo "adpack setup: the Python pins or dependencies changed: rebuilding .venv"
+    rm -rf "$here/.venv"
+    python3 -m venv "$here/.venv"
+    "$here/.venv/bin/pip" install -q "${pins[@]}" --upgrade pip > "$cache/pip.log" 2>&1 \
+      || { tail -30 "$cache/pip.log" >&2; false; }
+    "$here/.venv/bin/pip" install -q "${pins[@]}" -e "$here/postprocess[test,dev]" >> "$cache/pip.log" 2>&1 \
+      || { tail -30 "$cache/pip.log" >&2; false; }
+    "$here/.venv/bin/python" -c "import adpack, MDAnalysis, scipy, matplotlib"
+    echo "$want" > "$stamp"
+  fi
+}
+make_venv &
+venv_pid=$!
+
+# 4. LAMMPS build (cached, keyed by version and options) ------------------------
 step="lammps build"
+# The sources a run does not spend its steps in are compiled at -O1 (scripts/lammps_cold_sources.cmake says
+# which and why: it keeps a fresh machine's main.sh inside 6 minutes); its content, not its path, is part of
+# the key, so that every checkout shares the cached build.
+cold_sources=$here/scripts/lammps_cold_sources.cmake
 lammps_options=(-DPKG_GRANULAR=on -DPKG_PLUGIN=on -DBUILD_MPI=on -DBUILD_SHARED_LIBS=on
                 -DBUILD_OMP=off -DCMAKE_BUILD_TYPE=Release -DLAMMPS_EXCEPTIONS=on)
-key=$( (grep LAMMPS_VERSION "$lammps_src/version.h"; echo "$lammps_src"; printf '%s\n' "${lammps_options[@]}") | sha256sum | cut -c1-12)
+key=$( (grep LAMMPS_VERSION "$lammps_src/version.h"; echo "$lammps_src"; printf '%s\n' "${lammps_options[@]}"
+        cat "$cold_sources") | sha256sum | cut -c1-12)
 lammps_build=$cache/lammps-build-$key
 lammps_log=$lammps_build.log
 if [ ! -f "$lammps_build/.complete" ]; then
   echo "adpack setup: building LAMMPS $lammps_date in $lammps_build (about 4 minutes on 2 cores)"
   rm -rf "$lammps_build"
   if ! { cmake -S "$lammps_src/../cmake" -B "$lammps_build" -G Ninja "${lammps_options[@]}" \
+             -DCMAKE_PROJECT_INCLUDE="$cold_sources" \
          && cmake --build "$lammps_build" -j "$jobs"; } > "$lammps_log" 2>&1; then
     tail -30 "$lammps_log" >&2
     rm -rf "$lammps_build"
@@ -144,33 +180,11 @@ if [ ! -f "$lammps_build/.complete" ]; then
   touch "$lammps_build/.complete"
 fi
 
-# 4. Python package ----------------------------------------------------------------
-# The exact versions the tests were made with (postprocess/constraints.txt, pip -c). A change to the package's
-# dependencies or to the pins rebuilds .venv from scratch, so that it holds exactly the pinned set.
-# ADPACK_UNPINNED=1 installs the newest versions pyproject.toml admits instead (scripts/update_python_lock.sh).
+# 5. Python package: wait for 3 -----------------------------------------------------------
 step="python venv"
-stamp=$here/.venv/.adpack-installed
-constraints=$here/postprocess/constraints.txt
-if [ "${ADPACK_UNPINNED:-0}" = 1 ]; then
-  pins=()
-  want=unpinned-$(sha256sum "$here/postprocess/pyproject.toml" | cut -c1-16)
-else
-  pins=(-c "$constraints")
-  want=$(cat "$here/postprocess/pyproject.toml" "$constraints" | sha256sum | cut -c1-16)
-fi
-if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
-  [ -d "$here/.venv" ] && echo "adpack setup: the Python pins or dependencies changed: rebuilding .venv"
-  rm -rf "$here/.venv"
-  python3 -m venv "$here/.venv"
-  "$here/.venv/bin/pip" install -q "${pins[@]}" --upgrade pip > "$cache/pip.log" 2>&1 \
-    || { tail -30 "$cache/pip.log" >&2; false; }
-  "$here/.venv/bin/pip" install -q "${pins[@]}" -e "$here/postprocess[test,dev]" >> "$cache/pip.log" 2>&1 \
-    || { tail -30 "$cache/pip.log" >&2; false; }
-  "$here/.venv/bin/python" -c "import adpack, MDAnalysis, scipy, matplotlib"
-  echo "$want" > "$stamp"
-fi
+wait "$venv_pid"
 
-# 5. adpack plugin and core tests ------------------------------------------------
+# 6. adpack plugin and core tests ------------------------------------------------
 step="adpack build"
 # The core unit tests do not depend on LAMMPS: built once, with the pinned version.
 core_tests=ON
@@ -182,7 +196,7 @@ cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DADPACK_BUILD_
 cmake --build "$build" -j "$jobs" >> "$build/adpack-build.log" 2>&1 || { tail -40 "$build/adpack-build.log" >&2; false; }
 [ -x "$build/lmp" ] || { echo "$build_dir/lmp was not created" >&2; false; }
 
-# 6. LIGGGHTS 3.8.0 with the jkr/marshall models (scripts/setup_liggghts.sh; cached) -------------------
+# 7. LIGGGHTS 3.8.0 with the jkr/marshall models (scripts/setup_liggghts.sh; cached) -------------------
 # Only when asked (ADPACK_LIGGGHTS=1: scripts/test.sh does; `adpack run --engine liggghts` builds it on first
 # use): the main job runs in LAMMPS and need not wait for it.
 if [ "$lammps_version" = "$pinned_lammps" ] && [ "${ADPACK_LIGGGHTS:-0}" = 1 ]; then

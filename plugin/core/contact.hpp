@@ -1,4 +1,5 @@
-// adpack core: one contact, one time step — the assembly of physics.md §8 (everything an adapter needs).
+// adpack core: one contact, one time step — the assembly of physics.md §8 (everything an adapter needs), and
+// with Fx::events the onset and break inside the step (events.hpp).
 // Pure function of the contact's geometry, velocities, pair constants and history; no heap, no virtuals.
 #pragma once
 
@@ -7,6 +8,7 @@
 #include "core/constants.hpp"
 #include "core/damping.hpp"
 #include "core/effects.hpp"
+#include "core/events.hpp"
 #include "core/jkr.hpp"
 #include "core/material.hpp"
 #include "core/rolling.hpp"
@@ -71,16 +73,222 @@ inline void store_vec3(double* h, const Vec3& v) {
   h[1] = v.y;
   h[2] = v.z;
 }
+
+// Where one evaluation of the law stands. Between events it is the host's own state; on the step of an
+// onset or a break (physics.md (3.3)-(3.5)) the law is evaluated at a quadrature point of the step while the
+// geometry (normal, lever arms of D6) stays the host's, so that Newton's third law and the angular momentum
+// of the pair hold as they do on every other step.
+struct LawPoint {
+  double overlap;        // δ of (2.1)-(2.9), (4.2) and (5.5)
+  double spring_dt;      // the springs' increment v dt; 0: the stored springs as they are
+  bool advancing;        // inside a step (the host gives half-step velocities): (4.5) and the stores apply
+  bool rate_known;       // the history holds (4.5)'s rate of the last step (not for a new contact)
+  double impulse_scale;  // the applied force and torques are this times the law's: (3.3)
+};
+
+// The law of a contact that is alive at `at` (§8 items 2-5): JKR or Hertz (D7), damping, sliding, rolling,
+// twisting, and the output. The JKR root starts from the stored one ((2.8); (2.7) for a zero start).
+template <class Fx>
+[[gnu::always_inline]] inline ContactOutput live_contact(const ContactInput& in, const PairParameters& p,
+                                                         const ContactRules& rules, double* history, bool jkr,
+                                                         double delta_C_cubed, const LawPoint& at) {
+  const double delta = at.overlap;
+  const double dt = at.spring_dt;
+  const double R = in.effective_radius;
+  // §2 / D7: contact radius a, elastic normal force F_ne, sliding limit F_crit (5.5), and the
+  // adhesive part 4 F_C x^{3/2} of F_ne, which is the rolling stiffness (6.4) (0 in the Hertz branch).
+  double a = 0.0, F_ne = 0.0, F_crit = 0.0, F_C = 0.0, F_adhesive = 0.0;
+  if (Fx::adhesion && jkr) {  // (jkr is false without Fx::adhesion; said so for the compiler, which sees no root slot)
+    // u = sqrt(a) by (2.8) from last step's root, else (2.7); the adhesive term in u is
+    // 2 sqrt(2π w E) u³ (no square root; both constants are the pair's, derive_constants)
+    double u = jkr_root_from_previous(delta, p.jkr_c, R, history[Fx::root_slot]);
+    if (!(u > 0.0)) u = std::sqrt(jkr_contact_radius(delta, delta_C_cubed, R));
+    if (at.advancing) history[Fx::root_slot] = u;
+    a = u * u;
+    F_adhesive = 2.0 * p.root_2piwE * a * u;                         // sqrt(8π w E a³) = 4 F_C x^{3/2}
+    F_ne = (4.0 / 3.0) * p.E_eff * a * (delta - 0.5 * p.jkr_c * u);  // (2.1) as (2.9): no division by R
+    F_C = 1.5 * pi * p.w * R;                                        // (2.3)
+    F_crit = critical_sliding_force(p.mu, F_ne, F_C);                // (5.5)
+  } else {
+    a = hertz_contact_radius(R, delta);
+    F_ne = hertz_force(p.E_eff, a, delta);
+    F_crit = critical_sliding_force_hertz(p.mu, F_ne);
+  }
+
+  const Vec3& n = in.normal;
+  const double scale = at.impulse_scale;
+  // §4: η_N = α sqrt(m* k_N), k_N = (4/3) E a (D2); η = 0 everywhere when damping is off.
+  double eta_N = 0.0;
+  double F_N = F_ne;
+  if constexpr (Fx::damping) {
+    eta_N = normal_damping_coefficient(p.alpha, in.effective_mass, normal_stiffness(p.E_eff, a));
+    const double rate = dot(in.relative_velocity, n);  // δ̇ (1.8)
+    if constexpr (Fx::events) {
+      if (at.advancing) {  // (4.5): the rate at the force's time, not half a step behind it
+        const double inverse_mass = 1.0 / in.effective_mass;
+        const double kappa = 0.5 * eta_N * in.dt * inverse_mass;
+        const double others = at.rate_known ? 0.5 * (rate - history[Fx::rate_slot]) : 0.0;
+        F_N = centred_damping_force(F_ne, eta_N, rate + others, kappa);
+        history[Fx::rate_slot] = rate - in.dt * scale * F_N * inverse_mass;
+      } else {
+        F_N += normal_damping_force(eta_N, rate);  // setup, single(): the host's velocities are the step's
+      }
+    } else {
+      F_N += normal_damping_force(eta_N, rate);  // (1.9), (4.1)
+    }
+  }
+  Vec3 force = n * (-F_N);  // (1.9): force on i = -F_N n
+  Vec3 torque_i{0.0, 0.0, 0.0}, torque_j{0.0, 0.0, 0.0};
+  // the springs' magnitudes and limits for single() and mobilisation(); 0 where an effect is off
+  double tangential_force = 0.0, sliding_limit = 0.0;
+  double rolling_torque_magnitude = 0.0, rolling_limit = 0.0, rolling_spring_torque = 0.0;
+  double twisting_torque_magnitude = 0.0, twisting_limit = 0.0;
+
+  if constexpr (Fx::sliding) {
+    const double lever_i = in.radius_i - 0.5 * in.overlap;  // D6, of the host's geometry
+    const double lever_j = in.radius_j - 0.5 * in.overlap;
+    const Vec3 slip = sliding_velocity(in.relative_velocity, n, lever_i, lever_j, in.omega_i, in.omega_j);
+    Vec3 spring = detail::load_vec3(history + Fx::sliding_slot);
+    const SlidingForce sliding = sliding_force(spring, slip, n, tangential_stiffness(p.G_eff, a),
+                                               tangential_damping_coefficient(eta_N), F_crit, dt);
+    const Vec3& F_S = sliding.force;
+    if (at.advancing) detail::store_vec3(history + Fx::sliding_slot, spring);
+    force += F_S;
+    const Vec3 n_cross_F = cross(n, F_S);  // §5: M_i = l_i n × F_S, M_j = l_j n × F_S (force on j is -F_S)
+    torque_i += n_cross_F * lever_i;
+    torque_j += n_cross_F * lever_j;
+    tangential_force = sliding.magnitude;
+    sliding_limit = F_crit;
+  }
+
+  // Rolling resistance exists only in the JKR branch: k_R = 4 F_C x^{3/2} (6.4) is 0 in the Hertz branch (D7),
+  // where the spring would carry no torque, no damping (6.8) and no limit. Skipping it there (w = 0 pairs of a
+  // mixed scene, adhesion off) leaves every force and torque as it was; the spring's slots are held at 0.
+  if constexpr (Fx::rolling) {
+    if (Fx::adhesion && jkr) {
+      const double k_R = F_adhesive * rules.rolling_stiffness_factor;  // (6.4): 4 F_C x^{3/2}
+      Vec3 spring = detail::load_vec3(history + Fx::rolling_slot);
+      const Vec3 v_L = rolling_velocity(R, in.omega_i, in.omega_j, n);
+      const double xi_crit = critical_rolling_displacement(p.theta, R);
+      RollingTorque rolling;
+      if constexpr (Fx::rolling_damping) {
+        const double eta_R = rolling_damping_coefficient(rules.rolling_damping_ratio, k_R, in.effective_inertia, R);
+        rolling = damped_rolling_torque(spring, v_L, n, k_R, eta_R, xi_crit, dt);
+      } else {
+        rolling = rolling_torque(spring, v_L, n, k_R, xi_crit, dt);
+      }
+      const Vec3& M_R = rolling.torque_i;
+      if (at.advancing) detail::store_vec3(history + Fx::rolling_slot, spring);
+      torque_i += M_R;  // (6.7): M_R,j = -M_R,i
+      torque_j -= M_R;
+      rolling_torque_magnitude = rolling.magnitude;
+      rolling_limit = k_R * xi_crit;
+      rolling_spring_torque = rolling.spring_torque;
+    } else if (at.advancing) {
+      detail::store_vec3(history + Fx::rolling_slot, Vec3{0.0, 0.0, 0.0});  // a Hertz contact has no spring
+    }
+  }
+
+  if constexpr (Fx::twisting) {
+    const double eta_Q = twisting_damping_coefficient(tangential_damping_coefficient(eta_N), a);  // (7.3)
+    double spring = history[Fx::twisting_slot];
+    const double M_t_crit = critical_twisting_torque(rules.twist_coeff, a, F_crit);
+    const double M_t =
+        twisting_torque(spring, twisting_rate(in.omega_i, in.omega_j, n),
+                        twisting_stiffness(p.G_eff, a) * rules.twisting_stiffness_factor, eta_Q, M_t_crit, dt);
+    if (at.advancing) history[Fx::twisting_slot] = spring;
+    torque_i += n * M_t;  // (7.2): torque on i = M_t n, on j = -M_t n
+    torque_j -= n * M_t;
+    twisting_torque_magnitude = std::fabs(M_t);
+    twisting_limit = M_t_crit;
+  }
+
+  ContactOutput out;
+  out.touching = true;
+  out.force_i = force * scale;  // scale is 1 (and folded away) except on the step of an onset (3.3)
+  out.torque_i = torque_i * scale;
+  out.torque_j = torque_j * scale;
+  out.normal_force = F_N;
+  out.elastic_normal_force = F_ne;
+  out.tangential_force = tangential_force;
+  out.rolling_torque = rolling_torque_magnitude;
+  out.twisting_torque = twisting_torque_magnitude;
+  out.contact_radius = a;
+  out.overlap = in.overlap;
+  out.state = in.overlap >= 0.0 ? 1 : 2;
+  out.sliding_limit = sliding_limit;
+  out.rolling_limit = rolling_limit;
+  out.rolling_spring_torque = rolling_spring_torque;
+  out.twisting_limit = twisting_limit;
+  return out;
+}
+
+// (3.3): a pair that was not in contact and is now at 0 <= δ < δ̇ Δt touched at the fraction
+// φ = δ / (δ̇ Δt) of the last drift before now (the host's δ̇ is that drift's rate). The step applies the
+// contact's impulse from the touch to the end of the step's half (t + Δt/2): (φ + 1/2) Δt times the law at
+// the quadrature point θ (δ + δ̇ Δt/2) of that stretch, and the springs start with φ Δt of motion.
+template <class Fx>
+[[gnu::noinline]] ContactOutput contact_onset(const ContactInput& in, const PairParameters& p,
+                                              const ContactRules& rules, double* history, bool jkr,
+                                              double delta_C_cubed, double rate_dt) {
+  const double phi = in.overlap / rate_dt;
+  const double theta = jkr ? onset_point_jkr : onset_point_hertz;
+  const LawPoint at{theta * (in.overlap + 0.5 * rate_dt), phi * in.dt, true, false, phi + 0.5};
+  return live_contact<Fx>(in, p, rules, history, jkr, delta_C_cubed, at);
+}
+
+// (3.4), (3.5): a live contact that is now at or beyond its break overlap δ_b while the last step's overlap
+// δ - δ̇ Δt was above it broke inside the step. The contact's impulse from the start of the last step's
+// second half to the break is integrated under the force law's local shape (3.4) and what the last step
+// applied for that stretch is taken back: F = (λ - μ) F(δ_b) + (μ - 1) F(δ_prev), two evaluations of the
+// law on copies of the history (the springs of the last step, advanced to the break for F(δ_b)). The
+// history is then zeroed as at any break (3.2). Returns false (nothing applied) where the linear estimate
+// puts the last step beyond δ_b too (no crossing in this step).
+template <class Fx>
+[[gnu::noinline]] bool contact_break(const ContactInput& in, const PairParameters& p, const ContactRules& rules,
+                                     const double* history, bool jkr, double delta_C_cubed, ContactOutput& out) {
+  const double travel = -dot(in.relative_velocity, in.normal) * in.dt;  // |δ̇| Δt of a separating pair
+  const BreakPoint point = break_point(jkr, delta_C_cubed, rules.break_rule);
+  const double previous = in.overlap + travel;    // δ of the last step
+  const double above = previous - point.overlap;  // D of (3.4)
+  if (!(travel > 0.0) || !(above > 0.0)) return false;
+  const BreakWeights w = break_weights(above, travel, point.exponent);
+  double h_prev[max_history_size] = {}, h_break[max_history_size] = {};
+  for (int k = 0; k < Fx::history_size; ++k) h_prev[k] = h_break[k] = history[k];
+  if constexpr (Fx::adhesion) h_break[Fx::root_slot] = 0.0;  // (2.7) at δ_b: Newton has no slope at -δ_C
+  const ContactOutput before =
+      live_contact<Fx>(in, p, rules, h_prev, jkr, delta_C_cubed, LawPoint{previous, 0.0, true, true, 1.0});
+  ContactOutput result{};
+  result.overlap = in.overlap;
+  result.force_i = before.force_i * w.previous;
+  result.torque_i = before.torque_i * w.previous;
+  result.torque_j = before.torque_j * w.previous;
+  if (jkr) {  // the Hertz law vanishes at its break point δ_b = 0 (a = 0)
+    const LawPoint at_break{point.overlap, in.dt * above / travel, true, true, 1.0};
+    const ContactOutput broken = live_contact<Fx>(in, p, rules, h_break, jkr, delta_C_cubed, at_break);
+    result.force_i += broken.force_i * w.at_break;
+    result.torque_i += broken.torque_i * w.at_break;
+    result.torque_j += broken.torque_j * w.at_break;
+  }
+  out = result;
+  return true;
+}
 }  // namespace detail
 
 // One contact, one step (§8). `history` holds Fx::history_size doubles, all zero for a new pair;
 // in.was_touching is the host's flag of the pair, which it sets to out.touching when it advances.
 // - not touching and δ < 0: all-zero output, history untouched (the cheap early out, (3.1));
-// - touching and δ <= break_overlap: history zeroed, zero force, touching = false ((3.2), D1);
+// - touching and δ <= break_overlap: history zeroed, touching = false ((3.2), D1); with Fx::events the
+//   step's share of the contact's impulse up to the break (3.4) is still returned as force and torques
+//   (the host adds them as for a live contact), else zero force;
 // - Fx::adhesion false or w == 0: Hertz branch D7, contact only for δ > 0;
+// - Fx::events: an onset inside the step applies its share (3.3), and the normal damping takes the rate at the
+//   force's time (4.5); the applied force and torques of an event step are its impulse over Δt, the other
+//   outputs the law's at the event's quadrature point;
 // - update_history = false: the force of the stored springs (no v dt increment) and the history left
 //   as it was — what a host needs for single() (the force applied last step) and for the force
-//   evaluation at the start of a run, which must not advance the springs (LAMMPS setup, restarts).
+//   evaluation at the start of a run, which must not advance the springs (LAMMPS setup, restarts). The
+//   velocities are then the step's own (full-step), and no event is resolved (there is no last drift).
 template <class Fx>
 ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, const ContactRules& rules,
                               double* history, bool update_history = true) {
@@ -104,9 +312,6 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
     }
   }
 
-  // §2 / D7: contact radius a, elastic normal force F_ne, sliding limit F_crit (5.5), and the
-  // adhesive part 4 F_C x^{3/2} of F_ne, which is the rolling stiffness (6.4) (0 in the Hertz branch).
-  double a = 0.0, F_ne = 0.0, F_crit = 0.0, F_C = 0.0, F_adhesive = 0.0;
   bool alive;
   if (jkr) {
     // No cube root for a contact that was alive last step ((2.8)), one for a new one ((2.7) in its
@@ -118,124 +323,26 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
       constexpr double pulloff_cubed = 1.0 / 9.0;  // (3^{-2/3})³ of D1's pulloff overlap
       alive = delta_cubed > -delta_C_cubed * (rules.break_rule == BreakRule::neck ? 1.0 : pulloff_cubed);
     }
-    if (alive) {  // here δ > -δ_C: the clamp ov >= -1 of (2.7) holds
-      // u = sqrt(a) by (2.8) from last step's root, else (2.7); the adhesive term in u is
-      // 2 sqrt(2π w E) u³ (no square root; both constants are the pair's, derive_constants)
-      double u = jkr_root_from_previous(delta, p.jkr_c, R, history[Fx::root_slot]);
-      if (!(u > 0.0)) u = std::sqrt(jkr_contact_radius(delta, delta_C_cubed, R));
-      if (update_history) history[Fx::root_slot] = u;
-      a = u * u;
-      F_adhesive = 2.0 * p.root_2piwE * a * u;                         // sqrt(8π w E a³) = 4 F_C x^{3/2}
-      F_ne = (4.0 / 3.0) * p.E_eff * a * (delta - 0.5 * p.jkr_c * u);  // (2.1) as (2.9): no division by R
-      F_C = 1.5 * pi * p.w * R;                                        // (2.3)
-      F_crit = critical_sliding_force(p.mu, F_ne, F_C);                // (5.5)
-    }
   } else {
     alive = delta > 0.0;  // D7
-    if (alive) {
-      a = hertz_contact_radius(R, delta);
-      F_ne = hertz_force(p.E_eff, a, delta);
-      F_crit = critical_sliding_force_hertz(p.mu, F_ne);
-    }
   }
   if (!alive) {  // (3.2): the contact is deleted with all its history
+    ContactOutput out{};
+    if constexpr (Fx::events)
+      if (was_touching && update_history) detail::contact_break<Fx>(in, p, rules, history, jkr, delta_C_cubed, out);
     if (was_touching && update_history)
       for (int k = 0; k < Fx::history_size; ++k) history[k] = 0.0;
-    return ContactOutput{};
+    return out;
   }
-
-  const Vec3& n = in.normal;
-  // §4: η_N = α sqrt(m* k_N), k_N = (4/3) E a (D2); η = 0 everywhere when damping is off.
-  double eta_N = 0.0;
-  double F_N = F_ne;
-  if constexpr (Fx::damping) {
-    eta_N = normal_damping_coefficient(p.alpha, in.effective_mass, normal_stiffness(p.E_eff, a));
-    F_N += normal_damping_force(eta_N, dot(in.relative_velocity, n));  // (1.9), (4.1)
-  }
-  Vec3 force = n * (-F_N);  // (1.9): force on i = -F_N n
-  Vec3 torque_i{0.0, 0.0, 0.0}, torque_j{0.0, 0.0, 0.0};
-  // the springs' magnitudes and limits for single() and mobilisation(); 0 where an effect is off
-  double tangential_force = 0.0, sliding_limit = 0.0;
-  double rolling_torque_magnitude = 0.0, rolling_limit = 0.0, rolling_spring_torque = 0.0;
-  double twisting_torque_magnitude = 0.0, twisting_limit = 0.0;
-
-  if constexpr (Fx::sliding) {
-    const double lever_i = in.radius_i - 0.5 * delta;  // D6
-    const double lever_j = in.radius_j - 0.5 * delta;
-    const Vec3 slip = sliding_velocity(in.relative_velocity, n, lever_i, lever_j, in.omega_i, in.omega_j);
-    Vec3 spring = detail::load_vec3(history + Fx::sliding_slot);
-    const SlidingForce sliding = sliding_force(spring, slip, n, tangential_stiffness(p.G_eff, a),
-                                               tangential_damping_coefficient(eta_N), F_crit, dt);
-    const Vec3& F_S = sliding.force;
-    if (update_history) detail::store_vec3(history + Fx::sliding_slot, spring);
-    force += F_S;
-    const Vec3 n_cross_F = cross(n, F_S);  // §5: M_i = l_i n × F_S, M_j = l_j n × F_S (force on j is -F_S)
-    torque_i += n_cross_F * lever_i;
-    torque_j += n_cross_F * lever_j;
-    tangential_force = sliding.magnitude;
-    sliding_limit = F_crit;
-  }
-
-  // Rolling resistance exists only in the JKR branch: k_R = 4 F_C x^{3/2} (6.4) is 0 in the Hertz branch (D7),
-  // where the spring would carry no torque, no damping (6.8) and no limit. Skipping it there (w = 0 pairs of a
-  // mixed scene, adhesion off) leaves every force and torque as it was; the spring's slots are held at 0.
-  if constexpr (Fx::rolling) {
-    if (jkr) {
-      const double k_R = F_adhesive * rules.rolling_stiffness_factor;  // (6.4): 4 F_C x^{3/2}
-      Vec3 spring = detail::load_vec3(history + Fx::rolling_slot);
-      const Vec3 v_L = rolling_velocity(R, in.omega_i, in.omega_j, n);
-      const double xi_crit = critical_rolling_displacement(p.theta, R);
-      RollingTorque rolling;
-      if constexpr (Fx::rolling_damping) {
-        const double eta_R = rolling_damping_coefficient(rules.rolling_damping_ratio, k_R, in.effective_inertia, R);
-        rolling = damped_rolling_torque(spring, v_L, n, k_R, eta_R, xi_crit, dt);
-      } else {
-        rolling = rolling_torque(spring, v_L, n, k_R, xi_crit, dt);
-      }
-      const Vec3& M_R = rolling.torque_i;
-      if (update_history) detail::store_vec3(history + Fx::rolling_slot, spring);
-      torque_i += M_R;  // (6.7): M_R,j = -M_R,i
-      torque_j -= M_R;
-      rolling_torque_magnitude = rolling.magnitude;
-      rolling_limit = k_R * xi_crit;
-      rolling_spring_torque = rolling.spring_torque;
-    } else if (update_history) {
-      detail::store_vec3(history + Fx::rolling_slot, Vec3{0.0, 0.0, 0.0});  // a Hertz contact has no spring
+  if constexpr (Fx::events) {
+    if (!was_touching && update_history) {
+      const double rate_dt = dot(in.relative_velocity, in.normal) * in.dt;  // δ̇ Δt of the last drift
+      if (delta < rate_dt) return detail::contact_onset<Fx>(in, p, rules, history, jkr, delta_C_cubed, rate_dt);
     }
   }
-
-  if constexpr (Fx::twisting) {
-    const double eta_Q = twisting_damping_coefficient(tangential_damping_coefficient(eta_N), a);  // (7.3)
-    double spring = history[Fx::twisting_slot];
-    const double M_t_crit = critical_twisting_torque(rules.twist_coeff, a, F_crit);
-    const double M_t =
-        twisting_torque(spring, twisting_rate(in.omega_i, in.omega_j, n),
-                        twisting_stiffness(p.G_eff, a) * rules.twisting_stiffness_factor, eta_Q, M_t_crit, dt);
-    if (update_history) history[Fx::twisting_slot] = spring;
-    torque_i += n * M_t;  // (7.2): torque on i = M_t n, on j = -M_t n
-    torque_j -= n * M_t;
-    twisting_torque_magnitude = std::fabs(M_t);
-    twisting_limit = M_t_crit;
-  }
-
-  ContactOutput out;
-  out.touching = true;
-  out.force_i = force;
-  out.torque_i = torque_i;
-  out.torque_j = torque_j;
-  out.normal_force = F_N;
-  out.elastic_normal_force = F_ne;
-  out.tangential_force = tangential_force;
-  out.rolling_torque = rolling_torque_magnitude;
-  out.twisting_torque = twisting_torque_magnitude;
-  out.contact_radius = a;
-  out.overlap = delta;
-  out.state = delta >= 0.0 ? 1 : 2;
-  out.sliding_limit = sliding_limit;
-  out.rolling_limit = rolling_limit;
-  out.rolling_spring_torque = rolling_spring_torque;
-  out.twisting_limit = twisting_limit;
-  return out;
+  // here δ > -δ_C (JKR: the clamp ov >= -1 of (2.7) holds) or δ > 0 (Hertz)
+  return detail::live_contact<Fx>(in, p, rules, history, jkr, delta_C_cubed,
+                                  detail::LawPoint{delta, dt, update_history, was_touching, 1.0});
 }
 
 // How close a contact is to slipping (physics.md (8.1)): the largest of |F_S| / F_crit (5.5),

@@ -11,7 +11,11 @@ namespace core {
 // the contact loop (`if constexpr` on these flags in compute_contact).
 // RollingDamping (the viscous term of (6.8), keyword rolling_damping) is a refinement of rolling: it
 // has no history of its own and is compiled in only together with Rolling.
-template <bool Adhesion, bool Damping, bool Sliding, bool Rolling, bool Twisting, bool RollingDamping = false>
+// Events (keyword `events exact`) is not an effect of the law but how a step integrates it: contact onset and
+// break resolved inside the step (physics.md (3.3)-(3.5)) and the normal damping taken at the step's time
+// (4.5). It adds one history slot where damping is on.
+template <bool Adhesion, bool Damping, bool Sliding, bool Rolling, bool Twisting, bool RollingDamping = false,
+          bool Events = false>
 struct Effects {
   static constexpr bool adhesion = Adhesion;                          // JKR (§2) vs Hertz only (D7)
   static constexpr bool damping = Damping;                            // §4
@@ -19,6 +23,7 @@ struct Effects {
   static constexpr bool rolling = Rolling;                            // §6
   static constexpr bool twisting = Twisting;                          // §7
   static constexpr bool rolling_damping = Rolling && RollingDamping;  // (6.8); off by default (D4)
+  static constexpr bool events = Events;                              // (3.3)-(3.5), (4.5); off by default
   // The springs and the JKR root only: whether the contact is alive (§3) is the host's flag
   // (ContactInput::was_touching, ContactOutput::touching), kept once, where the host keeps its neighbour data.
   static constexpr int sliding_slot = 0;                            // ξ_S, 3 doubles if Sliding
@@ -27,8 +32,15 @@ struct Effects {
   // u = sqrt(a) of the last step, 1 double if Adhesion: the start of the JKR inversion (2.8); 0 when the
   // contact is new (the inversion then uses (2.7)). Not a spring: symmetric under i <-> j.
   static constexpr int root_slot = twisting_slot + Twisting;
-  static constexpr int history_size = root_slot + Adhesion;
+  // (4.5): the overlap rate this contact alone would give the pair at the next step, 1 double if Events and
+  // Damping; its difference from the rate the host then gives is what the other forces did. Symmetric under
+  // i <-> j, 0 for a new contact.
+  static constexpr int rate_slot = root_slot + Adhesion;
+  static constexpr int history_size = rate_slot + (Events && Damping);
 };
+
+// The largest history of any instantiation (a buffer every layout fits in).
+constexpr int max_history_size = Effects<true, true, true, true, true, true, true>::history_size;
 
 // The same choice at run time: the five effects a user switches on or off (the host's keywords).
 // Whether rolling is damped is not a sixth switch but follows from the damping ratio of (6.8)
@@ -37,15 +49,17 @@ struct EffectFlags {
   bool adhesion, damping, sliding, rolling, twisting;
 };
 
-constexpr int history_size(EffectFlags f) {
-  return 3 * (f.sliding ? 1 : 0) + 3 * (f.rolling ? 1 : 0) + (f.twisting ? 1 : 0) + (f.adhesion ? 1 : 0);
+// History doubles per contact of these effects; `events` is the integrator's choice (Effects::events).
+constexpr int history_size(EffectFlags f, bool events = false) {
+  return 3 * (f.sliding ? 1 : 0) + 3 * (f.rolling ? 1 : 0) + (f.twisting ? 1 : 0) + (f.adhesion ? 1 : 0) +
+         (events && f.damping ? 1 : 0);
 }
 
 namespace detail {
 // Chooses one flag per recursion level, in the order of Effects' parameters.
 template <bool... Chosen, class F>
-decltype(auto) dispatch_effects_from(const bool (&flags)[6], F&& f) {
-  if constexpr (sizeof...(Chosen) == 6) {
+decltype(auto) dispatch_effects_from(const bool (&flags)[7], F&& f) {
+  if constexpr (sizeof...(Chosen) == 7) {
     return std::forward<F>(f)(Effects<Chosen...>{});
   } else if constexpr (sizeof...(Chosen) == 5) {
     // rolling damping exists only with rolling: 48 instantiations rather than 64
@@ -59,21 +73,27 @@ decltype(auto) dispatch_effects_from(const bool (&flags)[6], F&& f) {
 }
 }  // namespace detail
 
-// Calls f(Effects<...>{}) with the instantiation that matches `flags` and `rolling_damping` (one of
-// 48; rolling_damping counts only where rolling is on). Do this once per force computation, outside the
+// Calls f(Effects<...>{}) with the instantiation that matches `flags`, `rolling_damping` and `events` (one
+// of 96; rolling_damping counts only where rolling is on). Do this once per force computation, outside the
 // neighbour loop; f must return the same type for every instantiation. A host passes its model
 // settings instead (settings.hpp), which derive rolling_damping from the damping ratio.
 template <class F>
-decltype(auto) dispatch_effects(EffectFlags flags, bool rolling_damping, F&& f) {
-  const bool ordered[6] = {flags.adhesion, flags.damping,  flags.sliding,
-                           flags.rolling,  flags.twisting, rolling_damping};
+decltype(auto) dispatch_effects(EffectFlags flags, bool rolling_damping, bool events, F&& f) {
+  const bool ordered[7] = {flags.adhesion, flags.damping,   flags.sliding, flags.rolling,
+                           flags.twisting, rolling_damping, events};
   return detail::dispatch_effects_from<>(ordered, std::forward<F>(f));
 }
 
-// The undamped rolling spring of D4.
+// The step integrator (events step), with or without rolling damping.
+template <class F>
+decltype(auto) dispatch_effects(EffectFlags flags, bool rolling_damping, F&& f) {
+  return dispatch_effects(flags, rolling_damping, false, std::forward<F>(f));
+}
+
+// The undamped rolling spring of D4, the step integrator.
 template <class F>
 decltype(auto) dispatch_effects(EffectFlags flags, F&& f) {
-  return dispatch_effects(flags, false, std::forward<F>(f));
+  return dispatch_effects(flags, false, false, std::forward<F>(f));
 }
 
 }  // namespace core

@@ -6,6 +6,8 @@
 //   effects and rules:  adhesion on|off  damping on|off|marshall  sliding on|off  rolling on|off
 //                       twisting on|off  break neck|pulloff  twist_limit <c_t>  stiffness_scale <lambda>
 //                       rolling_damping <zeta_R>   (damping ratio of the rolling spring, (6.8); 0 = none, D4)
+//                       events step|exact   (onset and break inside the step, (3.3)-(3.5), and the normal
+//                                            damping at the force's time, (4.5); step = the plain step)
 //   pair style only:    impact_speed <V>   (the speed of the Hertz contact time in the timestep advice)
 //   material:           E <Pa> nu <-> w <J/m^2> e <-> mu <-> theta <rad>, any order, all six required
 #pragma once
@@ -26,6 +28,11 @@
 namespace adpack {
 namespace core {
 
+// How a step integrates the contact (keyword events): `step` evaluates the law once at the host's state for
+// the whole step; `exact` resolves onset and break inside the step and takes the normal damping at the
+// force's time (physics.md (3.3)-(3.5), (4.5); Effects::events).
+enum class EventRule { step, exact };
+
 // Which effects a force computation compiles in (dispatch_effects), and the rules they follow.
 // `rules` and the materials are the user's physical values; with stiffness_scale < 1 the law runs the
 // reduced model of reduced_stiffness.hpp (docs/reduced_stiffness.md), built by contact_rules() and
@@ -35,7 +42,9 @@ struct ModelSettings {
   DampingRule damping_rule = DampingRule::exact;  // D2
   ContactRules rules{};                           // D1, D3
   double stiffness_scale = 1.0;                   // lambda in (0, 1]
+  EventRule events = EventRule::step;             // compiled in (Effects::events), not a ContactRules value
   ContactRules contact_rules() const { return reduced_stiffness_rules(rules, stiffness_scale); }
+  bool exact_events() const { return events == EventRule::exact; }
   // (6.8) is compiled in where its ratio is non-zero: the ratio is the one home of that choice
   bool rolling_damped() const { return effects.rolling && rules.rolling_damping_ratio > 0.0; }
   Material model_material(const Material& physical) const {
@@ -46,8 +55,11 @@ struct ModelSettings {
 // Calls f(Effects<...>{}) with the instantiation of these settings (effects.hpp), once per force computation.
 template <class F>
 decltype(auto) dispatch_effects(const ModelSettings& model, F&& f) {
-  return dispatch_effects(model.effects, model.rolling_damped(), std::forward<F>(f));
+  return dispatch_effects(model.effects, model.rolling_damped(), model.exact_events(), std::forward<F>(f));
 }
+
+// History doubles per contact of these settings (the layout of dispatch_effects' instantiation).
+inline int history_size(const ModelSettings& model) { return history_size(model.effects, model.exact_events()); }
 
 // The pair style's settings: the model plus what only the timestep advice needs.
 struct PairStyleSettings {
@@ -88,9 +100,9 @@ inline bool parse_on_off(const char* value, bool& flag) {
 
 // --- effects and rules ---------------------------------------------------------------------------------
 
-inline constexpr std::array<const char*, 9> model_keywords = {"adhesion",    "damping",         "sliding",
-                                                              "rolling",     "twisting",        "break",
-                                                              "twist_limit", "stiffness_scale", "rolling_damping"};
+inline constexpr std::array<const char*, 10> model_keywords = {
+    "adhesion", "damping",     "sliding",         "rolling",         "twisting",
+    "break",    "twist_limit", "stiffness_scale", "rolling_damping", "events"};
 
 inline bool is_model_keyword(const char* keyword) {
   for (const char* name : model_keywords)
@@ -133,6 +145,11 @@ inline KeywordResult parse_model_keyword(const char* keyword, const char* value,
     if (same(value, "neck")) return settings.rules.break_rule = BreakRule::neck, detail::used_keyword();
     if (same(value, "pulloff")) return settings.rules.break_rule = BreakRule::pulloff, detail::used_keyword();
     return bad_keyword("keyword break expects neck or pulloff, not '" + typed + "'");
+  }
+  if (same(keyword, "events")) {
+    if (same(value, "step")) return settings.events = EventRule::step, detail::used_keyword();
+    if (same(value, "exact")) return settings.events = EventRule::exact, detail::used_keyword();
+    return bad_keyword("keyword events expects step or exact, not '" + typed + "'");
   }
   double number = 0.0;
   if (!parse_number(value, number)) return bad_keyword("keyword " + name + " expects a number, not '" + typed + "'");
@@ -251,10 +268,19 @@ inline std::string check_material(const MaterialInput& input) {
 // Version 2: the history gained the JKR root of (2.8) (effects.hpp), so a restart file of version 1
 // holds per-contact histories of the old length, which must not be read as the new layout. The last
 // slot, reserved (0) when version 2 began, holds rolling_damping: 0 there is the undamped spring.
-constexpr int settings_record_size = 12;
-constexpr double settings_record_version = 2.0;
+// Version 3 appends `events` (1 = exact). A version-2 record is still read, as events step: its per-contact
+// histories have the step integrator's layout, which is that of version 2. A host reads the version first
+// and then settings_record_size(version) - 1 more doubles.
+constexpr double settings_record_version = 3.0;
+constexpr int settings_record_size_v2 = 12;
+constexpr int settings_record_max_size = 13;
 
-inline std::array<double, settings_record_size> encode(const PairStyleSettings& s) {
+// The number of doubles of a record of `version`, the version included; 0 for a layout this code cannot read.
+constexpr int settings_record_size(double version) {
+  return version == 3.0 ? 13 : version == 2.0 ? settings_record_size_v2 : 0;
+}
+
+inline std::array<double, settings_record_max_size> encode(const PairStyleSettings& s) {
   const ModelSettings& m = s.model;
   return {settings_record_version,
           m.effects.adhesion ? 1.0 : 0.0,
@@ -267,11 +293,13 @@ inline std::array<double, settings_record_size> encode(const PairStyleSettings& 
           m.rules.twist_coeff,
           m.stiffness_scale,
           s.impact_speed,
-          m.rules.rolling_damping_ratio};
+          m.rules.rolling_damping_ratio,
+          m.exact_events() ? 1.0 : 0.0};
 }
 
-inline bool decode(const std::array<double, settings_record_size>& r, PairStyleSettings& s) {
-  if (r[0] != settings_record_version) return false;
+// `r` holds settings_record_size(r[0]) doubles (the rest is not read).
+inline bool decode(const std::array<double, settings_record_max_size>& r, PairStyleSettings& s) {
+  if (settings_record_size(r[0]) == 0) return false;
   PairStyleSettings d;
   d.model.effects = EffectFlags{r[1] != 0.0, r[2] != 0.0, r[3] != 0.0, r[4] != 0.0, r[5] != 0.0};
   d.model.damping_rule = r[6] != 0.0 ? DampingRule::marshall : DampingRule::exact;
@@ -280,6 +308,7 @@ inline bool decode(const std::array<double, settings_record_size>& r, PairStyleS
   d.model.stiffness_scale = r[9];
   d.impact_speed = r[10];
   d.model.rules.rolling_damping_ratio = r[11];  // 0 in a record written before rolling_damping existed
+  d.model.events = r[0] == 3.0 && r[12] != 0.0 ? EventRule::exact : EventRule::step;  // version 2: step
   s = d;
   return true;
 }

@@ -37,6 +37,7 @@ void expect_same(const ModelSettings& a, const ModelSettings& b, const std::stri
   EXPECT_EQ(a.rules.rolling_stiffness_factor, b.rules.rolling_stiffness_factor) << what;
   EXPECT_EQ(a.rules.twisting_stiffness_factor, b.rules.twisting_stiffness_factor) << what;
   EXPECT_EQ(a.stiffness_scale, b.stiffness_scale) << what;
+  EXPECT_EQ(a.events, b.events) << what;
 }
 
 void expect_same(const PairStyleSettings& a, const PairStyleSettings& b, const std::string& what) {
@@ -199,6 +200,22 @@ TEST(ModelKeywords, BreakTwistLimitAndStiffnessScale) {
   EXPECT_EQ(s.stiffness_scale, 1e-300);
 }
 
+TEST(ModelKeywords, EventsChoosesTheIntegratorAndItsHistory) {
+  ModelSettings s;
+  EXPECT_EQ(s.events, EventRule::step);  // the default until the packing-scale check (docs/accuracy_cost.md)
+  EXPECT_EQ(history_size(s), 8);
+  accept("events", "exact", s);
+  EXPECT_EQ(s.events, EventRule::exact);
+  EXPECT_EQ(history_size(s), 9);  // + the rate of (4.5)
+  EXPECT_TRUE(dispatch_effects(s, [](auto fx) { return decltype(fx)::events; }));
+  EXPECT_EQ(dispatch_effects(s, [](auto fx) { return decltype(fx)::history_size; }), 9);
+  accept("damping", "off", s);
+  EXPECT_EQ(history_size(s), 8);  // no damping, no rate slot
+  accept("events", "step", s);
+  EXPECT_EQ(s.events, EventRule::step);
+  EXPECT_FALSE(dispatch_effects(s, [](auto fx) { return decltype(fx)::events; }));
+}
+
 TEST(ModelKeywords, StiffnessScaleDrivesTheModelRulesAndMaterial) {
   ModelSettings s;
   accept("twist_limit", "0.5", s);
@@ -237,6 +254,8 @@ TEST(ModelKeywords, RejectsBadValuesNamingTheKeywordAndEchoingTheValue) {
       {"twisting", "", "keyword twisting expects on or off, not ''"},
       {"damping", "tsuji", "keyword damping expects on, off or marshall, not 'tsuji'"},
       {"break", "snap", "keyword break expects neck or pulloff, not 'snap'"},
+      {"events", "second_order", "keyword events expects step or exact, not 'second_order'"},
+      {"events", "Exact", "keyword events expects step or exact, not 'Exact'"},
       {"stiffness_scale", "0", "stiffness_scale = 0 must be in (0, 1]"},
       {"stiffness_scale", "-0.5", "stiffness_scale = -0.5 must be in (0, 1]"},
       {"stiffness_scale", "1.0000001", "stiffness_scale = 1.0000001 must be in (0, 1]"},
@@ -313,7 +332,8 @@ TEST(ModelKeywords, MissingValueIsAnError) {
 }
 
 TEST(ModelKeywords, OtherWordsAreNotUsed) {
-  for (const char* word : {"E", "nu", "impact_speed", "Rolling", "rolling_", "", "on", "neck", "damp"}) {
+  for (const char* word :
+       {"E", "nu", "impact_speed", "Rolling", "rolling_", "", "on", "neck", "damp", "event", "exact"}) {
     ModelSettings s;
     for (const char* value : {"on", "1", static_cast<const char*>(nullptr)}) {
       const KeywordResult r = parse_model_keyword(word, value, s);
@@ -324,7 +344,7 @@ TEST(ModelKeywords, OtherWordsAreNotUsed) {
     EXPECT_FALSE(is_model_keyword(word)) << word;
   }
   for (const char* keyword : model_keywords) EXPECT_TRUE(is_model_keyword(keyword)) << keyword;
-  EXPECT_EQ(model_keywords.size(), 9u);
+  EXPECT_EQ(model_keywords.size(), 10u);
 }
 
 TEST(PairStyleKeywords, ImpactSpeedAndTheModelKeywords) {
@@ -554,12 +574,15 @@ TEST(RestartRecord, SettingsRoundTrip) {
                                                                                {"twist_limit", "0.1"},
                                                                                {"stiffness_scale", "0.5"},
                                                                                {"rolling_damping", "1.25"},
+                                                                               {"events", "exact"},
                                                                                {"impact_speed", "12"}})
       EXPECT_TRUE(parse_pair_style_keyword(k, v, s).ok()) << k;
+    EXPECT_EQ(s.model.events, EventRule::exact);
   }
   for (std::size_t k = 0; k < cases.size(); ++k) {
-    const std::array<double, settings_record_size> record = encode(cases[k]);
+    const std::array<double, settings_record_max_size> record = encode(cases[k]);
     EXPECT_EQ(record[0], settings_record_version);
+    EXPECT_EQ(settings_record_size(record[0]), static_cast<int>(record.size()));
     PairStyleSettings decoded;
     decoded.impact_speed = -99.0;  // overwritten
     decoded.model.effects.sliding = !cases[k].model.effects.sliding;
@@ -573,12 +596,31 @@ TEST(RestartRecord, OtherLayoutVersionIsRejectedAndLeavesTheSettings) {
   s.model.effects.rolling = false;
   s.impact_speed = 5.0;
   for (double version : {0.0, 1.0, settings_record_version + 1.0, -1.0, nan_value}) {
-    std::array<double, settings_record_size> record = encode(PairStyleSettings{});
+    EXPECT_EQ(settings_record_size(version), 0) << version;
+    std::array<double, settings_record_max_size> record = encode(PairStyleSettings{});
     record[0] = version;
     PairStyleSettings target = s;
     EXPECT_FALSE(decode(record, target)) << version;
     expect_same(target, s, "version " + std::to_string(version));
   }
+}
+
+// A record of version 2 (before events): 12 doubles, read as the step integrator, whose history layout is
+// version 2's. Written here as that version wrote it, with what follows in the file (here: 1.0) not read.
+TEST(RestartRecord, VersionTwoRecordReadsAsStepEvents) {
+  PairStyleSettings written;
+  written.model.rules.break_rule = BreakRule::pulloff;
+  written.model.rules.rolling_damping_ratio = 0.5;
+  written.impact_speed = 2.5;
+  std::array<double, settings_record_max_size> record = encode(written);
+  ASSERT_EQ(settings_record_size(2.0), 12);
+  record[0] = 2.0;
+  record[12] = 1.0;  // not part of a version-2 record: must not turn events exact on
+  PairStyleSettings decoded;
+  decoded.model.events = EventRule::exact;
+  ASSERT_TRUE(decode(record, decoded));
+  EXPECT_EQ(decoded.model.events, EventRule::step);
+  expect_same(decoded, written, "version 2");
 }
 
 TEST(RestartRecord, MaterialRoundTrip) {

@@ -60,7 +60,7 @@ FixWallJkrMarshall::FixWallJkrMarshall(LAMMPS *lmp, int narg, char **arg) :
   // the inside of a cylinder: concave, the region convention (core/walls.hpp)
   if (shape == Shape::zcylinder && law.geometry.curvature) curvature_radius = -2.0 * cylinder_radius;
 
-  allocate_records(history_slot + core::history_size(law.model.effects));
+  allocate_records(history_slot + core::history_size(law.model));
 }
 
 FixWallJkrMarshall::~FixWallJkrMarshall() = default;
@@ -124,7 +124,8 @@ template <class Fx> void FixWallJkrMarshall::apply_walls()
     const core::ContactOutput out =
         core::compute_contact<Fx>(in, law.parameters, law.rules, &record[i][history_slot], update_history);
     if (update_history) *touch = out.touching ? 1.0 : 0.0;
-    if (!out.touching) continue;
+    // a broken contact has no force, except its impulse up to the break under events exact (physics.md (3.5))
+    if (!out.touching && !Fx::events) continue;
     if (!core::finite(out.force_i) || !core::finite(out.torque_i)) stop_non_finite_result(i, overlap, lower);
     add_contact(i, out);
   }

@@ -34,7 +34,8 @@ class FixWallJkrMarshallBase : public FixPerAtomRecord {
     return adpack::core::SphereState{adpack::core::Vec3{x[0], x[1], x[2]}, adpack::core::Vec3{v[0], v[1], v[2]},
                                      adpack::core::Vec3{omega[0], omega[1], omega[2]}, atom->radius[i], atom->rmass[i]};
   }
-  // A live contact of local atom i: counted in the tally, its force and torque added to the atom's.
+  // A contact of local atom i: counted in the tally if alive, its force and torque added to the atom's (a
+  // contact that broke in this step has a force under events exact, physics.md (3.5)).
   void add_contact(int i, const adpack::core::ContactOutput &out)
   {
     tally.add(out);

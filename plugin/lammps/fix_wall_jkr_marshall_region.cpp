@@ -42,7 +42,7 @@ FixWallJkrMarshallRegion::FixWallJkrMarshallRegion(LAMMPS *lmp, int narg, char *
   slots = region->tmax > 0 ? region->tmax : 1;
   contact_capacity = region->cmax;
   slot_of_contact = new int[contact_capacity > 0 ? contact_capacity : 1];
-  const int history = core::history_size(law.model.effects);
+  const int history = core::history_size(law.model);
   fresh_history = new double[history];
   slot_width = history_offset + history;
   allocate_records(slots * slot_width);
@@ -204,7 +204,8 @@ template <class Fx> void FixWallJkrMarshallRegion::apply_wall()
           for (int k = history_offset; k < slot_width; k++) slot[k] = fresh_history[k - history_offset];
         }
       }
-      if (!out.touching) continue;
+      // a broken contact has no force, except its impulse up to the break under events exact (physics.md (3.5))
+      if (!out.touching && !Fx::events) continue;
       if (!core::finite(out.force_i) || !core::finite(out.torque_i)) stop_non_finite_result(i, overlap, contact.iwall);
       add_contact(i, out);
     }

@@ -113,9 +113,9 @@ void PairJkrMarshall::settings(int narg, char **arg)
   keywords::read_keywords(lmp, command, narg, arg, 0, [&](const char *keyword, const char *value) {
     return core::parse_pair_style_keyword(keyword, value, parsed);
   });
-  if (fix_history && std::max(1, core::history_size(parsed.model.effects)) != size_history)
+  if (fix_history && std::max(1, core::history_size(parsed.model)) != size_history)
     error->all(FLERR,
-               "{}: the effects cannot change once contacts have history; "
+               "{}: the effects and the events rule cannot change once contacts have history; "
                "use a new pair_style command after clear",
                command);
   style = parsed;
@@ -172,7 +172,7 @@ void PairJkrMarshall::init_style()
   pairs.build(style.model);
 
   // fix NEIGH_HISTORY needs at least one value per pair (a Hertz-only law has no springs)
-  size_history = std::max(1, core::history_size(style.model.effects));
+  size_history = std::max(1, core::history_size(style.model));
   // a plain (not size-based) list: the cutoff of init_one already covers the necking range
   neighbor->add_request(this, NeighConst::REQ_HISTORY);
 
@@ -358,7 +358,9 @@ template <class Fx> void PairJkrMarshall::compute_contacts(int evflag_here)
       const core::ContactOutput out =
           contact_of<Fx>(i, j, &allhistory[size_history * jj], was_touching, update_history);
       if (update_history) touch[jj] = out.touching;
-      if (!out.touching) continue;
+      // a broken contact has no force, except the step's share of its impulse up to the break (events
+      // exact, physics.md (3.5)); breaks are rare, so its force is added as any other
+      if (!out.touching && !Fx::events) continue;
       // tracked without a branch, checked below (core/guards.hpp)
       deepest = std::max(deepest, core::overlap_beyond_smaller_radius(out.overlap, radi, radius[j]));
 
@@ -426,7 +428,7 @@ template <class Fx> void PairJkrMarshall::require_finite_results()
       const bool was_touching = fix_history->firstflag[i][jj] != 0;
       const double radsum = atom->radius[i] + atom->radius[j];
       if (!was_touching && core::norm2(vec3(atom->x[j]) - vec3(atom->x[i])) >= radsum * radsum) continue;
-      double history[core::Effects<true, true, true, true, true>::history_size] = {0};
+      double history[core::max_history_size] = {0};
       const double *stored = &fix_history->firstvalue[i][size_history * jj];
       for (int k = 0; k < Fx::history_size; k++) history[k] = stored[k];
       const core::ContactOutput out = contact_of<Fx>(i, j, history, was_touching, false);
@@ -508,13 +510,13 @@ double PairJkrMarshall::single(int i, int j, int /*itype*/, int /*jtype*/, doubl
   if (factor_lj == 0.0) return 0.0;
 
   // work on a copy: single() must never change the contact's history
-  double history[core::Effects<true, true, true, true, true>::history_size] = {0};
+  double history[core::max_history_size] = {0};
   const ListSlot slot = find_pair(i, j);
   bool was_touching = false;
   if (slot.owner >= 0) {
     was_touching = fix_history->firstflag[slot.owner][slot.index] != 0;
     const double *stored = &fix_history->firstvalue[slot.owner][size_history * slot.index];
-    for (int k = 0; k < core::history_size(style.model.effects); k++) history[k] = stored[k];
+    for (int k = 0; k < core::history_size(style.model); k++) history[k] = stored[k];
   }
 
   const core::ContactOutput out = core::dispatch_effects(style.model, [&](auto effects) {
@@ -556,16 +558,21 @@ void PairJkrMarshall::write_restart_settings(FILE *fp)
   fwrite(record.data(), sizeof(double), record.size(), fp);
 }
 
+// The record's length follows from its version (core::settings_record_size): the version first, then the rest.
 void PairJkrMarshall::read_restart_settings(FILE *fp)
 {
-  std::array<double, core::settings_record_size> record{};
-  if (comm->me == 0) utils::sfread(FLERR, record.data(), sizeof(double), record.size(), fp, nullptr, error);
-  MPI_Bcast(record.data(), record.size(), MPI_DOUBLE, 0, world);
-  if (!core::decode(record, style))
+  std::array<double, core::settings_record_max_size> record{};
+  if (comm->me == 0) utils::sfread(FLERR, record.data(), sizeof(double), 1, fp, nullptr, error);
+  MPI_Bcast(record.data(), 1, MPI_DOUBLE, 0, world);
+  const int size = core::settings_record_size(record[0]);
+  if (size == 0)
     error->all(FLERR,
                "pair_style jkr/marshall: the restart file holds settings of another layout (version {}); "
                "it was written by another adpack version",
                record[0]);
+  if (comm->me == 0) utils::sfread(FLERR, record.data() + 1, sizeof(double), size - 1, fp, nullptr, error);
+  MPI_Bcast(record.data() + 1, size - 1, MPI_DOUBLE, 0, world);
+  core::decode(record, style);
 }
 
 void PairJkrMarshall::write_restart(FILE *fp)

@@ -42,7 +42,7 @@ class WallTally {
   }
   void add(const core::ContactOutput &out)
   {
-    local[0] += 1.0;
+    if (out.touching) local[0] += 1.0;
     if (out.state == 2) local[1] += 1.0;
     local[2] += out.force_i.x;
     local[3] += out.force_i.y;

@@ -95,10 +95,11 @@ inline void register_core_keyword(::Settings& settings, const char* keyword, cor
 
 // The model keywords a jkr/marshall contact model takes after its model string. sliding and rolling are
 // not among them: in LIGGGHTS they are the sub-models of the model string (tangential / rolling_friction
-// jkr/marshall or off).
+// jkr/marshall or off). Nor is events: this adapter runs the step integrator only (events exact needs the
+// history slot of physics.md (4.5) named below and a broken contact's force applied, neither done here).
 inline void register_model_keywords(::Settings& settings, core::ModelSettings* target) {
   for (const char* keyword : core::model_keywords)
-    if (std::string(keyword) != "sliding" && std::string(keyword) != "rolling")
+    if (std::string(keyword) != "sliding" && std::string(keyword) != "rolling" && std::string(keyword) != "events")
       register_core_keyword(settings, keyword, target);
 }
 

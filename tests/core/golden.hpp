@@ -101,7 +101,7 @@ inline void run(Case& c) {
   const std::size_t n = c.atoms.size();
   std::vector<Atom> a = c.atoms;
   std::vector<Vec3> f(n), t(n);
-  const int size = core::history_size(model.effects);
+  const int size = core::history_size(model);
   // history of pair (i, j), i < j, and of atom i against the wall; touch flags beside them
   std::vector<std::vector<double>> pair_history(n * n, std::vector<double>(size, 0.0));
   std::vector<char> pair_touch(n * n, 0);
@@ -127,7 +127,7 @@ inline void run(Case& c) {
           const core::ContactOutput out = core::compute_contact<Fx>(in, table.parameters(a[i].type, a[j].type), rules,
                                                                     pair_history[k].data(), update);
           if (update) pair_touch[k] = out.touching;
-          if (!out.touching) continue;
+          if (!out.touching && !Fx::events) continue;  // events exact: a break still has its impulse (3.5)
           f[i] += out.force_i;
           f[j] -= out.force_i;
           t[i] += out.torque_i;
@@ -142,7 +142,7 @@ inline void run(Case& c) {
             core::wall_input(state(i), normal, overlap, Vec3{0, 0, 0}, wall_touch[i] != 0, c.dt);
         const core::ContactOutput out = core::compute_contact<Fx>(in, wall_pair, rules, wall_history[i].data(), update);
         if (update) wall_touch[i] = out.touching;
-        if (!out.touching) continue;
+        if (!out.touching && !Fx::events) continue;
         f[i] += out.force_i;
         t[i] += out.torque_i;
       }

@@ -3,7 +3,8 @@
 //   build/tests/core/adpack_golden_generate tests/golden/golden_forces.txt
 // Configurations: micron spheres of two materials (r = 1 and 1.5 um), oblique approaches with spin, a
 // pair separating from an overlap (necking and, for some rules, a break), a triplet with an explicit unlike
-// pair_coeff, and a sphere on a zplane wall with a second sphere on top. dt = 5e-10 s is below the advised
+// pair_coeff, a sphere on a zplane wall with a second sphere on top, and an oblique spinning impact from a
+// gap that touches, bounces and breaks within the run (the onset and break events of physics.md (3.3)-(3.5)). dt = 5e-10 s is below the advised
 // timestep of these particles (about 6e-10 s, physics.md 12.5).
 #include <cmath>
 #include <fstream>
@@ -75,6 +76,15 @@ std::vector<Configuration> configurations() {
                   {atom(1, 1, r1, {c, c, r1 - 1e-9}, {0.1, -0.05, -0.1}, {0.0, 1e5, -5e4}),
                    atom(2, 1, r1, {c + 3e-8, c, 3 * r1 - 2e-9}, {0.0, 0.05, -0.15}, {-1e5, 0.0, 2e5})},
                   300});
+  // two equal spheres 3 nm apart meeting obliquely at 0.9 m/s (5.7 v*: a bounce) with spins: they touch
+  // after about 7 steps and break after about 120 more
+  list.push_back({"impact",
+                  1,
+                  {{1, 1, silica}},
+                  false,
+                  {atom(1, 1, r1, {c, c, c}, {0.45, 0.02, 0.0}, {0.0, 1e5, -2e5}),
+                   atom(2, 1, r1, {c + 2 * r1 + 3e-9, c + 2e-7, c - 1e-7}, {-0.45, -0.02, 0.01}, {3e5, 0.0, 1e5})},
+                  250});
   return list;
 }
 
@@ -100,6 +110,7 @@ std::vector<EffectSet> effect_sets() {
       {"hertz_friction", with({"adhesion", "off"})},
       {"marshall_pulloff", with({"damping", "marshall", "break", "pulloff", "twist_limit", "0.66666666666666663"})},
       {"reduced", with({"stiffness_scale", "0.01"})},
+      {"events", with({"events", "exact"})},
   };
 }
 

@@ -39,7 +39,7 @@ void expect_near(const Vec3& got, const Vec3& want, double scale, const std::str
 
 TEST(Golden, FileHoldsEveryConfigurationAndEffectSet) {
   const std::vector<Case> cases = golden_cases();
-  EXPECT_EQ(cases.size(), 28u);
+  EXPECT_EQ(cases.size(), 40u);
   int with_contacts = 0, with_necks = 0;
   for (const Case& c : cases) {
     with_contacts += !c.contacts.empty();

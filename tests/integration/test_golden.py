@@ -1,8 +1,8 @@
 """LAMMPS against the golden forces (tests/golden/golden_forces.txt, written by the core's harness
-tests/core/golden.hpp): 28 cases (4 configurations of 2-3 spheres and a wall x 7 effect sets) run through
-pair_style jkr/marshall and fix wall/jkr/marshall must end in the recorded positions, velocities, spins,
-forces and torques, and compute pair/local (single()) must report the recorded contacts — with newton on and
-off, on 2 MPI ranks, and continued from a restart written half-way.
+tests/core/golden.hpp): 40 cases (5 configurations of 2-3 spheres and a wall x 8 effect sets, one of them
+events exact) run through pair_style jkr/marshall and fix wall/jkr/marshall must end in the recorded
+positions, velocities, spins, forces and torques, and compute pair/local (single()) must report the recorded
+contacts — with newton on and off, on 2 MPI ranks, and continued from a restart written half-way.
 
 Tolerance: 1e-10 of each quantity's largest magnitude in the case. The plugin and the harness evaluate the
 same core functions in the same order, and on one rank they agree to the last bit; the tolerance leaves room
@@ -32,7 +32,7 @@ def assert_matches(case: golden.GoldenCase, workdir) -> None:
 
 def test_the_golden_file_exercises_the_law():
     """The cases must end with contacts (some necked) and with forces, or they test nothing."""
-    assert len(CASES) == 28
+    assert len(CASES) == 40
     assert sum(bool(c.contacts) for c in CASES) >= 18
     assert sum(int(v[6]) == 2 for c in CASES for v in c.contacts.values()) >= 3
     assert all(np.abs(c.final[:, 4:7]).max() > 0 for c in CASES)
@@ -45,7 +45,7 @@ def test_lammps_reproduces_the_golden_run(lammps, tmp_path, case, newton):
     assert_matches(case, tmp_path)
 
 
-TWO_RANK_CASES = [c for c in CASES if c.name.endswith(("/full", "/reduced", "/marshall_pulloff"))]
+TWO_RANK_CASES = [c for c in CASES if c.name.endswith(("/full", "/reduced", "/marshall_pulloff", "/events"))]
 
 
 @pytest.mark.parametrize("case", TWO_RANK_CASES, ids=[c.name for c in TWO_RANK_CASES])

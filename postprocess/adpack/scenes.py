@@ -161,6 +161,7 @@ RULES: dict[str, Rule] = {
     "twisting": _ON_OFF,
     "damping": Rule("choice", choices=("on", "off", "marshall")),
     "break": Rule("choice", choices=("neck", "pulloff")),
+    "events": Rule("choice", choices=("step", "exact")),
     "dt_factor": Rule("float", low=0.0, low_open=True, words=("auto", AUTO_VALUE)),
     "skin_factor": _positive(),
     "stiffness_scale": Rule("float", low=0.0, high=1.0, low_open=True, words=("auto", AUTO_VALUE)),

@@ -238,9 +238,9 @@ template <class Fx>
 }
 
 // (3.4), (3.5): a live contact that is now at or beyond its break overlap δ_b while the last step's overlap
-// δ - δ̇ Δt was above it broke inside the step. The contact's impulse from the start of the last step's
-// second half to the break is integrated under the force law's local shape (3.4) and what the last step
-// applied for that stretch is taken back: F = (λ - μ) F(δ_b) + (μ - 1) F(δ_prev), two evaluations of the
+// δ - δ̇ Δt was above it broke inside the step. The contact's impulse from the start of the interval the
+// last step's kick stood for (t - 3Δt/2) to the break is integrated under the force law's local shape (3.4)
+// and what the last step applied for that interval is taken back: F = (λ - μ) F(δ_b) + (μ - 1) F(δ_prev), two evaluations of the
 // law on copies of the history (the springs of the last step, advanced to the break for F(δ_b)). The
 // history is then zeroed as at any break (3.2). Returns false (nothing applied) where the linear estimate
 // puts the last step beyond δ_b too (no crossing in this step).

@@ -44,7 +44,8 @@ inline BreakPoint break_point(bool jkr, double delta_C_cubed, BreakRule rule) {
 
 // (3.5): the step's force at a break, F = w.at_break F(δ_b) + w.previous F(δ_prev), for a pair whose last step
 // was `above` = D = δ_prev - δ_b > 0 above the break and which travelled u = |δ̇| Δt >= D since. With
-// L = D + u/2 (the overlap span from the start of the last step's second half to the break), λ = L/u and
+// L = D + u/2 (the overlap span from t_prev - Δt/2, where the interval of the last step's kick began, to the
+// break), λ = L/u and
 // μ = λ (L/D)^p / (1 + p): w.at_break = λ - μ, w.previous = μ - 1. This is the integral of
 // F_b + (F_prev - F_b) ((δ - δ_b)/D)^p over that stretch, less the F_prev Δt the last step applied for it.
 struct BreakWeights {

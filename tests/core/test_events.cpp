@@ -189,6 +189,81 @@ TEST(EventsOrder, HertzRestitutionConvergesToE) {
 
 namespace {
 
+// An oblique impact with every effect (b = impact parameter over r1 + r2, no initial spin), integrated with
+// the rotations (inertia 2/5 m r^2) as fix nve/sphere does; returns sphere 1's spin about z after the break.
+template <class Fx>
+double oblique_spin(const Scene& s, double V, double b, double dt, double phase) {
+  const PairParameters p = s.pair();
+  const ContactRules rules{};
+  const double normal_speed = V * std::sqrt(1.0 - b * b);
+  const double gap = normal_speed * dt * (3.0 + phase);
+  SphereState a{{0.0, 0.0, 0.0}, {0.5 * V, 0.0, 0.0}, {0.0, 0.0, 0.0}, s.r, s.m};
+  SphereState c{
+      {2.0 * s.r * std::sqrt(1.0 - b * b) + gap, 2.0 * s.r * b, 0.0}, {-0.5 * V, 0.0, 0.0}, {0.0, 0.0, 0.0}, s.r, s.m};
+  double history[max_history_size] = {};
+  bool touching = false, was_in_contact = false;
+  ContactOutput out{};
+  const auto forces = [&](bool update) {
+    out = compute_contact<Fx>(sphere_pair_input(a, c, touching, dt), p, rules, history, update);
+    if (update) touching = out.touching;
+  };
+  forces(false);
+  const double dtfm = 0.5 * dt / s.m, dtirotate = 0.5 * dt / (0.4 * s.m * s.r * s.r);
+  const auto kick = [&]() {
+    a.velocity += out.force_i * dtfm;
+    c.velocity -= out.force_i * dtfm;
+    a.omega += out.torque_i * dtirotate;
+    c.omega += out.torque_j * dtirotate;
+  };
+  for (int step = 0; step < 1000000; ++step) {
+    kick();
+    a.position += a.velocity * dt;
+    c.position += c.velocity * dt;
+    forces(true);
+    kick();
+    if (touching) was_in_contact = true;
+    if (was_in_contact && !touching) return (a.omega + out.torque_i * dtirotate).z;  // with the last half kick
+  }
+  ADD_FAILURE() << "oblique impact not finished";
+  return 0.0;
+}
+
+}  // namespace
+
+// The springs need the events' fraction too: without damping (e = 1) an oblique impact's spin, which the
+// sliding, rolling and twisting springs give, converges at second order with events exact and at first order
+// with the plain step. (With damping both stay first order: the sliding and twisting dampers keep the
+// half-step rates, physics.md (4.5), "Not done".)
+TEST(EventsOrder, UndampedObliqueSpinIsSecondOrder) {
+  Scene s;
+  s.material = worked_example_material(1.0);
+  const double V = 6.0 * s.v_star(), b = 0.5;
+  const double t_c = hertz_contact_time(s.pair().E_eff, s.R(), s.m_eff(), V * std::sqrt(1.0 - b * b));
+  double reference = 0.0;
+  for (int k = 0; k < 8; ++k)
+    reference += oblique_spin<ExactFx>(s, V, b, 0.0005 * t_c, std::fmod(k * golden_fraction, 1.0));
+  reference /= 8.0;
+  const auto error = [&](auto fx, double dt_factor) {
+    using Fx = decltype(fx);
+    double sum = 0.0;
+    for (int k = 0; k < 12; ++k)
+      sum +=
+          std::fabs(oblique_spin<Fx>(s, V, b, dt_factor * t_c, std::fmod(k * golden_fraction, 1.0)) / reference - 1.0);
+    return sum / 12.0;
+  };
+  const double step_fine = error(StepFx{}, 0.0025), step_coarse = error(StepFx{}, 0.01);
+  const double exact_fine = error(ExactFx{}, 0.0025), exact_coarse = error(ExactFx{}, 0.01);
+  std::cout << "[ measured ] oblique spin " << reference << " rad/s; error at dt_factor 0.0025 / 0.01: step "
+            << step_fine << " / " << step_coarse << " (order " << order(step_fine, step_coarse, 4.0) << "), exact "
+            << exact_fine << " / " << exact_coarse << " (order " << order(exact_fine, exact_coarse, 4.0) << ")\n";
+  EXPECT_GT(std::fabs(reference), 1e4);  // the impact spins the spheres
+  EXPECT_LT(order(step_fine, step_coarse, 4.0), 1.4);
+  EXPECT_GT(order(exact_fine, exact_coarse, 4.0), 1.8);
+  EXPECT_LT(exact_coarse, 0.2 * step_coarse);
+}
+
+namespace {
+
 // The balance of one contact's output about the pair: the host adds force_i to i and -force_i to j at
 // positions whose difference is d n (d = r_i + r_j - δ), so the pair's angular momentum changes by
 // -d n × F_i + τ_i + τ_j, which must vanish.

@@ -37,8 +37,8 @@ def alive_contacts(workdir: Path) -> int:
     return int((rows[:, 0] > 0).sum()) if rows.size else 0
 
 
-def uninterrupted(lammps, workdir, newton="on", np_=1, e=0.5):
-    lammps.run(packing_script(newton, STEPS, e=e), workdir, np=np_)
+def uninterrupted(lammps, workdir, newton="on", np_=1, e=0.5, model_keywords=""):
+    lammps.run(packing_script(newton, STEPS, e=e, model_keywords=model_keywords), workdir, np=np_)
     return final_positions(workdir)
 
 
@@ -94,10 +94,11 @@ def test_restart_continues_the_trajectory(lammps, tmp_path, ranks):
     assert deviation < 1e-10
 
 
-@pytest.mark.parametrize("keywords", ["stiffness_scale 0.01", "rolling_damping 1"])
+@pytest.mark.parametrize("keywords", ["stiffness_scale 0.01", "rolling_damping 1", "events exact"])
 def test_restart_keeps_the_model_setting(lammps, tmp_path, keywords):
-    """stiffness_scale and rolling_damping are pair style settings written to the restart file: the continued
-    run retraces its uninterrupted self, which differs from the default one (so a lost setting would show)."""
+    """stiffness_scale, rolling_damping and events are pair style settings written to the restart file (events
+    with the history slot of physics.md (4.5)): the continued run retraces its uninterrupted self, which differs
+    from the default one (so a lost setting would show)."""
     reduced = tmp_path / "reduced"
     lammps.run(packing_script("on", STEPS, e=1.0, model_keywords=keywords), reduced)
     physical = uninterrupted(lammps, tmp_path / "physical", e=1.0)
@@ -113,15 +114,23 @@ def test_restart_keeps_the_model_setting(lammps, tmp_path, keywords):
     assert deviation < 1e-10
 
 
-@pytest.mark.parametrize("ranks", [1, 2])
-def test_restart_with_damping_continues_the_trajectory(lammps, tmp_path, ranks):
+@pytest.mark.parametrize("ranks, keywords", [(1, ""), (2, ""), (1, "events exact"), (2, "events exact")])
+def test_restart_with_damping_continues_the_trajectory(lammps, tmp_path, ranks, keywords):
     """With damping (e = 0.5) the forces depend on the velocity. A run that starts recomputes them with
-    the full-step velocity v(n), where the uninterrupted run used Verlet's half-step v(n - 1/2); the
-    plugin's restart-forces fix writes the last step's forces into the restart file and puts them back
-    at the first setup, so the continued run retraces the uninterrupted one."""
-    reference = uninterrupted(lammps, tmp_path / "whole", e=0.5)
-    lammps.run(packing_script("on", STEPS // 2, restart_file="half.restart", e=0.5), tmp_path / "first")
-    lammps.run(continuation_script("on", STEPS // 2, "half.restart", e=0.5), tmp_path / "first", np=ranks)
+    the full-step velocity v(n), where the uninterrupted run used Verlet's half-step v(n - 1/2) (and, with
+    events exact, the rate of physics.md (4.5) and the shares of the step's events); the plugin's
+    restart-forces fix writes the last step's forces into the restart file and puts them back at the first
+    setup, so the continued run retraces the uninterrupted one."""
+    reference = uninterrupted(lammps, tmp_path / "whole", e=0.5, model_keywords=keywords)
+    lammps.run(
+        packing_script("on", STEPS // 2, restart_file="half.restart", e=0.5, model_keywords=keywords),
+        tmp_path / "first",
+    )
+    lammps.run(
+        continuation_script("on", STEPS // 2, "half.restart", e=0.5, wall_keywords=keywords),
+        tmp_path / "first",
+        np=ranks,
+    )
     log = (tmp_path / "first" / "log.lammps").read_text()
     assert "forces and torques of the last step restored" in log
     deviation = np.abs(final_positions(tmp_path / "first") - reference).max() / DIAMETER

@@ -6,7 +6,7 @@
 
    pair_style jkr/marshall [adhesion on|off] [damping on|off|marshall] [sliding on|off] [rolling on|off]
                            [twisting on|off] [break neck|pulloff] [twist_limit c_t] [stiffness_scale lambda]
-                           [rolling_damping zeta_R]
+                           [rolling_damping zeta_R] [events step|exact]
                            [impact_speed V]
    pair_coeff I J E <Pa> nu <-> w <J/m^2> e <-> mu <-> theta <rad>
 

@@ -227,14 +227,42 @@ template <class Fx>
 // φ = δ / (δ̇ Δt) of the last drift before now (the host's δ̇ is that drift's rate). The step applies the
 // contact's impulse from the touch to the end of the step's half (t + Δt/2): (φ + 1/2) Δt times the law at
 // the quadrature point θ (δ + δ̇ Δt/2) of that stretch, and the springs start with φ Δt of motion.
-template <class Fx>
-[[gnu::noinline]] ContactOutput contact_onset(const ContactInput& in, const PairParameters& p,
-                                              const ContactRules& rules, double* history, bool jkr,
-                                              double delta_C_cubed, double rate_dt) {
+// A point for the one live_contact of compute_contact (no second copy of the law in the contact loop, and
+// its output stays in registers: a call returning a ContactOutput would put every contact's output in memory).
+inline LawPoint onset_point(const ContactInput& in, bool jkr, double rate_dt) {
   const double phi = in.overlap / rate_dt;
   const double theta = jkr ? onset_point_jkr : onset_point_hertz;
-  const LawPoint at{theta * (in.overlap + 0.5 * rate_dt), phi * in.dt, true, false, phi + 0.5};
-  return live_contact<Fx>(in, p, rules, history, jkr, delta_C_cubed, at);
+  return LawPoint{theta * (in.overlap + 0.5 * rate_dt), phi * in.dt, true, false, phi + 0.5};
+}
+
+// The force and torques a step applies (what a break step returns; its other outputs are 0).
+struct AppliedLoad {
+  Vec3 force_i, torque_i, torque_j;
+};
+
+// The output of no contact, assembled field by field: with events exact the host reads a broken contact's
+// force, so this output reaches the force loop's additions, and a value-initialised ContactOutput{} there
+// compiled to a `rep stos` of its 176 bytes and kept every contact's output in memory (the Hertz-only wall
+// loop 4x slower). `load` is the applied force and torques (zero except at a break of events exact).
+inline ContactOutput no_contact(const AppliedLoad& load, double overlap) {
+  ContactOutput out;
+  out.touching = false;
+  out.force_i = load.force_i;
+  out.torque_i = load.torque_i;
+  out.torque_j = load.torque_j;
+  out.normal_force = 0.0;
+  out.elastic_normal_force = 0.0;
+  out.tangential_force = 0.0;
+  out.rolling_torque = 0.0;
+  out.twisting_torque = 0.0;
+  out.contact_radius = 0.0;
+  out.overlap = overlap;
+  out.state = 0;
+  out.sliding_limit = 0.0;
+  out.rolling_limit = 0.0;
+  out.rolling_spring_torque = 0.0;
+  out.twisting_limit = 0.0;
+  return out;
 }
 
 // (3.4), (3.5): a live contact that is now at or beyond its break overlap δ_b while the last step's overlap
@@ -244,9 +272,11 @@ template <class Fx>
 // law on copies of the history (the springs of the last step, advanced to the break for F(δ_b)). The
 // history is then zeroed as at any break (3.2). Returns false (nothing applied) where the linear estimate
 // puts the last step beyond δ_b too (no crossing in this step).
+// `in` is taken by value: a reference to the contact loop's input would make the compiler build every
+// contact's input in memory for this rare call.
 template <class Fx>
-[[gnu::noinline]] bool contact_break(const ContactInput& in, const PairParameters& p, const ContactRules& rules,
-                                     const double* history, bool jkr, double delta_C_cubed, ContactOutput& out) {
+[[gnu::noinline]] bool contact_break(const ContactInput in, const PairParameters& p, const ContactRules& rules,
+                                     const double* history, bool jkr, double delta_C_cubed, AppliedLoad& load) {
   const double travel = -dot(in.relative_velocity, in.normal) * in.dt;  // |δ̇| Δt of a separating pair
   const BreakPoint point = break_point(jkr, delta_C_cubed, rules.break_rule);
   const double previous = in.overlap + travel;    // δ of the last step
@@ -258,19 +288,16 @@ template <class Fx>
   if constexpr (Fx::adhesion) h_break[Fx::root_slot] = 0.0;  // (2.7) at δ_b: Newton has no slope at -δ_C
   const ContactOutput before =
       live_contact<Fx>(in, p, rules, h_prev, jkr, delta_C_cubed, LawPoint{previous, 0.0, true, true, 1.0});
-  ContactOutput result{};
-  result.overlap = in.overlap;
-  result.force_i = before.force_i * w.previous;
-  result.torque_i = before.torque_i * w.previous;
-  result.torque_j = before.torque_j * w.previous;
+  load.force_i = before.force_i * w.previous;
+  load.torque_i = before.torque_i * w.previous;
+  load.torque_j = before.torque_j * w.previous;
   if (jkr) {  // the Hertz law vanishes at its break point δ_b = 0 (a = 0)
     const LawPoint at_break{point.overlap, in.dt * above / travel, true, true, 1.0};
     const ContactOutput broken = live_contact<Fx>(in, p, rules, h_break, jkr, delta_C_cubed, at_break);
-    result.force_i += broken.force_i * w.at_break;
-    result.torque_i += broken.torque_i * w.at_break;
-    result.torque_j += broken.torque_j * w.at_break;
+    load.force_i += broken.force_i * w.at_break;
+    load.torque_i += broken.torque_i * w.at_break;
+    load.torque_j += broken.torque_j * w.at_break;
   }
-  out = result;
   return true;
 }
 }  // namespace detail
@@ -298,7 +325,11 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
   const double delta = in.overlap;
   const double dt = update_history ? in.dt : 0.0;  // spring increments v dt only when advancing
   const bool was_touching = in.was_touching;
-  if (!was_touching && delta < 0.0) return ContactOutput{};  // (3.1): no force before first touch
+  // (3.1): no force before first touch
+  if (!was_touching && delta < 0.0) {
+    if constexpr (Fx::events) return detail::no_contact(detail::AppliedLoad{}, 0.0);
+    return ContactOutput{};
+  }
 
   const double R = in.effective_radius;
   // JKR unless adhesion is off or w = 0 (D7); a w so small that δ_C³ underflows (w < ~1e-140 J/m²)
@@ -327,22 +358,27 @@ ContactOutput compute_contact(const ContactInput& in, const PairParameters& p, c
     alive = delta > 0.0;  // D7
   }
   if (!alive) {  // (3.2): the contact is deleted with all its history
-    ContactOutput out{};
-    if constexpr (Fx::events)
-      if (was_touching && update_history) detail::contact_break<Fx>(in, p, rules, history, jkr, delta_C_cubed, out);
+    if constexpr (Fx::events) {
+      detail::AppliedLoad load{};  // the break step's share of the impulse (3.5), through scalars
+      const bool applied =
+          was_touching && update_history && detail::contact_break<Fx>(in, p, rules, history, jkr, delta_C_cubed, load);
+      if (was_touching && update_history)
+        for (int k = 0; k < Fx::history_size; ++k) history[k] = 0.0;
+      return detail::no_contact(load, applied ? delta : 0.0);
+    }
     if (was_touching && update_history)
       for (int k = 0; k < Fx::history_size; ++k) history[k] = 0.0;
-    return out;
+    return ContactOutput{};
   }
+  // here δ > -δ_C (JKR: the clamp ov >= -1 of (2.7) holds) or δ > 0 (Hertz)
+  detail::LawPoint at{delta, dt, update_history, was_touching, 1.0};
   if constexpr (Fx::events) {
     if (!was_touching && update_history) {
       const double rate_dt = dot(in.relative_velocity, in.normal) * in.dt;  // δ̇ Δt of the last drift
-      if (delta < rate_dt) return detail::contact_onset<Fx>(in, p, rules, history, jkr, delta_C_cubed, rate_dt);
+      if (delta < rate_dt) at = detail::onset_point(in, jkr, rate_dt);      // (3.3)
     }
   }
-  // here δ > -δ_C (JKR: the clamp ov >= -1 of (2.7) holds) or δ > 0 (Hertz)
-  return detail::live_contact<Fx>(in, p, rules, history, jkr, delta_C_cubed,
-                                  detail::LawPoint{delta, dt, update_history, was_touching, 1.0});
+  return detail::live_contact<Fx>(in, p, rules, history, jkr, delta_C_cubed, at);
 }
 
 // How close a contact is to slipping (physics.md (8.1)): the largest of |F_S| / F_crit (5.5),

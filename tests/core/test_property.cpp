@@ -232,7 +232,7 @@ TEST(Property, SequencesOfStepsStayFiniteAndWithinLimits) {
   for (int trial = 0; trial < 2000; ++trial) {
     RandomContact c = random_state(rng);
     c.history = FullHistory{};
-    double h[All::history_size];
+    double h[All::history_size] = {};  // a new pair: every slot zero (to_layout fills only the springs)
     to_layout<All>(c.history, h);
     bool touching = c.history.touch;  // the host's flag
     for (int step = 0; step < 50; ++step) {

@@ -23,7 +23,11 @@ the Pair section (wall: of the wall fix) and, for each peer, the median over rep
 variant / peer within the same repeat. Writes --json (default bench/results_cost.json).
 
     .venv/bin/python bench/bench_cost.py [--sizes 10 24] [--wall-sizes 32 118] [--effects named|all]
-        [--repeats 3] [--steps auto] [--scenes pair wall] [--json bench/results_cost.json]
+        [--events step [exact]] [--repeats 3] [--steps auto] [--scenes pair wall] [--json bench/results_cost.json]
+
+--events step exact runs every jkr/marshall variant with both integrators (pair style keyword events,
+physics.md §3.1): the scenes' contacts never form or break, so `exact` costs here what it costs between
+events, the damping rate of (4.5) and its history slot.
 """
 
 from __future__ import annotations
@@ -60,13 +64,15 @@ PEERS = {
 TARGETS = [(FULL, "granular-jkr", 0.5), (HERTZ_ONLY, "hooke-history", 0.8), (ADHESION_DAMPING, "hooke-history", 1.5)]
 
 
-def effect_key(flags: tuple[int, ...]) -> str:
+def effect_key(flags: tuple[int, ...], events: str = "step") -> str:
     base = "JKR" if flags[0] else "Hertz"
-    return "+".join([base] + [SHORT[name] for name, on in zip(EFFECTS[1:], flags[1:]) if on])
+    key = "+".join([base] + [SHORT[name] for name, on in zip(EFFECTS[1:], flags[1:]) if on])
+    return key if events == "step" else f"{key} [events {events}]"
 
 
-def effect_keywords(flags: tuple[int, ...]) -> str:
-    return " ".join(f"{name} {'on' if on else 'off'}" for name, on in zip(EFFECTS, flags))
+def effect_keywords(flags: tuple[int, ...], events: str = "step") -> str:
+    words = " ".join(f"{name} {'on' if on else 'off'}" for name, on in zip(EFFECTS, flags))
+    return words if events == "step" else f"{words} events {events}"
 
 
 @dataclass
@@ -76,14 +82,16 @@ class Variant:
     kind: str  # "ours" or "peer"
     variables: dict[str, str]
     flags: tuple[int, ...] | None = None
+    events: str = "step"
 
 
-def variants_for(scene: str, combos: list[tuple[int, ...]]) -> list[Variant]:
+def variants_for(scene: str, combos: list[tuple[int, ...]], events: list[str]) -> list[Variant]:
     snippet = "pairfile" if scene == "pair" else "wallfile"
     ours = "pair_jkr_marshall.lmp" if scene == "pair" else "wall_jkr_marshall.lmp"
     name = "jkr/marshall" if scene == "pair" else "wall/jkr/marshall"
-    out = [Variant(effect_key(c), f"{name}: {effect_key(c)}", "ours",
-                   {snippet: str(BENCH / ours), "effects": effect_keywords(c)}, c) for c in combos]
+    out = [Variant(effect_key(c, ev), f"{name}: {effect_key(c, ev)}", "ours",
+                   {snippet: str(BENCH / ours), "effects": effect_keywords(c, ev)}, c, ev)
+           for c in combos for ev in events]
     for key, (label, pair_file, wall_file) in PEERS.items():
         out.append(Variant(key, label if scene == "pair" else label.replace("granular", "wall/gran granular")
                            .replace("gran/hooke", "wall/gran hooke"), "peer",
@@ -151,9 +159,12 @@ def measure(scene: str, n: int, variants: list[Variant], args: argparse.Namespac
                  "contacts_ok": all(c["ok"] for c in checks),
                  "min_overlap_over_delta0": min(c["min_overlap_over_delta0"] for c in checks)}
         if v.flags is not None:
-            entry["effects"] = effect_keywords(v.flags)
+            entry["effects"] = effect_keywords(v.flags, v.events)
         if v.kind != "baseline":
             entry["ratio_to"] = {p: statistics.median(a / b for a, b in zip(times, per_atom_step[p])) for p in PEERS}
+        twin = effect_key(v.flags) if v.flags is not None and v.events != "step" else None
+        if twin in per_atom_step:  # the same effects with events step, within the same repeats
+            entry["ratio_to_step"] = statistics.median(a / b for a, b in zip(times, per_atom_step[twin]))
         results["variants"][v.key] = entry
     results["lammps"] = lammps
     return results
@@ -172,7 +183,8 @@ def report(scene: str, n: int, res: dict, repeats: int) -> list[str]:
         times = e["us_per_atom_step"]
         ratios = " | ".join(f"{e['ratio_to'][p]:.2f}" for p in PEERS)
         kept = f"yes (≥ {e['min_overlap_over_delta0']:.2f} δ0)" if e["contacts_ok"] else "**NO**"
-        lines.append(f"| {e['label']} | {e['median_us_per_atom_step']:.3f} ({min(times):.3f}–{max(times):.3f}) | "
+        label = e["label"] + (f" (× events step {e['ratio_to_step']:.3f})" if "ratio_to_step" in e else "")
+        lines.append(f"| {label} | {e['median_us_per_atom_step']:.3f} ({min(times):.3f}–{max(times):.3f}) | "
                      f"{ratios} | {kept} |")
     return lines
 
@@ -186,6 +198,8 @@ def main() -> None:
     parser.add_argument("--effects", choices=["named", "all"], default="named",
                         help="named: Hertz, Hertz+damp+slide, JKR+damp, +slide, +roll, full; all: the 32 combinations")
     parser.add_argument("--scenes", nargs="+", choices=["pair", "wall"], default=["pair", "wall"])
+    parser.add_argument("--events", nargs="+", choices=["step", "exact"], default=["step"],
+                        help="the integrators of the jkr/marshall variants (default: step)")
     parser.add_argument("--steps", type=int, default=0, help="steps per run (default: about --atom-steps / spheres)")
     parser.add_argument("--atom-steps", type=float, default=5e6, help="atom-steps per run when --steps is not given")
     parser.add_argument("--repeats", type=int, default=3)
@@ -193,11 +207,11 @@ def main() -> None:
     args = parser.parse_args()
 
     combos = NAMED if args.effects == "named" else sorted(itertools.product((0, 1), repeat=5), key=lambda c: (sum(c), c))
-    meta = metadata(args.repeats, ranks=1, effects=args.effects, delta0=DELTA0)
+    meta = metadata(args.repeats, ranks=1, effects=args.effects, events=args.events, delta0=DELTA0)
     results: dict[str, dict] = {}
     version = None
     for scene in args.scenes:
-        variants = variants_for(scene, combos)
+        variants = variants_for(scene, combos, args.events)
         for n in (args.sizes if scene == "pair" else args.wall_sizes):
             res = measure(scene, n, variants, args, meta)
             version = res.pop("lammps")
@@ -207,17 +221,17 @@ def main() -> None:
     targets = []
     for scene, by_size in results.items():
         for n, res in by_size.items():
-            for flags, peer, limit in TARGETS:
-                entry = res["variants"].get(effect_key(flags))
+            for (flags, peer, limit), events in itertools.product(TARGETS, args.events):
+                entry = res["variants"].get(effect_key(flags, events))
                 if entry is None:
                     continue
                 ratio = entry["ratio_to"][peer]
-                targets.append({"scene": scene, "atoms": res["atoms"], "variant": effect_key(flags), "peer": peer,
-                                "ratio": ratio, "target": limit, "met": ratio <= limit})
+                targets.append({"scene": scene, "atoms": res["atoms"], "variant": effect_key(flags, events),
+                                "peer": peer, "ratio": ratio, "target": limit, "met": ratio <= limit})
     finish_metadata(meta, version)
     summary = ["\ntargets (issue 12; set for the pair style, shown for the wall fix too):"]
     for t in targets:
-        summary.append(f"  {t['scene']:4s} {t['atoms']:6d} spheres: {t['variant']:28s} / {t['peer']:14s} = "
+        summary.append(f"  {t['scene']:4s} {t['atoms']:6d} spheres: {t['variant']:43s} / {t['peer']:14s} = "
                      f"{t['ratio']:.2f} (target <= {t['target']}) {'met' if t['met'] else 'NOT met'}")
     summary.append(f"\n{meta['date']}, git {meta['git']}, LAMMPS {meta['lammps']}, host {meta['host']}; "
                  f"{load_summary(meta)}")

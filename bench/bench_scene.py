@@ -88,6 +88,9 @@ SETTINGS = {s.name: s for s in [
     _setting("clear0.5", "injection clearance 0.5", insert_clearance="0.5"),
     _setting("clear0.25", "injection clearance 0.25", insert_clearance="0.25"),
     _setting("dt0.05", "dt_factor 0.05", dt_factor="0.05"),
+    # the contact integrator that resolves onset and break inside the step (physics.md §3.1, (4.5))
+    _setting("exact", "events exact", events="exact"),
+    _setting("dt0.05exact", "dt_factor 0.05, events exact", dt_factor="0.05", events="exact"),
     _setting("l0.01c0.25", "λ = 0.01, clearance 0.25", stiffness_scale="0.01", insert_clearance="0.25"),
     _setting("l0.001c0.25", "λ = 0.001, clearance 0.25", stiffness_scale="0.001", insert_clearance="0.25"),
     _setting("l0.01c0.25dt0.05", "λ = 0.01, clearance 0.25, dt_factor 0.05", stiffness_scale="0.01",

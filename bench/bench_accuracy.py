@@ -8,8 +8,9 @@ and reports the relative error of:
 - e_n(2v*): the same at V = 2 v* without damping (e = 1), against the oracle of physics.md (9.1),
   e_n² = 1 - 2 · 0.935503 (v*/V)²: only the events at touch and break err there (with e = 0.7, 2 v* sticks);
 - e(w=0): the restitution of a w = 0 head-on impact (e = 0.7, V = 0.5 m/s) against e (9.7);
-- V_cr: the critical sticking velocity (e = 0.7, head-on), by bisection on V, against the oracle 3.3628 v* of
-  physics.md 9.3 (four digits: errors below ~3e-5 are its rounding);
+- V_cr: the critical sticking velocity (e = 0.7, head-on), by bisection on V to 1e-5 of itself, against its
+  value with events exact at a quarter of the finest dt_factor (checked against the oracle 3.3628 v* of
+  physics.md 9.3, whose four digits hold it to 1.5e-5);
 - spin: the spin omega_z of sphere 1 after an oblique impact (b = 0.5, V = 6 v*, e = 0.7, every effect), against
   its phase mean with events exact at a quarter of the finest dt_factor;
 - F_min and the break point of a quasi-static pull-off (limited by the pulling speed, not by the step);
@@ -49,7 +50,7 @@ GOLDEN = (math.sqrt(5.0) - 1.0) / 2.0
 HYSTERESIS = 0.935503  # physics.md (9.1): the undamped cycle's loss in F_C delta_C
 V_CR_RATIO = 3.3628  # physics.md 9.3: V_cr / v* at e = 0.7 with alpha_exact (4.4), break at -delta_C
 V_CR_BRACKET = (2.5, 4.5)  # V / v*: sticks at the low end, bounces at the high end, for every step here
-V_CR_HALVINGS = 12  # bracket width 2 v* / 2^12 = 5e-4 v*, 1.5e-4 of V_cr
+V_CR_HALVINGS = 17  # bracket width 2 v* / 2^17 = 1.5e-5 v*: the midpoint is within 2.3e-6 of V_cr
 
 OBSERVABLES = {
     "en_4vstar": "e_n(4v*), e = 0.7",
@@ -160,17 +161,19 @@ class References:
     en_4vstar: float
     en_2vstar: float
     spin: float
+    v_cr_ratio: float
     reference_factor: float
 
 
-def references(factor: float, gaps: list[float]) -> References:
+def references(factor: float, gaps: list[float], vcr_gaps: list[float]) -> References:
     """The law's values at a quarter of the finest step with events exact, averaged over the phases, and the
     oracle of (9.1) at the decks' own v*."""
     unit = v_star("exact", factor)
     en4 = [collision("exact", factor, gap, V=4.0 * unit).result["e_n"] for gap in gaps]
     spin = [oblique_spin("exact", factor, gap, unit) for gap in gaps]
+    v_cr = [sticking_ratio("exact", factor, gap, unit) for gap in vcr_gaps]
     return References(unit=unit, en_4vstar=sum(en4) / len(en4), en_2vstar=math.sqrt(1.0 - 2.0 * HYSTERESIS / 4.0),
-                      spin=sum(spin) / len(spin), reference_factor=factor)
+                      spin=sum(spin) / len(spin), v_cr_ratio=sum(v_cr) / len(v_cr), reference_factor=factor)
 
 
 def measure(events: str, factor: float, gaps: list[float], vcr_gaps: list[float], ref: References) -> Row:
@@ -189,7 +192,7 @@ def measure(events: str, factor: float, gaps: list[float], vcr_gaps: list[float]
         row.errors["e_w0"].append(abs(elastic.result["e_n"] - 0.7) / 0.7)
         row.errors["spin"].append(abs(oblique_spin(events, factor, gap, unit) - ref.spin) / abs(ref.spin))
     for gap in vcr_gaps:
-        row.errors["v_cr"].append(abs(sticking_ratio(events, factor, gap, unit) - V_CR_RATIO) / V_CR_RATIO)
+        row.errors["v_cr"].append(abs(sticking_ratio(events, factor, gap, unit) - ref.v_cr_ratio) / ref.v_cr_ratio)
     pull = run_deck("pulloff.lmp", {"dt_factor": factor, "events": events}).result
     row.pulloff_peak_error = pull["F_min_over_F_C"] + 1.0
     row.break_point_error = pull["delta_last_over_delta_C"] + 1.0
@@ -283,10 +286,11 @@ def main() -> None:
     gaps, vcr_gaps = phase_gaps(args.phases), phase_gaps(args.vcr_phases)
     factors = sorted(args.factors)
     meta = metadata(repeats=1, factors=factors, phases=args.phases, vcr_phases=args.vcr_phases, events=args.events)
-    ref = references(factors[0] / 4, gaps)
+    ref = references(factors[0] / 4, gaps, vcr_gaps)
     print(f"references: events exact at dt_factor {ref.reference_factor:g}, mean of {len(gaps)} phases: "
-          f"e_n(4v*) = {ref.en_4vstar:.6f}, spin = {ref.spin:.6g} rad/s; oracles e_n(2v*, e = 1) = "
-          f"{ref.en_2vstar:.6f} (9.1), e(w = 0) = 0.7 (9.7), V_cr = {V_CR_RATIO} v* (9.3); v* = {ref.unit:.6g} m/s")
+          f"e_n(4v*) = {ref.en_4vstar:.6f}, spin = {ref.spin:.6g} rad/s, V_cr = {ref.v_cr_ratio:.6f} v* "
+          f"({len(vcr_gaps)} phases; oracle {V_CR_RATIO}, 9.3); oracles e_n(2v*, e = 1) = {ref.en_2vstar:.6f} (9.1), "
+          f"e(w = 0) = 0.7 (9.7); v* = {ref.unit:.6g} m/s", flush=True)
     rows: list[Row] = []
     for factor in factors:
         for events in args.events:
@@ -302,7 +306,8 @@ def main() -> None:
     print(load_summary(meta))
     write_json(args.json, meta, {"reference_dt_factor": ref.reference_factor, "v_star": ref.unit,
                                  "reference_en_4vstar": ref.en_4vstar, "oracle_en_2vstar": ref.en_2vstar,
-                                 "reference_spin": ref.spin, "oracle_v_cr_ratio": V_CR_RATIO, "gaps": gaps,
+                                 "reference_spin": ref.spin, "reference_v_cr_ratio": ref.v_cr_ratio,
+                                 "oracle_v_cr_ratio": V_CR_RATIO, "gaps": gaps,
                                  "vcr_gaps": vcr_gaps, "slopes": fitted, "rows": [r.as_json() for r in rows]})
     write_figure(args.figure, rows, fitted, args.phases)
     print(f"wrote {args.json.relative_to(REPO) if args.json.is_relative_to(REPO) else args.json.name} and "

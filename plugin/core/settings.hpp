@@ -6,6 +6,7 @@
 //   effects and rules:  adhesion on|off  damping on|off|marshall  sliding on|off  rolling on|off
 //                       twisting on|off  break neck|pulloff  twist_limit <c_t>  stiffness_scale <lambda>
 //                       rolling_damping <zeta_R>   (damping ratio of the rolling spring, (6.8); 0 = none, D4)
+//                       stiffness_similarity quasistatic|impact   (what the reduced model keeps)
 //                       events step|exact   (onset and break inside the step, (3.3)-(3.5), and the normal
 //                                            damping at the force's time, (4.5); step = the plain step)
 //   pair style only:    impact_speed <V>   (the speed of the Hertz contact time in the timestep advice)
@@ -39,16 +40,17 @@ enum class EventRule { step, exact };
 // model_material().
 struct ModelSettings {
   EffectFlags effects{true, true, true, true, true};
-  DampingRule damping_rule = DampingRule::exact;  // D2
-  ContactRules rules{};                           // D1, D3
-  double stiffness_scale = 1.0;                   // lambda in (0, 1]
-  EventRule events = EventRule::step;             // compiled in (Effects::events), not a ContactRules value
-  ContactRules contact_rules() const { return reduced_stiffness_rules(rules, stiffness_scale); }
+  DampingRule damping_rule = DampingRule::exact;                      // D2
+  ContactRules rules{};                                               // D1, D3
+  double stiffness_scale = 1.0;                                       // lambda in (0, 1]
+  StiffnessSimilarity similarity = StiffnessSimilarity::quasistatic;  // what the reduced model keeps
+  EventRule events = EventRule::step;  // compiled in (Effects::events), not a ContactRules value
+  ContactRules contact_rules() const { return reduced_stiffness_rules(rules, stiffness_scale, similarity); }
   bool exact_events() const { return events == EventRule::exact; }
   // (6.8) is compiled in where its ratio is non-zero: the ratio is the one home of that choice
   bool rolling_damped() const { return effects.rolling && rules.rolling_damping_ratio > 0.0; }
   Material model_material(const Material& physical) const {
-    return reduced_stiffness_material(physical, stiffness_scale);
+    return reduced_stiffness_material(physical, stiffness_scale, similarity);
   }
 };
 
@@ -100,9 +102,10 @@ inline bool parse_on_off(const char* value, bool& flag) {
 
 // --- effects and rules ---------------------------------------------------------------------------------
 
-inline constexpr std::array<const char*, 10> model_keywords = {
+inline constexpr std::array<const char*, 11> model_keywords = {
     "adhesion", "damping",     "sliding",         "rolling",         "twisting",
-    "break",    "twist_limit", "stiffness_scale", "rolling_damping", "events"};
+    "break",    "twist_limit", "stiffness_scale", "rolling_damping", "stiffness_similarity",
+    "events"};
 
 inline bool is_model_keyword(const char* keyword) {
   for (const char* name : model_keywords)
@@ -140,6 +143,12 @@ inline KeywordResult parse_model_keyword(const char* keyword, const char* value,
     settings.effects.damping = damping;
     settings.damping_rule = DampingRule::exact;
     return detail::used_keyword();
+  }
+  if (same(keyword, "stiffness_similarity")) {
+    if (same(value, "quasistatic"))
+      return settings.similarity = StiffnessSimilarity::quasistatic, detail::used_keyword();
+    if (same(value, "impact")) return settings.similarity = StiffnessSimilarity::impact, detail::used_keyword();
+    return bad_keyword("keyword stiffness_similarity expects quasistatic or impact, not '" + typed + "'");
   }
   if (same(keyword, "break")) {
     if (same(value, "neck")) return settings.rules.break_rule = BreakRule::neck, detail::used_keyword();
@@ -266,18 +275,18 @@ inline std::string check_material(const MaterialInput& input) {
 // The pair style's settings as doubles, for a host's restart file: a layout version first, then every
 // setting. decode() returns false (and leaves `settings` alone) for a record of another layout.
 // Version 2: the history gained the JKR root of (2.8) (effects.hpp), so a restart file of version 1
-// holds per-contact histories of the old length, which must not be read as the new layout. The last
-// slot, reserved (0) when version 2 began, holds rolling_damping: 0 there is the undamped spring.
-// Version 3 appends `events` (1 = exact). A version-2 record is still read, as events step: its per-contact
-// histories have the step integrator's layout, which is that of version 2. A host reads the version first
-// and then settings_record_size(version) - 1 more doubles.
-constexpr double settings_record_version = 3.0;
-constexpr int settings_record_size_v2 = 12;
-constexpr int settings_record_max_size = 13;
+// holds per-contact histories of the old length, which must not be read as the new layout. Slot 11,
+// reserved (0) when version 2 began, holds rolling_damping: 0 there is the undamped spring. Version 3 adds
+// stiffness_similarity (slot 12); version 4 adds `events` (slot 13, 1 = exact), whose exact integrator has
+// one history slot more. Versions 2 and 3 are still read, as events step (and version 2 as stiffness_similarity
+// quasistatic): their per-contact histories have the step integrator's layout, which neither slot changed.
+// A host reads the version first and then settings_record_size(version) - 1 more doubles.
+constexpr double settings_record_version = 4.0;
+constexpr int settings_record_max_size = 14;
 
 // The number of doubles of a record of `version`, the version included; 0 for a layout this code cannot read.
 constexpr int settings_record_size(double version) {
-  return version == 3.0 ? 13 : version == 2.0 ? settings_record_size_v2 : 0;
+  return version == 4.0 ? 14 : version == 3.0 ? 13 : version == 2.0 ? 12 : 0;
 }
 
 inline std::array<double, settings_record_max_size> encode(const PairStyleSettings& s) {
@@ -294,6 +303,7 @@ inline std::array<double, settings_record_max_size> encode(const PairStyleSettin
           m.stiffness_scale,
           s.impact_speed,
           m.rules.rolling_damping_ratio,
+          m.similarity == StiffnessSimilarity::impact ? 1.0 : 0.0,
           m.exact_events() ? 1.0 : 0.0};
 }
 
@@ -308,7 +318,10 @@ inline bool decode(const std::array<double, settings_record_max_size>& r, PairSt
   d.model.stiffness_scale = r[9];
   d.impact_speed = r[10];
   d.model.rules.rolling_damping_ratio = r[11];  // 0 in a record written before rolling_damping existed
-  d.model.events = r[0] == 3.0 && r[12] != 0.0 ? EventRule::exact : EventRule::step;  // version 2: step
+  const double version = r[0];
+  d.model.similarity = version >= 3.0 && r[12] != 0.0 ? StiffnessSimilarity::impact  // version 2: quasistatic
+                                                      : StiffnessSimilarity::quasistatic;
+  d.model.events = version >= 4.0 && r[13] != 0.0 ? EventRule::exact : EventRule::step;  // 2 and 3: step
   s = d;
   return true;
 }

@@ -24,9 +24,13 @@ from .analysis.coordination import (
     network_coordination,
     slab_selection,
 )
+from .analysis.coordination_definitions import ZDefinitions, z_definitions
+from .analysis.deposit import DepositCheck, check_deposit
 from .analysis.forces import DEFAULT_LARGE_RANGE, DEFAULT_SMALL_RANGE, ForceAnalysis, analyse_contact_forces
+from .analysis.logbin_counts import LogBinCountAnalysis, analyse_logbin_counts
 from .analysis.packing import PackingResult, analyse_packing
 from .analysis.rdf import RDFResult, radial_distribution
+from .analysis.sizes import SizeStatistics, is_polydisperse, size_statistics
 from .readers.atoms import AtomFrame, iter_atom_frames
 from .readers.contacts import ContactColumns, ContactFrame, iter_contact_frames
 
@@ -91,6 +95,15 @@ class RunAnalysis:
     contacts, contacts_same_step, z_network, network, forces
         From the contact dump (None without one): its frame, whether it has the packing's timestep,
         Z of the live contacts, their statistics and the force distributions.
+    sizes : SizeStatistics or None
+        The radius distribution and Z per size class, for spheres of unequal radii (None if all are equal).
+    deposit : DepositCheck or None
+        Whether the packing is a floor deposit the slab can measure (:mod:`adpack.analysis.deposit`).
+    z_definitions : ZDefinitions or None
+        Z under each reading of the seed's definition (:mod:`adpack.analysis.coordination_definitions`).
+    forces_logbin_counts : LogBinCountAnalysis or None
+        P(f) as counts per logarithmic bin and its exponents (:mod:`adpack.analysis.logbin_counts`), with a
+        contact dump.
     """
 
     atoms_path: str
@@ -112,6 +125,21 @@ class RunAnalysis:
     z_network: np.ndarray | None = None
     network: CoordinationStatistics | None = None
     forces: ForceAnalysis | None = None
+    sizes: SizeStatistics | None = None
+    deposit: DepositCheck | None = None
+    z_definitions: ZDefinitions | None = None
+    forces_logbin_counts: LogBinCountAnalysis | None = None
+
+    @property
+    def warnings(self) -> list[str]:
+        """What makes the numbers doubtful (a thin deposit, no floor, a non-periodic box), one sentence each."""
+        found = list(self.deposit.warnings) if self.deposit is not None else []
+        if not (self.frame.box.periodic[0] and self.frame.box.periodic[1]):
+            found.append(
+                f"box boundary {' '.join(self.frame.box.boundary)} is not periodic in x and y: phi_slab uses the box "
+                "area Lx Ly and the neighbour search has no images in the non-periodic directions"
+            )
+        return found
 
     @cached_property
     def summary(self) -> dict:
@@ -215,6 +243,7 @@ def analyse_run(
         adhesion=_adhesion(dict(params or {})),
         rdf=rdf,
         rdf_note=rdf_note,
+        deposit=check_deposit(frame, packing),
     )
     if contacts_path is not None:
         run.contacts, run.contacts_same_step = _contact_frame_for(
@@ -225,6 +254,12 @@ def analyse_run(
         run.forces = analyse_contact_forces(
             run.contacts, options.small_force_range, options.large_force_range, options.n_bootstrap, options.seed
         )
+        run.forces_logbin_counts = analyse_logbin_counts(
+            run.contacts, options.small_force_range, options.large_force_range
+        )
+    run.z_definitions = z_definitions(frame, in_slab, z_geometric, run.z_network, options.contact_tolerance)
+    if is_polydisperse(frame.radii):
+        run.sizes = size_statistics(frame.radii, z_geometric, in_slab, run.z_network)
     return run
 
 

@@ -7,6 +7,8 @@ Usage::
     adpack study --case 1e-6,0.5,0.03 --case 5e-6,0.5,0.03 ...  # explicit rp,U0,w (SI)
     adpack study ... --plan                                     # print the pending `adpack run` commands
     adpack study --collect RUN_DIR [RUN_DIR ...] --out DIR      # summarise run folders made elsewhere
+                                                                # (merged with an earlier --collect in DIR;
+                                                                # --force replaces it)
     adpack study --list-presets
 
 Exactly one of ``--preset``, ``--Ad`` and ``--case`` gives the cases.  Any other ``--NAME VALUE`` is a deck
@@ -22,7 +24,8 @@ import os
 import sys
 from pathlib import Path
 
-from . import study
+from . import study, study_plan
+from .interrupts import Interrupted, SignalForwarder
 from .pipeline import AnalysisOptions
 
 #: cli.py hands the unparsed ``--NAME VALUE`` pairs (deck variables) to this module in ``args.extra``
@@ -51,11 +54,27 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="DIR",
         help="study folder (default studies/<preset-or-custom>-<timestamp>); reuse it to resume",
     )
-    parser.add_argument("--force", action="store_true", help="reuse an --out that holds a different study")
+    parser.add_argument(
+        "--force",
+        action="store_true",
+        help="reuse an --out that holds a different study; with --collect, replace the summary in --out instead of "
+        "merging with it",
+    )
     parser.add_argument(
         "--plan",
-        action="store_true",
-        help="print one `adpack run` command per pending run and exit (nothing is created)",
+        nargs="?",
+        const="commands",
+        choices=("commands", "slurm"),
+        default=None,
+        help="commands (the default): print one `adpack run` command per pending run and exit (nothing is "
+        "created); slurm: write them with --np K as a Slurm job array, OUT/plan/jobs.txt and OUT/plan/study.slurm",
+    )
+    parser.add_argument(
+        "--ranks",
+        type=int,
+        default=None,
+        metavar="K",
+        help="--plan slurm: MPI ranks per run (default: one per 16 000 spheres, at least 1; docs/performance.md)",
     )
     parser.add_argument(
         "--collect",
@@ -79,7 +98,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.epilog = "Deck parameters: --NAME VALUE for any deposition variable (adpack run deposition --list-params)."
 
 
-def _run(args: argparse.Namespace) -> int:
+def _run(args: argparse.Namespace, forwarder: SignalForwarder) -> int:
     if args.list_presets:
         print(study.preset_listing())
         return 0
@@ -105,10 +124,16 @@ def _run(args: argparse.Namespace) -> int:
         for folder in args.collect:
             study.check_run_folder(folder)
         out = args.out if args.out is not None else study.default_study_folder("collect")
-        outcome = study.collect(args.collect, out, options, figure=not args.no_figure)
+        outcome = study.collect(args.collect, out, options, figure=not args.no_figure, force=args.force)
+        if outcome.merged:
+            how = f"merged with the {outcome.merged} runs collected there before"
+        elif outcome.replaced:
+            how = f"replaced the earlier summary of {outcome.replaced} runs (--force)"
+        else:
+            how = "a new summary"
         print(
-            f"{len(outcome.records)} runs in {len(outcome.cases)} cases ({outcome.analysed_only} analysed now): "
-            f"{Path(out) / study.CASES_CSV}"
+            f"{len(outcome.records)} runs in {len(outcome.cases)} cases ({outcome.analysed_only} analysed now; "
+            f"{how}): {Path(out).absolute() / study.CASES_CSV}"
         )
         return 1 if outcome.failed else 0
 
@@ -130,6 +155,20 @@ def _run(args: argparse.Namespace) -> int:
             f"run the same adpack study command with --out {Path(out).absolute()} to analyse and summarise them",
             file=sys.stderr,
         )
+        if args.plan == "slurm":
+            if not jobs:
+                print("adpack study --plan slurm: no pending runs", file=sys.stderr)
+                return 0
+            if args.ranks is not None and args.ranks < 1:
+                raise study.StudyError(f"--ranks {args.ranks}: must be >= 1")
+            script, ranks = study_plan.write_slurm_plan(
+                study.plan_argument_lists(jobs, args.lmp, args.plugin),
+                [study.job_spheres(job) for job in jobs],
+                Path(out).absolute() / "plan",
+                args.ranks,
+            )
+            print(f"adpack study --plan slurm: {len(jobs)} runs on {ranks} rank(s) each; submit with: sbatch {script}")
+            return 0
         for line in study.plan_commands(jobs, args.lmp, args.plugin):
             print(line)
         return 0
@@ -142,6 +181,7 @@ def _run(args: argparse.Namespace) -> int:
         force=args.force,
         options=options,
         figure=not args.no_figure,
+        forwarder=forwarder,
     )
     print(
         f"study {spec.name}: {len(outcome.records)} runs ({outcome.skipped} skipped, {outcome.analysed_only} "
@@ -152,9 +192,14 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def main(args: argparse.Namespace) -> int:
-    """Entry point of ``adpack study``: 0 when every run is ok, 1 if some failed, 2 on bad input."""
-    try:
-        return _run(args)
-    except study.StudyError as exc:
-        print(f"adpack study: {exc}", file=sys.stderr)
-        return 2
+    """Entry point of ``adpack study``: 0 when every run is ok, 1 if some failed, 2 on bad input, 128 + the signal
+    number after SIGINT or SIGTERM (the runs it stopped have run.json status interrupted)."""
+    with SignalForwarder() as forwarder:
+        try:
+            return _run(args, forwarder)
+        except study.StudyError as exc:
+            print(f"adpack study: {exc}", file=sys.stderr)
+            return 2
+        except Interrupted as exc:
+            print(str(exc), file=sys.stderr, flush=True)
+            return exc.exit_code

@@ -37,6 +37,7 @@ void expect_same(const ModelSettings& a, const ModelSettings& b, const std::stri
   EXPECT_EQ(a.rules.rolling_stiffness_factor, b.rules.rolling_stiffness_factor) << what;
   EXPECT_EQ(a.rules.twisting_stiffness_factor, b.rules.twisting_stiffness_factor) << what;
   EXPECT_EQ(a.stiffness_scale, b.stiffness_scale) << what;
+  EXPECT_EQ(a.similarity, b.similarity) << what;
   EXPECT_EQ(a.events, b.events) << what;
 }
 
@@ -198,6 +199,11 @@ TEST(ModelKeywords, BreakTwistLimitAndStiffnessScale) {
   EXPECT_EQ(s.stiffness_scale, 1.0);
   accept("stiffness_scale", "1e-300", s);
   EXPECT_EQ(s.stiffness_scale, 1e-300);
+  EXPECT_EQ(s.similarity, StiffnessSimilarity::quasistatic);  // the default
+  accept("stiffness_similarity", "impact", s);
+  EXPECT_EQ(s.similarity, StiffnessSimilarity::impact);
+  accept("stiffness_similarity", "quasistatic", s);
+  EXPECT_EQ(s.similarity, StiffnessSimilarity::quasistatic);
 }
 
 TEST(ModelKeywords, EventsChoosesTheIntegratorAndItsHistory) {
@@ -257,6 +263,7 @@ TEST(ModelKeywords, RejectsBadValuesNamingTheKeywordAndEchoingTheValue) {
       {"events", "second_order", "keyword events expects step or exact, not 'second_order'"},
       {"events", "Exact", "keyword events expects step or exact, not 'Exact'"},
       {"stiffness_scale", "0", "stiffness_scale = 0 must be in (0, 1]"},
+      {"stiffness_similarity", "dynamic", "keyword stiffness_similarity expects quasistatic or impact, not 'dynamic'"},
       {"stiffness_scale", "-0.5", "stiffness_scale = -0.5 must be in (0, 1]"},
       {"stiffness_scale", "1.0000001", "stiffness_scale = 1.0000001 must be in (0, 1]"},
       {"stiffness_scale", "nan", "stiffness_scale = nan must be in (0, 1]"},
@@ -344,7 +351,7 @@ TEST(ModelKeywords, OtherWordsAreNotUsed) {
     EXPECT_FALSE(is_model_keyword(word)) << word;
   }
   for (const char* keyword : model_keywords) EXPECT_TRUE(is_model_keyword(keyword)) << keyword;
-  EXPECT_EQ(model_keywords.size(), 10u);
+  EXPECT_EQ(model_keywords.size(), 11u);
 }
 
 TEST(PairStyleKeywords, ImpactSpeedAndTheModelKeywords) {
@@ -573,6 +580,7 @@ TEST(RestartRecord, SettingsRoundTrip) {
                                                                                {"break", "pulloff"},
                                                                                {"twist_limit", "0.1"},
                                                                                {"stiffness_scale", "0.5"},
+                                                                               {"stiffness_similarity", "impact"},
                                                                                {"rolling_damping", "1.25"},
                                                                                {"events", "exact"},
                                                                                {"impact_speed", "12"}})
@@ -605,9 +613,10 @@ TEST(RestartRecord, OtherLayoutVersionIsRejectedAndLeavesTheSettings) {
   }
 }
 
-// A record of version 2 (before events): 12 doubles, read as the step integrator, whose history layout is
-// version 2's. Written here as that version wrote it, with what follows in the file (here: 1.0) not read.
-TEST(RestartRecord, VersionTwoRecordReadsAsStepEvents) {
+// A record of version 2 (before stiffness_similarity and events): 12 doubles, read as the quasistatic
+// similarity and the step integrator, whose history layout is version 2's. Written here as that version wrote
+// it, with what follows in the file (here: 1.0) not read.
+TEST(RestartRecord, VersionTwoRecordReadsAsQuasistaticStepEvents) {
   PairStyleSettings written;
   written.model.rules.break_rule = BreakRule::pulloff;
   written.model.rules.rolling_damping_ratio = 0.5;
@@ -615,12 +624,35 @@ TEST(RestartRecord, VersionTwoRecordReadsAsStepEvents) {
   std::array<double, settings_record_max_size> record = encode(written);
   ASSERT_EQ(settings_record_size(2.0), 12);
   record[0] = 2.0;
-  record[12] = 1.0;  // not part of a version-2 record: must not turn events exact on
+  record[12] = 1.0;  // not part of a version-2 record: must not turn stiffness_similarity impact on
+  record[13] = 1.0;  // nor events exact
+  PairStyleSettings decoded;
+  decoded.model.similarity = StiffnessSimilarity::impact;
+  decoded.model.events = EventRule::exact;
+  ASSERT_TRUE(decode(record, decoded));
+  EXPECT_EQ(decoded.model.similarity, StiffnessSimilarity::quasistatic);
+  EXPECT_EQ(decoded.model.events, EventRule::step);
+  expect_same(decoded, written, "version 2");
+}
+
+// A record of version 3 (stiffness_similarity, before events): 13 doubles, its slot 12 the similarity, read
+// as the step integrator.
+TEST(RestartRecord, VersionThreeRecordKeepsTheSimilarityAndReadsAsStepEvents) {
+  PairStyleSettings written;
+  written.model.stiffness_scale = 0.25;
+  written.model.similarity = StiffnessSimilarity::impact;
+  written.impact_speed = 3.5;
+  std::array<double, settings_record_max_size> record = encode(written);
+  ASSERT_EQ(settings_record_size(3.0), 13);
+  ASSERT_EQ(record[12], 1.0);  // the similarity's slot, as version 3 wrote it
+  record[0] = 3.0;
+  record[13] = 1.0;  // not part of a version-3 record: must not turn events exact on
   PairStyleSettings decoded;
   decoded.model.events = EventRule::exact;
   ASSERT_TRUE(decode(record, decoded));
+  EXPECT_EQ(decoded.model.similarity, StiffnessSimilarity::impact);
   EXPECT_EQ(decoded.model.events, EventRule::step);
-  expect_same(decoded, written, "version 2");
+  expect_same(decoded, written, "version 3");
 }
 
 TEST(RestartRecord, MaterialRoundTrip) {

@@ -25,7 +25,14 @@ DESIGN_KEYS = (
     "ft_theta",
     "ft_beta",
 )
-FIGURES = ("packing_Z.png", "Z_distribution.png", "gr.png", "force_distribution.png", "phi_Z_vs_Ad.png")
+FIGURES = (
+    "packing_Z.png",
+    "Z_distribution.png",
+    "gr.png",
+    "force_distribution.png",
+    "force_distribution_logbin_counts.png",
+    "phi_Z_vs_Ad.png",
+)
 
 
 def make_run(folder, U0=1.0, seed=4, with_contacts=True, names=("final_atoms.dump", "final_contacts.dump")):
@@ -136,6 +143,23 @@ def test_truncated_dump_writes_nothing(tmp_path, capsys):
     error = capsys.readouterr().err
     assert str(atoms) in error and f"line {len(lines) - 39}" in error and "truncated" in error
     assert sorted(p.name for p in (tmp_path / "run").iterdir()) == before  # no analysis.json, no figures, no temp files
+
+
+def test_nan_coordinates_stop_the_analysis_naming_file_line_and_column(tmp_path, capsys):
+    # before: NaN reached scipy's periodic cKDTree, which either gave a plausible Z or aborted the process
+    make_run(tmp_path / "run")
+    atoms = tmp_path / "run" / "final_atoms.dump"
+    lines = atoms.read_text().splitlines(keepends=True)
+    row = 9 + 7  # the eighth atom row (the header is 9 lines)
+    tokens = lines[row].split()
+    tokens[4] = "nan"  # its z
+    lines[row] = " ".join(tokens) + "\n"
+    atoms.write_text("".join(lines))
+    before = sorted(p.name for p in (tmp_path / "run").iterdir())
+    assert main(["analyze", str(tmp_path / "run")]) == 1
+    error = capsys.readouterr().err
+    assert f"{atoms}: line {row + 1}: column 5 (z) is not finite: nan" in error
+    assert sorted(p.name for p in (tmp_path / "run").iterdir()) == before  # nothing written
 
 
 def test_bad_params_json_is_named(tmp_path, capsys):

@@ -36,7 +36,7 @@ def test_deposition_defaults_are_the_seed_table_ii_values_and_the_calibrated_set
     }
     for name, value in seed_table.items():
         assert float(defaults[name]) == pytest.approx(value, rel=1e-12), name
-    # fitted on Table I (docs/reproduction.md, finding 10), and the assumptions of physics.md §10
+    # fitted on Table I (docs/notes/reproduction-findings.md, finding 10), and the assumptions of physics.md §10
     calibrated = {"E": 3e8, "theta": 0.1, "rolling_damping": 1.0, "nu": 0.3, "e": 0.7}
     assert {name: float(defaults[name]) for name in calibrated} == calibrated
     assert "inputs" not in defaults and "plugin" not in defaults  # set by the runner itself
@@ -109,6 +109,8 @@ def test_Ad_flag_derives_U0_from_the_runs_own_rp_w_rho(capsys, tmp_path):
         (["deposition", "--porosity", "0.4"], "unknown parameter --porosity for scene deposition"),
         (["collision", "--N", "10"], "unknown parameter --N for scene collision"),
         (["collision", "--b", "1"], "--b 1: must be in [0, 1)"),
+        (["collision", "--omega1z", "nan"], "--omega1z nan: must be a finite number"),  # the deck's if failed on it
+        (["collision", "--omega2y", "inf"], "--omega2y inf: must be a finite number"),
         (["deposition", "--N"], "--N needs a value"),
         (["deposition", "--N", "5", "--N", "6"], "--N given twice"),
         (["deposition", "--inputs", "x"], "--inputs is set by adpack run itself"),
@@ -167,6 +169,28 @@ def test_output_that_is_not_utf8_still_ends_with_the_programs_error(capsys, tmp_
     assert "\ufffd" in screen and "ERROR: Invalid Boolean syntax" in screen
     captured = capsys.readouterr()
     assert "Invalid Boolean syntax" in captured.out + captured.err
+
+
+def test_every_warning_the_program_prints_is_echoed_once(capsys, tmp_path):
+    # before: only "WARNING: adpack" lines were echoed; the pair style's time-step warning stayed in screen.txt
+    fake = tmp_path / "fake-lmp"
+    fake.write_text(
+        "#!/bin/sh\n"
+        "echo 'WARNING: jkr/marshall: timestep 1e-06 s exceeds the advised min(t_c/50, T0/50, T_R/5)'\n"
+        "echo 'WARNING: Particle deposition was unsuccessful (src/fix_deposit.cpp:650)'\n"
+        "echo 'WARNING: Particle deposition was unsuccessful (src/fix_deposit.cpp:650)'\n"
+        "echo 'WARNING: adpack deposition: dU = 27.6 % exceeds the 4 %'\n"
+    )
+    fake.chmod(0o755)
+    plugin = tmp_path / "plugin.so"
+    plugin.write_text("")
+    assert run_cli("collision", "--lmp", str(fake), "--plugin", str(plugin), "--out", str(tmp_path / "run")) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert [line for line in out if line.startswith("WARNING")] == [
+        "WARNING: jkr/marshall: timestep 1e-06 s exceeds the advised min(t_c/50, T0/50, T_R/5)",
+        "WARNING: Particle deposition was unsuccessful (src/fix_deposit.cpp:650) (printed 2 times)",
+        "WARNING: adpack deposition: dU = 27.6 % exceeds the 4 %",
+    ]
 
 
 def test_an_existing_non_empty_run_folder_is_never_reused(capsys, tmp_path):

@@ -232,7 +232,8 @@ def print_table(rows: list[Row], events: str) -> None:
               f"{r.collision_steps:6d} {r.collision_wall_seconds:5.2f}")
 
 
-def write_figure(path: Path, rows: list[Row], fitted: dict[str, dict[str, float]], phases: int) -> None:
+def write_figure(path: Path, rows: list[Row], fitted: dict[str, dict[str, float]], phases: int,
+                 vcr_phases: int) -> None:
     """One log-log panel per observable: mean error against dt_factor, both integrators, slopes in the legend."""
     import matplotlib
 
@@ -252,7 +253,7 @@ def write_figure(path: Path, rows: list[Row], fitted: dict[str, dict[str, float]
                       label=f"events {events}: slope {slope:.2f}", **style[events])
         ax.set_title(OBSERVABLES[key])
         ax.set_xlabel("dt_factor = Δt / min(t_c, T0, 10 T_R)  [–]")
-        ax.set_ylabel(f"relative error, mean of {phases} phases  [–]")
+        ax.set_ylabel(f"relative error, mean of {vcr_phases if key == 'v_cr' else phases} phases  [–]")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
     guide = axes.flat[-1]
@@ -309,7 +310,7 @@ def main() -> None:
                                  "reference_spin": ref.spin, "reference_v_cr_ratio": ref.v_cr_ratio,
                                  "oracle_v_cr_ratio": V_CR_RATIO, "gaps": gaps,
                                  "vcr_gaps": vcr_gaps, "slopes": fitted, "rows": [r.as_json() for r in rows]})
-    write_figure(args.figure, rows, fitted, args.phases)
+    write_figure(args.figure, rows, fitted, args.phases, args.vcr_phases)
     print(f"wrote {args.json.relative_to(REPO) if args.json.is_relative_to(REPO) else args.json.name} and "
           f"{args.figure.relative_to(REPO) if args.figure.is_relative_to(REPO) else args.figure.name}")
 

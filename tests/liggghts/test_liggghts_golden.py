@@ -4,8 +4,9 @@ for the wall cases) with fix nve/sphere, and must end in the recorded positions,
 and torques.
 
 Which cases: every one but the `triplet/*` ones (their unlike pair has an explicit E and nu of its own,
-which LIGGGHTS's per-type youngsModulus/poissonsRatio cannot state) and any with twisting but no rolling
-(twisting rides on rolling_friction jkr/marshall). Unlike pairs without an explicit coefficient mix by D9:
+which LIGGGHTS's per-type youngsModulus/poissonsRatio cannot state), any with twisting but no rolling
+(twisting rides on rolling_friction jkr/marshall) and any with `events exact` (the LIGGGHTS adapter runs the
+step integrator only, plugin/liggghts/adpack_jkr_marshall.h). Unlike pairs without an explicit coefficient mix by D9:
 the per-pair values given to LIGGGHTS are the geometric means, which D9 then leaves as they are. The wall
 of the golden file has the particle's own material, so the primitive wall takes the particle's type.
 
@@ -37,6 +38,8 @@ def translate(case: golden.GoldenCase):
     settings = {}
     for k in range(0, len(words) - 1, 2):  # later words win, as in the pair style
         settings[words[k]] = words[k + 1]
+    if settings.pop("events", "step") != "step":
+        return None
     sliding = settings.pop("sliding", "on") == "on"
     rolling = settings.pop("rolling", "on") == "on"
     if settings.get("twisting", "on") == "on" and not rolling:

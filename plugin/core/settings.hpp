@@ -6,6 +6,9 @@
 //   effects and rules:  adhesion on|off  damping on|off|marshall  sliding on|off  rolling on|off
 //                       twisting on|off  break neck|pulloff  twist_limit <c_t>  stiffness_scale <lambda>
 //                       rolling_damping <zeta_R>   (damping ratio of the rolling spring, (6.8); 0 = none, D4)
+//                       stiffness_similarity quasistatic|impact   (what the reduced model keeps)
+//                       events step|exact   (onset and break inside the step, (3.3)-(3.5), and the normal
+//                                            damping at the force's time, (4.5); step = the plain step)
 //   pair style only:    impact_speed <V>   (the speed of the Hertz contact time in the timestep advice)
 //   material:           E <Pa> nu <-> w <J/m^2> e <-> mu <-> theta <rad>, any order, all six required
 #pragma once
@@ -26,6 +29,11 @@
 namespace adpack {
 namespace core {
 
+// How a step integrates the contact (keyword events): `step` evaluates the law once at the host's state for
+// the whole step; `exact` resolves onset and break inside the step and takes the normal damping at the
+// force's time (physics.md (3.3)-(3.5), (4.5); Effects::events).
+enum class EventRule { step, exact };
+
 // Which effects a force computation compiles in (dispatch_effects), and the rules they follow.
 // `rules` and the materials are the user's physical values; with stiffness_scale < 1 the law runs the
 // reduced model of reduced_stiffness.hpp (docs/reduced_stiffness.md), built by contact_rules() and
@@ -36,7 +44,9 @@ struct ModelSettings {
   ContactRules rules{};                                               // D1, D3
   double stiffness_scale = 1.0;                                       // lambda in (0, 1]
   StiffnessSimilarity similarity = StiffnessSimilarity::quasistatic;  // what the reduced model keeps
+  EventRule events = EventRule::step;  // compiled in (Effects::events), not a ContactRules value
   ContactRules contact_rules() const { return reduced_stiffness_rules(rules, stiffness_scale, similarity); }
+  bool exact_events() const { return events == EventRule::exact; }
   // (6.8) is compiled in where its ratio is non-zero: the ratio is the one home of that choice
   bool rolling_damped() const { return effects.rolling && rules.rolling_damping_ratio > 0.0; }
   Material model_material(const Material& physical) const {
@@ -47,8 +57,11 @@ struct ModelSettings {
 // Calls f(Effects<...>{}) with the instantiation of these settings (effects.hpp), once per force computation.
 template <class F>
 decltype(auto) dispatch_effects(const ModelSettings& model, F&& f) {
-  return dispatch_effects(model.effects, model.rolling_damped(), std::forward<F>(f));
+  return dispatch_effects(model.effects, model.rolling_damped(), model.exact_events(), std::forward<F>(f));
 }
+
+// History doubles per contact of these settings (the layout of dispatch_effects' instantiation).
+inline int history_size(const ModelSettings& model) { return history_size(model.effects, model.exact_events()); }
 
 // The pair style's settings: the model plus what only the timestep advice needs.
 struct PairStyleSettings {
@@ -89,9 +102,10 @@ inline bool parse_on_off(const char* value, bool& flag) {
 
 // --- effects and rules ---------------------------------------------------------------------------------
 
-inline constexpr std::array<const char*, 10> model_keywords = {
+inline constexpr std::array<const char*, 11> model_keywords = {
     "adhesion", "damping",     "sliding",         "rolling",         "twisting",
-    "break",    "twist_limit", "stiffness_scale", "rolling_damping", "stiffness_similarity"};
+    "break",    "twist_limit", "stiffness_scale", "rolling_damping", "stiffness_similarity",
+    "events"};
 
 inline bool is_model_keyword(const char* keyword) {
   for (const char* name : model_keywords)
@@ -140,6 +154,11 @@ inline KeywordResult parse_model_keyword(const char* keyword, const char* value,
     if (same(value, "neck")) return settings.rules.break_rule = BreakRule::neck, detail::used_keyword();
     if (same(value, "pulloff")) return settings.rules.break_rule = BreakRule::pulloff, detail::used_keyword();
     return bad_keyword("keyword break expects neck or pulloff, not '" + typed + "'");
+  }
+  if (same(keyword, "events")) {
+    if (same(value, "step")) return settings.events = EventRule::step, detail::used_keyword();
+    if (same(value, "exact")) return settings.events = EventRule::exact, detail::used_keyword();
+    return bad_keyword("keyword events expects step or exact, not '" + typed + "'");
   }
   double number = 0.0;
   if (!parse_number(value, number)) return bad_keyword("keyword " + name + " expects a number, not '" + typed + "'");
@@ -258,11 +277,19 @@ inline std::string check_material(const MaterialInput& input) {
 // Version 2: the history gained the JKR root of (2.8) (effects.hpp), so a restart file of version 1
 // holds per-contact histories of the old length, which must not be read as the new layout. Slot 11,
 // reserved (0) when version 2 began, holds rolling_damping: 0 there is the undamped spring. Version 3 adds
-// stiffness_similarity (slot 12), and the record grew by that slot: a version 2 file is refused.
-constexpr int settings_record_size = 13;
-constexpr double settings_record_version = 3.0;
+// stiffness_similarity (slot 12); version 4 adds `events` (slot 13, 1 = exact), whose exact integrator has
+// one history slot more. Versions 2 and 3 are still read, as events step (and version 2 as stiffness_similarity
+// quasistatic): their per-contact histories have the step integrator's layout, which neither slot changed.
+// A host reads the version first and then settings_record_size(version) - 1 more doubles.
+constexpr double settings_record_version = 4.0;
+constexpr int settings_record_max_size = 14;
 
-inline std::array<double, settings_record_size> encode(const PairStyleSettings& s) {
+// The number of doubles of a record of `version`, the version included; 0 for a layout this code cannot read.
+constexpr int settings_record_size(double version) {
+  return version == 4.0 ? 14 : version == 3.0 ? 13 : version == 2.0 ? 12 : 0;
+}
+
+inline std::array<double, settings_record_max_size> encode(const PairStyleSettings& s) {
   const ModelSettings& m = s.model;
   return {settings_record_version,
           m.effects.adhesion ? 1.0 : 0.0,
@@ -276,11 +303,13 @@ inline std::array<double, settings_record_size> encode(const PairStyleSettings& 
           m.stiffness_scale,
           s.impact_speed,
           m.rules.rolling_damping_ratio,
-          m.similarity == StiffnessSimilarity::impact ? 1.0 : 0.0};
+          m.similarity == StiffnessSimilarity::impact ? 1.0 : 0.0,
+          m.exact_events() ? 1.0 : 0.0};
 }
 
-inline bool decode(const std::array<double, settings_record_size>& r, PairStyleSettings& s) {
-  if (r[0] != settings_record_version) return false;
+// `r` holds settings_record_size(r[0]) doubles (the rest is not read).
+inline bool decode(const std::array<double, settings_record_max_size>& r, PairStyleSettings& s) {
+  if (settings_record_size(r[0]) == 0) return false;
   PairStyleSettings d;
   d.model.effects = EffectFlags{r[1] != 0.0, r[2] != 0.0, r[3] != 0.0, r[4] != 0.0, r[5] != 0.0};
   d.model.damping_rule = r[6] != 0.0 ? DampingRule::marshall : DampingRule::exact;
@@ -289,7 +318,10 @@ inline bool decode(const std::array<double, settings_record_size>& r, PairStyleS
   d.model.stiffness_scale = r[9];
   d.impact_speed = r[10];
   d.model.rules.rolling_damping_ratio = r[11];  // 0 in a record written before rolling_damping existed
-  d.model.similarity = r[12] != 0.0 ? StiffnessSimilarity::impact : StiffnessSimilarity::quasistatic;
+  const double version = r[0];
+  d.model.similarity = version >= 3.0 && r[12] != 0.0 ? StiffnessSimilarity::impact  // version 2: quasistatic
+                                                      : StiffnessSimilarity::quasistatic;
+  d.model.events = version >= 4.0 && r[13] != 0.0 ? EventRule::exact : EventRule::step;  // 2 and 3: step
   s = d;
   return true;
 }

@@ -35,7 +35,8 @@ class FixWallJkrMarshallBase : public FixPerAtomRecord {
                                      adpack::core::Vec3{omega[0], omega[1], omega[2]}, atom->radius[i],
                                      law.units.mass(atom->rmass[i])};
   }
-  // A live contact of local atom i: counted in the tally, its force and torque added to the atom's.
+  // A contact of local atom i: counted in the tally if alive, its force and torque added to the atom's (a
+  // contact that broke in this step has a force under events exact, physics.md (3.5)).
   void add_contact(int i, const adpack::core::ContactOutput &out)
   {
     tally.add(out);

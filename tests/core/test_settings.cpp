@@ -38,6 +38,7 @@ void expect_same(const ModelSettings& a, const ModelSettings& b, const std::stri
   EXPECT_EQ(a.rules.twisting_stiffness_factor, b.rules.twisting_stiffness_factor) << what;
   EXPECT_EQ(a.stiffness_scale, b.stiffness_scale) << what;
   EXPECT_EQ(a.similarity, b.similarity) << what;
+  EXPECT_EQ(a.events, b.events) << what;
 }
 
 void expect_same(const PairStyleSettings& a, const PairStyleSettings& b, const std::string& what) {
@@ -205,6 +206,22 @@ TEST(ModelKeywords, BreakTwistLimitAndStiffnessScale) {
   EXPECT_EQ(s.similarity, StiffnessSimilarity::quasistatic);
 }
 
+TEST(ModelKeywords, EventsChoosesTheIntegratorAndItsHistory) {
+  ModelSettings s;
+  EXPECT_EQ(s.events, EventRule::step);  // the default until the packing-scale check (docs/accuracy_cost.md)
+  EXPECT_EQ(history_size(s), 8);
+  accept("events", "exact", s);
+  EXPECT_EQ(s.events, EventRule::exact);
+  EXPECT_EQ(history_size(s), 9);  // + the rate of (4.5)
+  EXPECT_TRUE(dispatch_effects(s, [](auto fx) { return decltype(fx)::events; }));
+  EXPECT_EQ(dispatch_effects(s, [](auto fx) { return decltype(fx)::history_size; }), 9);
+  accept("damping", "off", s);
+  EXPECT_EQ(history_size(s), 8);  // no damping, no rate slot
+  accept("events", "step", s);
+  EXPECT_EQ(s.events, EventRule::step);
+  EXPECT_FALSE(dispatch_effects(s, [](auto fx) { return decltype(fx)::events; }));
+}
+
 TEST(ModelKeywords, StiffnessScaleDrivesTheModelRulesAndMaterial) {
   ModelSettings s;
   accept("twist_limit", "0.5", s);
@@ -243,6 +260,8 @@ TEST(ModelKeywords, RejectsBadValuesNamingTheKeywordAndEchoingTheValue) {
       {"twisting", "", "keyword twisting expects on or off, not ''"},
       {"damping", "tsuji", "keyword damping expects on, off or marshall, not 'tsuji'"},
       {"break", "snap", "keyword break expects neck or pulloff, not 'snap'"},
+      {"events", "second_order", "keyword events expects step or exact, not 'second_order'"},
+      {"events", "Exact", "keyword events expects step or exact, not 'Exact'"},
       {"stiffness_scale", "0", "stiffness_scale = 0 must be in (0, 1]"},
       {"stiffness_similarity", "dynamic", "keyword stiffness_similarity expects quasistatic or impact, not 'dynamic'"},
       {"stiffness_scale", "-0.5", "stiffness_scale = -0.5 must be in (0, 1]"},
@@ -320,7 +339,8 @@ TEST(ModelKeywords, MissingValueIsAnError) {
 }
 
 TEST(ModelKeywords, OtherWordsAreNotUsed) {
-  for (const char* word : {"E", "nu", "impact_speed", "Rolling", "rolling_", "", "on", "neck", "damp"}) {
+  for (const char* word :
+       {"E", "nu", "impact_speed", "Rolling", "rolling_", "", "on", "neck", "damp", "event", "exact"}) {
     ModelSettings s;
     for (const char* value : {"on", "1", static_cast<const char*>(nullptr)}) {
       const KeywordResult r = parse_model_keyword(word, value, s);
@@ -331,7 +351,7 @@ TEST(ModelKeywords, OtherWordsAreNotUsed) {
     EXPECT_FALSE(is_model_keyword(word)) << word;
   }
   for (const char* keyword : model_keywords) EXPECT_TRUE(is_model_keyword(keyword)) << keyword;
-  EXPECT_EQ(model_keywords.size(), 10u);
+  EXPECT_EQ(model_keywords.size(), 11u);
 }
 
 TEST(PairStyleKeywords, ImpactSpeedAndTheModelKeywords) {
@@ -562,12 +582,15 @@ TEST(RestartRecord, SettingsRoundTrip) {
                                                                                {"stiffness_scale", "0.5"},
                                                                                {"stiffness_similarity", "impact"},
                                                                                {"rolling_damping", "1.25"},
+                                                                               {"events", "exact"},
                                                                                {"impact_speed", "12"}})
       EXPECT_TRUE(parse_pair_style_keyword(k, v, s).ok()) << k;
+    EXPECT_EQ(s.model.events, EventRule::exact);
   }
   for (std::size_t k = 0; k < cases.size(); ++k) {
-    const std::array<double, settings_record_size> record = encode(cases[k]);
+    const std::array<double, settings_record_max_size> record = encode(cases[k]);
     EXPECT_EQ(record[0], settings_record_version);
+    EXPECT_EQ(settings_record_size(record[0]), static_cast<int>(record.size()));
     PairStyleSettings decoded;
     decoded.impact_speed = -99.0;  // overwritten
     decoded.model.effects.sliding = !cases[k].model.effects.sliding;
@@ -581,12 +604,55 @@ TEST(RestartRecord, OtherLayoutVersionIsRejectedAndLeavesTheSettings) {
   s.model.effects.rolling = false;
   s.impact_speed = 5.0;
   for (double version : {0.0, 1.0, settings_record_version + 1.0, -1.0, nan_value}) {
-    std::array<double, settings_record_size> record = encode(PairStyleSettings{});
+    EXPECT_EQ(settings_record_size(version), 0) << version;
+    std::array<double, settings_record_max_size> record = encode(PairStyleSettings{});
     record[0] = version;
     PairStyleSettings target = s;
     EXPECT_FALSE(decode(record, target)) << version;
     expect_same(target, s, "version " + std::to_string(version));
   }
+}
+
+// A record of version 2 (before stiffness_similarity and events): 12 doubles, read as the quasistatic
+// similarity and the step integrator, whose history layout is version 2's. Written here as that version wrote
+// it, with what follows in the file (here: 1.0) not read.
+TEST(RestartRecord, VersionTwoRecordReadsAsQuasistaticStepEvents) {
+  PairStyleSettings written;
+  written.model.rules.break_rule = BreakRule::pulloff;
+  written.model.rules.rolling_damping_ratio = 0.5;
+  written.impact_speed = 2.5;
+  std::array<double, settings_record_max_size> record = encode(written);
+  ASSERT_EQ(settings_record_size(2.0), 12);
+  record[0] = 2.0;
+  record[12] = 1.0;  // not part of a version-2 record: must not turn stiffness_similarity impact on
+  record[13] = 1.0;  // nor events exact
+  PairStyleSettings decoded;
+  decoded.model.similarity = StiffnessSimilarity::impact;
+  decoded.model.events = EventRule::exact;
+  ASSERT_TRUE(decode(record, decoded));
+  EXPECT_EQ(decoded.model.similarity, StiffnessSimilarity::quasistatic);
+  EXPECT_EQ(decoded.model.events, EventRule::step);
+  expect_same(decoded, written, "version 2");
+}
+
+// A record of version 3 (stiffness_similarity, before events): 13 doubles, its slot 12 the similarity, read
+// as the step integrator.
+TEST(RestartRecord, VersionThreeRecordKeepsTheSimilarityAndReadsAsStepEvents) {
+  PairStyleSettings written;
+  written.model.stiffness_scale = 0.25;
+  written.model.similarity = StiffnessSimilarity::impact;
+  written.impact_speed = 3.5;
+  std::array<double, settings_record_max_size> record = encode(written);
+  ASSERT_EQ(settings_record_size(3.0), 13);
+  ASSERT_EQ(record[12], 1.0);  // the similarity's slot, as version 3 wrote it
+  record[0] = 3.0;
+  record[13] = 1.0;  // not part of a version-3 record: must not turn events exact on
+  PairStyleSettings decoded;
+  decoded.model.events = EventRule::exact;
+  ASSERT_TRUE(decode(record, decoded));
+  EXPECT_EQ(decoded.model.similarity, StiffnessSimilarity::impact);
+  EXPECT_EQ(decoded.model.events, EventRule::step);
+  expect_same(decoded, written, "version 3");
 }
 
 TEST(RestartRecord, MaterialRoundTrip) {

@@ -63,13 +63,12 @@ inline ContactInput wall_input(const SphereState& i, const Vec3& normal, double 
 }
 
 // The history of pair i-j as pair j-i stores it (a host that swaps the roles, e.g. LAMMPS's fix
-// NEIGH_HISTORY across ranks): the sliding spring integrates v_S, which changes sign under i <-> j (5.1);
-// the rolling (6.1) and twisting (7.1) springs do not.
+// NEIGH_HISTORY across ranks): each value flips as history_layout says (only the sliding spring does, 5.1).
 template <class Fx>
 void history_seen_from_partner(const double* source, double* target) {
-  for (int k = 0; k < Fx::history_size; ++k) target[k] = source[k];
-  if constexpr (Fx::sliding)
-    for (int k = Fx::sliding_slot; k < Fx::sliding_slot + 3; ++k) target[k] = -source[k];
+  constexpr HistoryLayout layout = history_layout(effect_flags<Fx>());
+  static_assert(layout.size == Fx::history_size, "the history table follows Effects' slots");
+  for (int k = 0; k < Fx::history_size; ++k) target[k] = layout.slots[k].flips_for_partner ? -source[k] : source[k];
 }
 
 }  // namespace core

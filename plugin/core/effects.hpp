@@ -2,6 +2,7 @@
 // they imply, and the one runtime -> compile-time switch a host makes per force computation.
 #pragma once
 
+#include <array>
 #include <utility>
 
 namespace adpack {
@@ -39,6 +40,40 @@ struct EffectFlags {
 
 constexpr int history_size(EffectFlags f) {
   return 3 * (f.sliding ? 1 : 0) + 3 * (f.rolling ? 1 : 0) + (f.twisting ? 1 : 0) + (f.adhesion ? 1 : 0);
+}
+
+// One value of the history: its name (hosts register the values by name, LIGGGHTS with a prefix of its own)
+// and whether it changes sign when the host swaps i and j. The sliding spring integrates v_S, which is odd
+// under i <-> j (5.1); the rolling (6.1) and twisting (7.1) springs are even (Omega_i - Omega_j and n both
+// flip), and the JKR root u is a property of the pair.
+struct HistorySlot {
+  const char* name;
+  bool flips_for_partner;
+};
+
+constexpr int max_history_size = 8;  // every effect on
+
+// The history of an effect set, in Effects<>'s slot order: the one table both hosts build their per-contact
+// storage from (LAMMPS's fix NEIGH_HISTORY through history_seen_from_partner, LIGGGHTS's add_history_value
+// with its newton flag "1" for a value that flips).
+struct HistoryLayout {
+  std::array<HistorySlot, max_history_size> slots{};
+  int size = 0;
+};
+
+constexpr HistoryLayout history_layout(EffectFlags f) {
+  HistoryLayout layout;
+  const auto add = [&layout](const char* name, bool flips) { layout.slots[layout.size++] = HistorySlot{name, flips}; };
+  if (f.sliding) add("slide_x", true), add("slide_y", true), add("slide_z", true);  // sliding_slot, ξ_S
+  if (f.rolling) add("roll_x", false), add("roll_y", false), add("roll_z", false);  // rolling_slot, ξ_R
+  if (f.twisting) add("twist", false);                                              // twisting_slot, ξ_Q
+  if (f.adhesion) add("root", false);                                               // root_slot, u of (2.8)
+  return layout;
+}
+
+template <class Fx>
+constexpr EffectFlags effect_flags() {
+  return EffectFlags{Fx::adhesion, Fx::damping, Fx::sliding, Fx::rolling, Fx::twisting};
 }
 
 namespace detail {

@@ -630,6 +630,37 @@ TEST(ContactInputs, PartnerHistoryFlipsOnlyTheSlidingSpring) {
   for (int k = 0; k < All::history_size; ++k) EXPECT_EQ(target[k], expected[k]) << k;
 }
 
+TEST(ContactInputs, HistoryLayoutNamesEverySlotAndItsFlip) {
+  // The table the hosts register their per-contact values from: Effects' slot order, names, flips.
+  const HistoryLayout all = history_layout(effect_flags<All>());
+  ASSERT_EQ(all.size, All::history_size);
+  const char* names[] = {"slide_x", "slide_y", "slide_z", "roll_x", "roll_y", "roll_z", "twist", "root"};
+  for (int k = 0; k < all.size; ++k) {
+    EXPECT_STREQ(all.slots[k].name, names[k]) << k;
+    EXPECT_EQ(all.slots[k].flips_for_partner, k < 3) << k;
+  }
+  EXPECT_EQ(All::rolling_slot, 3);
+  EXPECT_EQ(All::twisting_slot, 6);
+  EXPECT_EQ(All::root_slot, 7);
+  for (int bits = 0; bits < 32; ++bits) {
+    const EffectFlags f{(bits & 1) != 0, (bits & 2) != 0, (bits & 4) != 0, (bits & 8) != 0, (bits & 16) != 0};
+    dispatch_effects(f, [bits](auto fx) {
+      using Fx = decltype(fx);
+      const HistoryLayout layout = history_layout(effect_flags<Fx>());
+      ASSERT_EQ(layout.size, Fx::history_size) << bits;
+      for (int k = 0; k < layout.size; ++k) {
+        const std::string name = layout.slots[k].name;
+        const bool in_sliding = Fx::sliding && k >= Fx::sliding_slot && k < Fx::sliding_slot + 3;
+        const bool in_rolling = Fx::rolling && k >= Fx::rolling_slot && k < Fx::rolling_slot + 3;
+        EXPECT_EQ(name.rfind("slide_", 0) == 0, in_sliding) << bits << " " << k;
+        EXPECT_EQ(name.rfind("roll_", 0) == 0, in_rolling) << bits << " " << k;
+        EXPECT_EQ(name == "twist", Fx::twisting && k == Fx::twisting_slot) << bits << " " << k;
+        EXPECT_EQ(name == "root", Fx::adhesion && k == Fx::root_slot) << bits << " " << k;
+      }
+    });
+  }
+}
+
 namespace {
 // One random contact evaluated as (i, j) and as (j, i) with the partner's history, both built by
 // sphere_pair_input from the same two spheres. Returns whether the contact was alive.

@@ -13,6 +13,7 @@
 #include <array>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -230,6 +231,12 @@ inline KeywordResult parse_material_keyword(const char* keyword, const char* val
   return KeywordResult{};
 }
 
+// "<keyword> = <value> is out of range (needs <range>)": the one wording of a material value out of range,
+// whichever host read it (keywords typed by the user, or LIGGGHTS's fix property/global values).
+inline std::string out_of_range_message(const MaterialRange& range, const std::string& value_text) {
+  return std::string(range.keyword) + " = " + value_text + " is out of range (needs " + range.text + ")";
+}
+
 // "" if all six keywords were given with values in range; else the message naming the first that was
 // missing, or the first out of range with its value as typed and its allowed range.
 inline std::string check_material(const MaterialInput& input) {
@@ -238,8 +245,23 @@ inline std::string check_material(const MaterialInput& input) {
       return std::string("missing material keyword ") + material_ranges[k].keyword + " (needs E, nu, w, e, mu, theta)";
   for (int k = 0; k < material_keyword_count; ++k) {
     const MaterialRange& range = material_ranges[k];
-    if (!range.accepts(input.values.*range.member))
-      return std::string(range.keyword) + " = " + input.text[k] + " is out of range (needs " + range.text + ")";
+    if (!range.accepts(input.values.*range.member)) return out_of_range_message(range, input.text[k]);
+  }
+  return {};
+}
+
+// The same check of a material a host holds as numbers: "" if every value is in range, else the message of
+// the first that is not, its value printed with 15 significant digits. `which` receives the index of that
+// value in material_ranges (the host names it in its own vocabulary, e.g. LIGGGHTS's property names).
+inline std::string check_material_values(const Material& m, int* which = nullptr) {
+  for (int k = 0; k < material_keyword_count; ++k) {
+    const MaterialRange& range = material_ranges[k];
+    const double value = m.*range.member;
+    if (range.accepts(value)) continue;
+    if (which) *which = k;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.15g", value);
+    return out_of_range_message(range, text);
   }
   return {};
 }

@@ -30,6 +30,7 @@ class TypePairTable {
     const int size = (n_ + 1) * (n_ + 1);
     given_.assign(size, Material{0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
     explicit_.assign(size, false);
+    pair_constants_.assign(size, false);
     parameters_.assign(size, PairParameters{});
   }
   int ntypes() const { return n_; }
@@ -38,9 +39,21 @@ class TypePairTable {
   void set_explicit(int i, int j, const Material& m) {
     given_[index(i, j)] = given_[index(j, i)] = m;
     explicit_[index(i, j)] = explicit_[index(j, i)] = true;
+    pair_constants_[index(i, j)] = pair_constants_[index(j, i)] = false;
   }
   bool is_explicit(int i, int j) const { return explicit_[index(i, j)]; }
   const Material& given(int i, int j) const { return given_[index(i, j)]; }
+
+  // A host that gives E and nu per type and w, e, mu, theta per type pair (LIGGGHTS's fix property/global):
+  // each type's own material is set_explicit(i, i, ...); an unlike pair i j gets its own four constants here
+  // (E and nu of `constants` are not read), and build() mixes E by (1.4) and G by (1.5) from the two types'
+  // moduli and takes the pair's w, e, mu, theta as they are (D9's geometric mean of a value with itself).
+  void set_pair_constants(int i, int j, const Material& constants) {
+    given_[index(i, j)] = given_[index(j, i)] = constants;
+    explicit_[index(i, j)] = explicit_[index(j, i)] = false;
+    pair_constants_[index(i, j)] = pair_constants_[index(j, i)] = true;
+  }
+  bool has_pair_constants(int i, int j) const { return pair_constants_[index(i, j)]; }
 
   // The host's unit conversion (units.hpp): the given materials are in its units, the constants in force units.
   void set_units(const UnitConversion& units) { units_ = units; }
@@ -52,15 +65,25 @@ class TypePairTable {
   }
 
   // The constants of every pair of types 1..n: an explicit pair uses its own material, an unlike pair
-  // without one mixes the two types' materials (D9); both of the model material when stiffness_scale < 1
-  // (the reduction commutes with D9's mixing, docs/reduced_stiffness.md). Needs every I I explicit.
+  // without one mixes the two types' materials (D9), or only their moduli where it has constants of its own
+  // (set_pair_constants); all of the model material when stiffness_scale < 1 (the reduction commutes with
+  // D9's mixing, docs/reduced_stiffness.md). Needs every I I explicit.
   void build(const ModelSettings& settings) {
+    const auto with_constants = [](Material type, const Material& pair) {
+      type.w = pair.w, type.e = pair.e, type.mu = pair.mu, type.theta = pair.theta;
+      return type;
+    };
     for (int i = 1; i <= n_; ++i)
       for (int j = i; j <= n_; ++j) {
-        const PairParameters p =
-            is_explicit(i, j)
-                ? same_material(law_material(given(i, j), settings), settings.damping_rule)
-                : mix(law_material(given(i, i), settings), law_material(given(j, j), settings), settings.damping_rule);
+        PairParameters p;
+        if (is_explicit(i, j)) {
+          p = same_material(law_material(given(i, j), settings), settings.damping_rule);
+        } else if (has_pair_constants(i, j)) {
+          p = mix(law_material(with_constants(given(i, i), given(i, j)), settings),
+                  law_material(with_constants(given(j, j), given(i, j)), settings), settings.damping_rule);
+        } else {
+          p = mix(law_material(given(i, i), settings), law_material(given(j, j), settings), settings.damping_rule);
+        }
         parameters_[index(i, j)] = parameters_[index(j, i)] = p;
       }
   }
@@ -80,14 +103,14 @@ class TypePairTable {
   }
 
   std::size_t memory_bytes() const {
-    return given_.size() * sizeof(Material) + parameters_.size() * sizeof(PairParameters) + explicit_.size() / 8;
+    return given_.size() * sizeof(Material) + parameters_.size() * sizeof(PairParameters) + explicit_.size() / 4;
   }
 
  private:
   int index(int i, int j) const { return i * (n_ + 1) + j; }
   int n_ = 0;
   std::vector<Material> given_;
-  std::vector<bool> explicit_;
+  std::vector<bool> explicit_, pair_constants_;
   std::vector<PairParameters> parameters_;
   UnitConversion units_{};
 };

@@ -107,6 +107,43 @@ TEST(TypePairs, ExplicitPairsUseTheirOwnMaterialAndUnlikePairsMix) {
   }
 }
 
+TEST(TypePairs, PerTypeModuliWithPairConstantsMixOnlyTheModuli) {
+  // LIGGGHTS's way: E and nu per type, w, e, mu, theta per pair. Pair 1 2 has constants of its own (not the
+  // geometric means of the types'); its E and G mix the two types' moduli by (1.4) and (1.5).
+  const Material pair_12{0.0, 0.0, 0.017, 0.55, 0.22, 0.004};  // E, nu unused
+  for (double lambda : {1.0, 0.01}) {
+    ModelSettings settings;
+    settings.stiffness_scale = lambda;
+    TypePairTable t(2);
+    t.set_explicit(1, 1, material_1);
+    t.set_explicit(2, 2, material_2);
+    t.set_pair_constants(2, 1, pair_12);
+    t.build(settings);
+    EXPECT_TRUE(t.has_pair_constants(1, 2));
+    EXPECT_FALSE(t.is_explicit(1, 2));
+    const auto model = [lambda](const Material& m) { return reduced_stiffness_material(m, lambda); };
+    Material side_1 = material_1, side_2 = material_2;
+    for (Material* m : {&side_1, &side_2})
+      m->w = pair_12.w, m->e = pair_12.e, m->mu = pair_12.mu, m->theta = pair_12.theta;
+    const PairParameters expected = mix(model(side_1), model(side_2), DampingRule::exact);
+    expect_same(t.parameters(1, 2), expected, "1 2");
+    expect_same(t.parameters(2, 1), expected, "2 1");
+    // the pair's own constants, exactly (D9's mean of a value with itself)
+    EXPECT_EQ(t.parameters(1, 2).e, pair_12.e);
+    EXPECT_EQ(t.parameters(1, 2).theta, pair_12.theta);
+    EXPECT_EQ(t.parameters(1, 2).w, model(pair_12).w);
+    EXPECT_NE(t.parameters(1, 2).w, mix(model(material_1), model(material_2), DampingRule::exact).w);
+    // and the moduli of the two types, not one type's
+    EXPECT_NE(t.parameters(1, 2).E_eff, same_material(model(side_1), DampingRule::exact).E_eff);
+    expect_same(t.parameters(1, 1), same_material(model(material_1), DampingRule::exact), "1 1");
+    // set_explicit afterwards wins over the pair constants
+    t.set_explicit(1, 2, material_13);
+    t.build(settings);
+    EXPECT_FALSE(t.has_pair_constants(1, 2));
+    expect_same(t.parameters(1, 2), same_material(model(material_13), DampingRule::exact), "explicit 1 2");
+  }
+}
+
 TEST(TypePairs, ReducedStiffnessUsesTheModelMaterialForBoth) {
   for (double lambda : {0.1, 0.001}) {
     ModelSettings settings;

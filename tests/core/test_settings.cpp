@@ -498,6 +498,22 @@ TEST(MaterialKeywords, OutOfRangeEchoesTheValueAsTypedAndTheRange) {
             "e = 2 is out of range (needs 0 < e <= 1)");
 }
 
+TEST(MaterialKeywords, ValuesAHostHoldsAsNumbersGetTheSameWording) {
+  // LIGGGHTS reads its materials from fix property/global: the same message, the value with 15 digits.
+  int which = -1;
+  EXPECT_EQ(check_material_values(Material{1e9, 0.3, 0.03, 0.7, 0.3, 0.01}, &which), "");
+  EXPECT_EQ(which, -1);
+  EXPECT_EQ(check_material_values(Material{1e9, 0.3, 0.03, 1.5, 0.3, 0.01}, &which),
+            "e = 1.5 is out of range (needs 0 < e <= 1)");
+  EXPECT_EQ(which, 3);
+  EXPECT_EQ(check_material_values(Material{1e9, 0.5000001, -0.1, 1.5, 0.3, 0.01}, &which),
+            "nu = 0.5000001 is out of range (needs -1 < nu < 0.5)");
+  EXPECT_EQ(which, 1);
+  EXPECT_EQ(check_material_values(Material{1e9, 0.3, 0.03, 0.7, 0.3, -HUGE_VAL}, &which),
+            "theta = -inf is out of range (needs theta >= 0)");
+  EXPECT_EQ(which, 5);
+}
+
 TEST(MaterialKeywords, BadNumbersMissingValuesAndOtherWords) {
   for (const MaterialRange& range : material_ranges) {
     MaterialInput input;

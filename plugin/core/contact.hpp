@@ -2,6 +2,7 @@
 // Pure function of the contact's geometry, velocities, pair constants and history; no heap, no virtuals.
 #pragma once
 
+#include <array>
 #include <cmath>
 
 #include "core/constants.hpp"
@@ -250,6 +251,21 @@ inline double mobilisation(const ContactOutput& out) {
   if (out.rolling_limit > 0.0) m = std::fmax(m, out.rolling_spring_torque / out.rolling_limit);
   if (out.twisting_limit > 0.0) m = std::fmax(m, out.twisting_torque / out.twisting_limit);
   return std::fmin(m, 1.0);
+}
+
+// The per-contact quantities a host reports for contact networks, Z and P(f), in this order: LAMMPS's
+// compute pair/local p1..p8 (pair_style jkr/marshall single()) and LIGGGHTS's contact diagnostics (history
+// values of pair_style gran model jkr/marshall, read by compute pair/gran/local). The names are the column
+// names of the decks' contact dumps. fn is positive when repulsive, negative when attractive (D10); delta is
+// negative while necked; state 0 none, 1 compressed, 2 necked; mobilisation (8.1), 1 = a spring at its limit.
+constexpr int contact_quantity_count = 8;
+inline constexpr std::array<const char*, contact_quantity_count> contact_quantity_names = {
+    "fn", "ft", "m_roll", "m_twist", "a", "delta", "state", "mobilisation"};
+
+inline std::array<double, contact_quantity_count> contact_quantities(const ContactOutput& out) {
+  if (!out.touching) return {};
+  return {out.normal_force, out.tangential_force,           out.rolling_torque, out.twisting_torque, out.contact_radius,
+          out.overlap,      static_cast<double>(out.state), mobilisation(out)};
 }
 
 }  // namespace core

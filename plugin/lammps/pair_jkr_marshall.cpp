@@ -32,7 +32,7 @@ namespace keywords = adpack::lammps_adapter;
 
 namespace {
 
-constexpr int single_quantity_count = 8;    // p1..p8 of compute pair/local, see the header
+constexpr int single_quantity_count = core::contact_quantity_count;    // p1..p8 of compute pair/local
 // one restart-forces fix serves every instance of the pair style
 constexpr const char *restart_forces_id = "ADPACK_RESTART_FORCES";
 constexpr const char *style_name = "jkr/marshall";
@@ -540,14 +540,9 @@ double PairJkrMarshall::single(int i, int j, int /*itype*/, int /*jtype*/, doubl
   if (!out.touching) return 0.0;
 
   fforce = out.normal_force / sqrt(rsq);    // force on i along x_i - x_j, per unit distance
-  svector[0] = out.normal_force;            // positive = repulsive, negative = attractive (D10)
-  svector[1] = out.tangential_force;
-  svector[2] = out.rolling_torque;
-  svector[3] = out.twisting_torque;
-  svector[4] = out.contact_radius;
-  svector[5] = out.overlap;
-  svector[6] = out.state;
-  svector[7] = core::mobilisation(out);    // (8.1): 1 = a spring at its limit (plastic slip)
+  // p1..p8: the core's contact quantities (fn, ft, m_roll, m_twist, a, delta, state, mobilisation)
+  const auto quantities = core::contact_quantities(out);
+  for (int m = 0; m < single_extra; m++) svector[m] = quantities[m];
   return 0.0;
 }
 

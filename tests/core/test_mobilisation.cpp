@@ -98,3 +98,20 @@ TEST(Mobilisation, ZeroWithoutContactOrSprings) {
   apart.in.overlap = -0.1 * apart.s.delta_C;  // a new pair not yet touching
   EXPECT_EQ(one_step_mobilisation<Full>(apart), 0.0);
 }
+
+TEST(ContactQuantities, TheHostsColumnsInTheirOrder) {
+  // What LAMMPS's single() gives compute pair/local as p1..p8 and LIGGGHTS's models keep as diagnostics.
+  const char* names[] = {"fn", "ft", "m_roll", "m_twist", "a", "delta", "state", "mobilisation"};
+  ASSERT_EQ(contact_quantity_count, 8);
+  for (int k = 0; k < contact_quantity_count; ++k) EXPECT_STREQ(contact_quantity_names[k], names[k]) << k;
+  ContactOutput out{};
+  out.touching = true;
+  out.normal_force = -2.5, out.tangential_force = 1.5, out.rolling_torque = 0.25, out.twisting_torque = 0.125;
+  out.contact_radius = 3e-8, out.overlap = -1e-9, out.state = 2;
+  out.sliding_limit = 3.0;  // mobilisation 0.5
+  const auto q = contact_quantities(out);
+  const double expected[] = {-2.5, 1.5, 0.25, 0.125, 3e-8, -1e-9, 2.0, 0.5};
+  for (int k = 0; k < contact_quantity_count; ++k) EXPECT_EQ(q[k], expected[k]) << names[k];
+  out.touching = false;  // a contact that broke: all zero
+  for (double v : contact_quantities(out)) EXPECT_EQ(v, 0.0);
+}

@@ -45,6 +45,18 @@ inline const char* validate_stiffness_scale(double lambda) {
   return (lambda > 0.0 && lambda <= 1.0) ? nullptr : "stiffness_scale";
 }
 
+// stiffness_scale auto (docs/accuracy_cost.md): the reduced model keeps an impact's outcome and the limits at
+// pull-off, but a fast impact's compressive forces are lambda^(2/5) weaker against friction and rolling limits
+// that stay physical, so where spheres bounce the packing comes out looser (measured, N = 300: phi -0.024 at
+// Ad = 0.96, U = 6.7 V_cr, even at lambda = 0.1), while where they stick at first contact lambda = 0.01 is
+// inside the seed-to-seed spread (Ad = 48, U = 0.94 V_cr). So lambda = 0.01 where the impact speed is at most
+// the critical sticking speed V_cr of the physical material (of the pair most prone to bounce), else 1.
+constexpr double auto_reduced_stiffness = 0.01;
+
+inline double auto_stiffness_scale(double impact_speed, double critical_sticking_speed) {
+  return impact_speed <= critical_sticking_speed ? auto_reduced_stiffness : 1.0;
+}
+
 // The model material for a physical one (ν, e and θ are kept: the impact depends on α(e) only, G/E on ν
 // only, and θ with the rolling_stiffness factor of the rules keeps the rolling law).
 inline Material reduced_stiffness_material(const Material& physical, double lambda) {

@@ -1,7 +1,8 @@
-// adpack core: the advised time step of a scene (physics.md 12.5) from the smallest particles of each
-// type a host has: dt <= min(t_c/50, T0/50, T_R/5), with t_c the Hertz contact time (9.5) at the
-// pair style's impact speed, T0 the JKR oscillation period (9.6) and T_R the Rayleigh time. The decks
-// apply the same rule with dt_factor = 0.02 (inputs/model.lmp; tests/integration ties the two).
+// adpack core: the time-step rule (physics.md 12.5): dt <= min(t_c/50, T0/50, T_R/5), with t_c the Hertz
+// contact time (9.5) at the scene's impact speed, T0 the JKR oscillation period (9.6) and T_R the Rayleigh
+// time; a scene's time step dt_factor min(t_c, T0, 10 T_R), which is the advice at dt_factor 0.02, and
+// dt_factor auto; the advice of a run from the smallest particles of each type a host has, its report and
+// its warning.
 #pragma once
 
 #include <cmath>
@@ -21,8 +22,28 @@ namespace core {
 
 constexpr double contact_time_fraction = 1.0 / 50.0;  // of the Hertz contact time and of T0
 constexpr double rayleigh_time_fraction = 1.0 / 5.0;  // of the Rayleigh time
-// a timestep within 0.1 % of the advice is not warned about: the decks' own arithmetic rounds
+// a timestep within 0.1 % of the advice is not warned about: a deck may round the step it is given
 constexpr double advice_rounding_allowance = 1e-3;
+
+// The time step at dt_factor f: f min(t_c, T0, 10 T_R). One knob scales all three: at f = 1/50 it is the
+// advice min(t_c/50, T0/50, T_R/5), the factor 10 turning the Rayleigh bound into the same fraction. T0 =
+// HUGE_VAL where there is no adhesion (it drops out). The tangential mode is ~1.7x faster than the normal one
+// (12.5), so t_c/50 still resolves it with ~30 steps per period.
+inline double timestep_for_factor(double dt_factor, double hertz_time, double oscillation_period, double rayleigh) {
+  constexpr double rayleigh_in_contact_units = rayleigh_time_fraction / contact_time_fraction;  // 10
+  return dt_factor * std::fmin(std::fmin(hertz_time, oscillation_period), rayleigh_in_contact_units * rayleigh);
+}
+
+// dt_factor auto (docs/accuracy_cost.md): one approximation per scene, each measured alone against the
+// physical model at the scale of a packing. Where impacts stick the reduced model (stiffness_scale < 1)
+// already lengthens the step and keeps the rule's 0.02; where they bounce (stiffness_scale 1) the reduced
+// model is not safe and 0.05 is: phi and Z inside the physical model's seed-to-seed spread at N = 300
+// (Ad = 48 and 0.96) and N = 1000 (Table I rows b and c), 2.5x fewer steps. Both at once were not adopted
+// (their biases add).
+constexpr double bouncing_dt_factor = 0.05;
+inline double auto_dt_factor(double stiffness_scale) {
+  return stiffness_scale < 1.0 ? contact_time_fraction : bouncing_dt_factor;
+}
 
 // Smallest radius and mass present of each type 1..n (index 0 unused), in the host's units; +infinity
 // (HUGE_VAL) for a type with no particle.
@@ -67,12 +88,8 @@ inline TimestepAdvice advise_timestep(const TypePairTable& pairs, const ModelSet
     }
   }
   a.available = std::isfinite(a.hertz_time);
-  if (a.available) {
-    a.advised = contact_time_fraction * a.hertz_time;
-    if (contact_time_fraction * a.oscillation_period < a.advised)
-      a.advised = contact_time_fraction * a.oscillation_period;
-    if (rayleigh_time_fraction * a.rayleigh_time < a.advised) a.advised = rayleigh_time_fraction * a.rayleigh_time;
-  }
+  if (a.available)
+    a.advised = timestep_for_factor(contact_time_fraction, a.hertz_time, a.oscillation_period, a.rayleigh_time);
   return a;
 }
 

@@ -17,6 +17,7 @@ set(ADPACK_CORE_TEST_FILES
   test_walls.cpp
   test_rolling_damping.cpp
   test_mobilisation.cpp
+  test_scene_numerics.cpp
 )
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_property.cpp)
   list(APPEND ADPACK_CORE_TEST_FILES test_property.cpp)

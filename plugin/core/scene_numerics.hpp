@@ -144,10 +144,11 @@ struct SceneNumerics {
   double twist_limit_model = 0.0;  // c_t of the model (7.4)
   double E_eff = 0.0;              // (1.4) of the model material
   bool jkr = false;                // adhesion on and w > 0: the JKR scales exist
-  double F_C = 0.0, a0 = 0.0, delta_C = 0.0, t_star = 0.0, v_star = 0.0;     // (2.3), §9; stiffest pair
-  double hertz_time = 0.0;                                                   // t_c (9.5) at the impact speed
-  double oscillation_period = HUGE_VAL;                                      // T0 (9.6)
-  double rayleigh_time = 0.0;                                                // T_R (12.5) of the smallest particle
+  double F_C = 0.0, a0 = 0.0, delta_C = 0.0, t_star = 0.0, v_star = 0.0;  // (2.3), §9; stiffest pair
+  double delta_C_stick = 0.0;            // delta_C of the pair most prone to bounce (the largest spheres' reach)
+  double hertz_time = 0.0;               // t_c (9.5) at the impact speed
+  double oscillation_period = HUGE_VAL;  // T0 (9.6)
+  double rayleigh_time = 0.0;            // T_R (12.5) of the smallest particle
   double hertz_time_physical = 0.0, oscillation_period_physical = HUGE_VAL;  // of the physical material
   double dt = 0.0, dt_advised = 0.0;  // dt_factor and 0.02 times min(t_c, T0, 10 T_R)
   double jump_ratio = 0.0;            // V dt / delta_C: the force jumps at formation and break (12.4)
@@ -193,6 +194,7 @@ inline SceneNumerics evaluate_scene(const SceneInput& input, const UnitConversio
     out.v_star = characteristic_velocity(model.E_eff, model.w, R, pair_mass);
     out.oscillation_period = jkr_oscillation_period(model.E_eff, model.w, R, pair_mass);
     out.oscillation_period_physical = jkr_oscillation_period(physical_pair.E_eff, physical_pair.w, R, pair_mass);
+    out.delta_C_stick = jkr_scales(model.E_eff, model.w, input.stick_radius > 0.0 ? input.stick_radius : R).delta_C;
   }
   out.hertz_time = hertz_contact_time(model.E_eff, R, pair_mass, V);
   out.hertz_time_physical = hertz_contact_time(physical_pair.E_eff, R, pair_mass, V);
@@ -230,6 +232,7 @@ inline std::vector<SceneVariable> scene_variables(const SceneNumerics& n) {
       {"F_C", n.F_C, "critical force (2.3)"},
       {"a0", n.a0, "equilibrium contact radius (2.3)"},
       {"delta_C", n.delta_C, "critical overlap (2.3)"},
+      {"delta_C_stick", n.delta_C_stick, "critical overlap of the pair most prone to bounce"},
       {"t_star", n.t_star, "characteristic time (9)"},
       {"v_star", n.v_star, "characteristic velocity (9)"},
       {"t_hertz", n.hertz_time, "Hertz contact time (9.5) at the impact speed"},
@@ -242,6 +245,20 @@ inline std::vector<SceneVariable> scene_variables(const SceneNumerics& n) {
       {"dt_advised", n.dt_advised, "the advice min(t_c/50, T0/50, T_R/5) (12.5)"},
       {"jump_ratio", n.jump_ratio, "V dt / delta_C (12.4)"},
   };
+}
+
+// "" if every exported number is usable, else why not: inputs that are each finite and positive can still
+// overflow or underflow a product (E = 1e300 makes t_c 0). A host stops with this before it sets anything.
+inline std::string check_scene_numbers(const SceneNumerics& n) {
+  for (const SceneVariable& v : scene_variables(n))
+    if (!std::isfinite(v.value))
+      return detail::format("%s (%s) is not finite (%g) for these inputs", v.name, v.meaning, v.value);
+  if (!(n.dt > 0.0))
+    return detail::format(
+        "the time step %g is not positive for these inputs (t_c = %g, T0 = %g, T_R = %g): a product of them "
+        "overflows or underflows",
+        n.dt, n.hertz_time, n.oscillation_period, n.rayleigh_time);
+  return {};
 }
 
 struct SceneRule {
@@ -259,10 +276,9 @@ inline std::string describe(const SceneNumerics& n, const SceneInput& input, con
   std::string text;
   if (n.stiffness_auto && n.critical_sticking_speed > 0.0)
     text += format(
-        "%s: stiffness_scale auto = %g: impact speed %.4g %s %s the critical sticking speed %.4g %s of the "
-        "physical material (physics.md 9.3)\n",
-        style, n.stiffness_scale, input.style.impact_speed, u.speed,
-        input.style.impact_speed <= n.critical_sticking_speed ? "<=" : ">", n.critical_sticking_speed, u.speed);
+        "%s: stiffness_scale auto = %g: impact speed %.4g %s, critical sticking speed of the physical material "
+        "%.4g %s (physics.md 9.3; 0.01 where the impact speed is not above it)\n",
+        style, n.stiffness_scale, input.style.impact_speed, u.speed, n.critical_sticking_speed, u.speed);
   else if (n.stiffness_auto)
     text += format("%s: stiffness_scale auto = 1: no adhesion, nothing to reduce\n", style);
   else

@@ -257,6 +257,9 @@ TEST(SceneNumbers, StiffnessAutoReducesWhereImpactsStick) {
   const SceneNumerics large = evaluate(worked_example_words("0.5"),
                                        {{"stiffness_scale", "auto"}, {"stick_radius", "1e-6"}, {"stick_mass", mass}});
   EXPECT_EQ(large.stiffness_scale, 1.0);
+  // the reach of that pair: delta_C ~ R^(1/3) (2.5)
+  EXPECT_NEAR(large.delta_C_stick / large.delta_C, std::cbrt(2.0), 1e-14);
+  EXPECT_EQ(sticks.delta_C_stick, sticks.delta_C);
   EXPECT_LT(large.critical_sticking_speed, 0.5);
   // the table's e is that of the damping in force: undamped, 1.3678 v* (0.215 m/s) and the impact bounces
   const SceneNumerics undamped =
@@ -378,8 +381,19 @@ TEST(SceneNumbers, TheReportNamesTheChoices) {
   ASSERT_EQ(read(words, input), "");
   const SceneNumerics n = evaluate_scene(input, UnitConversion{});
   const std::string text = describe(n, input, "jkr/marshall/scales", unit_names("si"));
-  EXPECT_NE(text.find("stiffness_scale auto = 0.01: impact speed 0.5 m/s <= the critical sticking speed 0.5297 m/s"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find("stiffness_scale auto = 0.01: impact speed 0.5 m/s, critical sticking speed of the physical material "
+                "0.5297 m/s"),
+      std::string::npos)
       << text;
   EXPECT_NE(text.find("dt_factor 0.02 (auto)"), std::string::npos) << text;
+}
+
+TEST(SceneNumbers, NumbersThatOverflowAreRefused) {
+  // each input finite and in range, a product of them not: E = 1e300 squares to inf, so t_c = 0
+  EXPECT_EQ(check_scene_numbers(evaluate(worked_example_words())), "");
+  const std::string problem = check_scene_numbers(evaluate(worked_example_words(), {{"E", "1e300"}}));
+  EXPECT_NE(problem.find("for these inputs"), std::string::npos) << problem;
+  const std::string huge_speed = check_scene_numbers(evaluate(worked_example_words("1e300"), {{"w", "1e300"}}));
+  EXPECT_NE(huge_speed.find("for these inputs"), std::string::npos) << huge_speed;
 }

@@ -6,6 +6,7 @@
 #include "fix_restart_forces.h"
 #include "fix_wall_jkr_marshall.h"
 #include "fix_wall_jkr_marshall_region.h"
+#include "jkr_marshall_scales.h"
 #include "pair_jkr_marshall.h"
 
 using namespace LAMMPS_NS;
@@ -28,6 +29,11 @@ static Fix *create_fix_wall_jkr_marshall_region(LAMMPS *lmp, int argc, char **ar
 static Fix *create_fix_restart_forces(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixRestartForces(lmp, argc, argv);
+}
+
+static Command *create_jkr_marshall_scales(LAMMPS *lmp)
+{
+  return new JkrMarshallScales(lmp);
 }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -60,5 +66,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = FixRestartForces::style_name;
   plugin.info = "adpack internal: last-step forces in restart files, for restart-exact damped runs";
   plugin.creator.v2 = (lammpsplugin_factory2 *)&create_fix_restart_forces;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "command";
+  plugin.name = "jkr/marshall/scales";
+  plugin.info = "adpack: the time step and the law's scales of a scene, set and exported as variables";
+  plugin.creator.v1 = (lammpsplugin_factory1 *)&create_jkr_marshall_scales;
   (*register_plugin)(&plugin, lmp);
 }

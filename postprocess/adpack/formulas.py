@@ -10,7 +10,8 @@ work of adhesion of the ``fig3`` study preset.
 This module imports nothing heavy, so ``adpack run`` can use it.  The one copy that must remain is the
 deposition deck's ``variable Ad`` (``inputs/deposition.lmp``, written to params.json; a deck cannot import
 Python): ``tests/integration/test_rules_decks.py`` compares it with :func:`adhesion_number` at several
-parameter points.
+parameter points.  The law's numbers (time scales, time step, reduced stiffness) are not here: the decks get
+them from plugin/core through the command ``jkr/marshall/scales`` and write them to params.json.
 """
 
 from __future__ import annotations
@@ -50,25 +51,8 @@ def work_of_adhesion(Ad: float, rho: float, U0: float, rp: float) -> float:
     return Ad * 2.0 * rho * U0**2 * 0.5 * rp
 
 
-#: dt_factor of the physics.md 12.5 rule (t_c/50, T0/50, T_R/5), kept with the reduced-stiffness model
+#: the dt_factor ``adpack run --fidelity physical`` passes: the one at which the time step that the decks get from
+#: plugin/core (command jkr/marshall/scales) is the advice of physics.md 12.5, min(t_c/50, T0/50, T_R/5)
+#: (tests/integration/test_rules_decks.py checks it against the pair style's advice). dt_factor auto and
+#: stiffness_scale auto are the core's rules (docs/jkr_marshall_scales.md); Python has no copy of them.
 RESOLVED_DT_FACTOR = 0.02
-#: dt_factor of the physical material in a deposition (impacts bounce): inside the physical model's
-#: seed-to-seed spread at the packing scale (docs/accuracy_cost.md), 2.5x fewer steps
-BOUNCING_DT_FACTOR = 0.05
-
-
-def auto_dt_factor(stiffness_scale: float) -> float:
-    """The decks' ``dt_factor auto``: 0.02 with a reduced-stiffness model (λ < 1), 0.05 with λ = 1.
-
-    One approximation per scene: the reduced model already lengthens the step where impacts stick, and where
-    they bounce it is not safe but the coarser step is (docs/accuracy_cost.md). The deck's copy is in
-    ``inputs/model.lmp``; ``tests/integration/test_rules_decks.py`` ties the two together.
-
-    Raises
-    ------
-    ValueError
-        If ``stiffness_scale`` is not in (0, 1].
-    """
-    if not (math.isfinite(stiffness_scale) and 0.0 < stiffness_scale <= 1.0):
-        raise ValueError(f"dt_factor auto: stiffness_scale must be in (0, 1], got {stiffness_scale!r}")
-    return RESOLVED_DT_FACTOR if stiffness_scale < 1.0 else BOUNCING_DT_FACTOR

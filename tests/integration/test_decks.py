@@ -234,7 +234,8 @@ def test_lammps_errors_are_passed_on(lammps, tmp_path, capsys):
     )
     err = capsys.readouterr().err
     assert code != 0
-    assert "ERROR: Unrecognized pair style 'jkr/marshall'" in err
+    # the first style of the plugin the decks use is its command (LAMMPS says above why the open failed)
+    assert "ERROR: Unknown command: jkr/marshall/scales" in err
 
 
 # --- collision -----------------------------------------------------------------------------------------------

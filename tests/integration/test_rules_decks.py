@@ -1,22 +1,28 @@
-"""The rules the decks must compute as their Python sources do (issue 13 item 5): a deck cannot import Python,
-so its copy of a rule is tied here to the source, at several parameter points.
+"""The rules the decks take from their one source (issues 13 and 29), at several parameter points.
 
-- the adhesion number Ad = w / (2 rho U0^2 R), R = rp / 2: ``variable Ad`` of inputs/deposition.lmp against
-  :func:`adpack.formulas.adhesion_number`;
-- the time step dt = dt_factor * min(t_c(V), T0, 10 T_R) of inputs/model.lmp (model material, every deck)
-  against the oracle of the hard-case tests, :func:`hard_oracle.deck_timestep`, which picks their time steps;
-- ``dt_factor auto`` (the deposition deck's default) against :func:`adpack.formulas.auto_dt_factor`.
+- the adhesion number Ad = w / (2 rho U0^2 R), R = rp / 2: ``variable Ad`` of inputs/deposition.lmp (a deck
+  cannot import Python) against :func:`adpack.formulas.adhesion_number`;
+- the time step dt = dt_factor * min(t_c(V), T0, 10 T_R) that the command jkr/marshall/scales computes from
+  plugin/core for every deck (model material) against the oracle of the hard-case tests,
+  :func:`hard_oracle.deck_timestep`, which picks their time steps, and against the pair style's advice;
+- ``dt_factor auto`` (the deposition deck's default): 0.02 with the reduced model, 0.05 with the physical
+  material (docs/accuracy_cost.md), as the command resolves it;
+- ``--fidelity physical``'s dt_factor (:data:`adpack.formulas.RESOLVED_DT_FACTOR`) gives the advice itself.
 
 Each point runs the deck only as far as its params.json (deposition: one step of two particles).
 The comparisons are relative only (abs=0): pytest.approx's default abs of 1e-12 would swallow any time step.
+The oracle's T0 carries the six digits of physics.md (9.6), 6.31300 t* (the core's 2 pi sqrt(6^(1/3)/1.8) t* is
+6.9e-7 lower), so where T0 binds the time step agrees to 1e-6; t_c and T_R agree to 1e-8.
 """
 
 from __future__ import annotations
 
+import re
+
 import pytest
-from adpack.formulas import adhesion_number, auto_dt_factor
+from adpack.formulas import RESOLVED_DT_FACTOR, adhesion_number
 from hard_decks import read_json, run_deck
-from hard_oracle import deck_timestep
+from hard_oracle import deck_timestep, time_scales
 
 # deposition points, each with the time scale that decides dt: the defaults (Ad = 48, stiffness_scale auto;
 # the Hertz time t_c), a larger, lighter, stickier sphere at the physical stiffness (Ad = 278; t_c), a slow
@@ -43,13 +49,20 @@ def test_deposition_deck_adhesion_number_is_the_python_one(deposition_params):
     assert p["Ad"] == pytest.approx(adhesion_number(p["w"], p["rho"], p["U0"], p["rp"]), rel=1e-9, abs=0)
 
 
-def test_deposition_deck_time_step_factor_is_the_python_rule(deposition_params):
+def test_deposition_deck_time_step_factor_is_the_auto_rule(deposition_params):
     p = deposition_params
     given = DEPOSITION_POINTS[p["point"]]
     if "dt_factor" in given:
         assert p["dt_rule"] == "given" and p["dt_factor"] == given["dt_factor"]
     else:
-        assert p["dt_rule"] == "auto" and p["dt_factor"] == auto_dt_factor(p["stiffness_scale"])
+        # the defaults stick (Ad = 48: stiffness_scale auto = 0.01), the others run the physical material
+        assert p["stiffness_scale"] == (0.01 if p["point"] == "defaults" else 1)
+        assert p["dt_rule"] == "auto" and p["dt_factor"] == (0.02 if p["stiffness_scale"] < 1 else 0.05)
+
+
+def _binding_tolerance(p: dict) -> float:
+    oracle = time_scales(p["m_p"] / 2, p["R"], p["E_model"], p["nu"], p["w_model"], p["U"], p["rp"], p["rho"])
+    return 1e-6 if oracle.jkr < min(oracle.hertz, 10 * oracle.rayleigh) else 1e-8
 
 
 def test_deposition_deck_time_step_is_the_oracles(deposition_params):
@@ -58,7 +71,7 @@ def test_deposition_deck_time_step_is_the_oracles(deposition_params):
     expected = deck_timestep(
         p["m_p"] / 2, p["R"], p["E_model"], p["nu"], p["w_model"], p["U"], p["rp"], p["rho"], p["dt_factor"]
     )
-    assert p["dt"] == pytest.approx(expected, rel=1e-8, abs=0)
+    assert p["dt"] == pytest.approx(expected, rel=_binding_tolerance(p), abs=0)
 
 
 @pytest.mark.parametrize(
@@ -74,3 +87,14 @@ def test_collision_deck_time_step_is_the_oracles(lammps, tmp_path, values):
         p["m_eff"], p["R"], p["E_model"], p["nu"], p["w_model"], p["V_n"], min(p["r1"], p["r2"]), p["rho"]
     )
     assert p["dt"] == pytest.approx(expected, rel=1e-8, abs=0)
+
+
+def test_physical_fidelity_factor_gives_the_pair_styles_advice(lammps, tmp_path):
+    # --fidelity physical passes dt_factor RESOLVED_DT_FACTOR: the command's dt is then the advice of 12.5, and
+    # the pair style, which advises from the particles present, reports the same number and does not warn
+    run_deck(lammps, "collision.lmp", tmp_path, {"dt_factor": RESOLVED_DT_FACTOR, "V": 3.0})
+    p = read_json(tmp_path / "params.json")
+    log = (tmp_path / "log.lammps").read_text()
+    advice = re.search(r"advised timestep min\(t_c/50, T0/50, T_R/5\) \(physics.md 12.5\): (\S+) s", log)
+    assert p["dt"] == p["dt_advised"] == pytest.approx(float(advice.group(1)), rel=1e-5, abs=0)
+    assert "exceeds the advised" not in log

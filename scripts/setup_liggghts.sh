@@ -2,8 +2,9 @@
 # adpack: LIGGGHTS-PUBLIC 3.8.0 with adpack's jkr/marshall models compiled in (plugin/liggghts).
 #
 # Source: Debian's liggghts 3.8.0+repack1 orig tarball (sha256 checked), patched with the project's own
-# plugin/liggghts/patches/gcc11-novtk.patch (gcc >= 11 without VTK). The build lives in the cache, in a
-# scratch copy of src/ keyed by version and patch; the model headers (plugin/liggghts/*.h and plugin/core)
+# plugin/liggghts/patches/*.patch (gcc11-novtk: gcc >= 11 without VTK; settings-register: a public way for a
+# contact model to register a keyword of its own). The build lives in the cache, in a scratch copy of src/
+# keyed by version and patches; the model headers (plugin/liggghts/*.h and plugin/core)
 # are synced into it file by file, so a changed model recompiles only the translation units that include
 # it (ninja's dependency tracking). A stamp of the model sources' hash makes an unchanged rerun a no-op.
 # Leaves <build-dir>/liggghts, a symlink to the binary.
@@ -11,8 +12,8 @@
 # Usage: scripts/setup_liggghts.sh [--build-dir DIR]      (default build; relative to the checkout)
 # Environment:
 #   ADPACK_CACHE         cache folder (default $HOME/.cache/adpack)
-#   LIGGGHTS_SOURCE_DIR  a LIGGGHTS src/ to build against instead of the download (patched if the patch
-#                        applies, used as it is if the patch is already in)
+#   LIGGGHTS_SOURCE_DIR  a LIGGGHTS src/ to build against instead of the download (each patch applied if it
+#                        applies, skipped if it is already in)
 #   ADPACK_JOBS          parallel jobs (default and at most 2)
 #   ADPACK_SKIP_APT=1    do not call apt-get (packages already installed)
 set -euo pipefail
@@ -37,7 +38,7 @@ deb_version=3.8.0+repack1-16
 deb_suite=unstable
 tarball_name=liggghts_3.8.0+repack1.orig.tar.xz
 tarball_sha256=c18721d9a870c5170f03b91e4f1ffe13335c66ed1f0ff2c64ebd3be91c37867a
-patch_file=$here/plugin/liggghts/patches/gcc11-novtk.patch
+patch_files=("$here"/plugin/liggghts/patches/*.patch)   # applied in this (name) order
 log=$cache/liggghts-build.log
 
 step=""
@@ -112,9 +113,9 @@ else
   fi
 fi
 
-# 3. Scratch tree (copy of src/ + the patch), keyed by version, source and patch -------------------------
+# 3. Scratch tree (copy of src/ + the patches), keyed by version, source and patches ----------------------
 step="patch LIGGGHTS source"
-tree_key=$( (echo "$version $source_id"; cat "$patch_file") | sha256sum | cut -c1-12)
+tree_key=$( (echo "$version $source_id"; cat "${patch_files[@]}") | sha256sum | cut -c1-12)
 tree=$cache/liggghts-$version-$tree_key
 log=$tree.log
 if [ ! -f "$tree/.patched" ]; then
@@ -122,14 +123,17 @@ if [ ! -f "$tree/.patched" ]; then
   rm -rf "$tree"
   mkdir -p "$tree"
   cp -a "$pristine_src" "$tree/src"
-  if (cd "$tree" && patch -p1 --dry-run -s < "$patch_file" >/dev/null 2>&1); then
-    (cd "$tree" && patch -p1 -s < "$patch_file")
-  elif (cd "$tree" && patch -p1 -R --dry-run -s < "$patch_file" >/dev/null 2>&1); then
-    echo "adpack setup (LIGGGHTS): the source already has gcc11-novtk.patch"
-  else
-    echo "gcc11-novtk.patch does not apply to $pristine_src" >&2
-    false
-  fi
+  for patch_file in "${patch_files[@]}"; do
+    name=$(basename "$patch_file")
+    if (cd "$tree" && patch -p1 --dry-run -s < "$patch_file" >/dev/null 2>&1); then
+      (cd "$tree" && patch -p1 -s < "$patch_file")
+    elif (cd "$tree" && patch -p1 -R --dry-run -s < "$patch_file" >/dev/null 2>&1); then
+      echo "adpack setup (LIGGGHTS): the source already has $name"
+    else
+      echo "$name does not apply to $pristine_src" >&2
+      false
+    fi
+  done
   touch "$tree/.patched"
 fi
 

@@ -1,7 +1,8 @@
 /* adpack: the Marshall–Li contact law as LIGGGHTS's normal model jkr/marshall (plugin/liggghts/README.md).
    The normal model carries the whole law: it calls core::compute_contact once per contact, with the effects
    the model string names (tangential / rolling_friction jkr/marshall), and adds the total force and the
-   torques; the tangential and rolling jkr/marshall models select those effects. */
+   torques; the tangential and rolling jkr/marshall models select those effects. The pair style's passes
+   over its contacts carry the timestep advice and the finite-value guards. */
 // Make.sh reads the registration line as it stands (no spaces in the name):
 // clang-format off
 #ifdef NORMAL_MODEL
@@ -20,15 +21,14 @@ namespace ContactModels {
 template <>
 class NormalModel<JKR_MARSHALL> : public NormalModelBase {
  public:
-  NormalModel(LAMMPS* lmp, IContactHistorySetup* hsetup, class ContactModelBase* c) : NormalModelBase(lmp, hsetup, c) {
-    adpack::liggghts_adapter::mark(c, adpack::liggghts_adapter::normal_marker);
-  }
+  NormalModel(LAMMPS* lmp, IContactHistorySetup* hsetup, class ContactModelBase* c)
+      : NormalModelBase(lmp, hsetup, c), law_(c && c->is_wall()) {}
 
   void registerSettings(Settings& settings) {
-    adpack::liggghts_adapter::register_model_keywords(settings, &law_.settings);
+    adpack::liggghts_adapter::register_keywords(settings, law_.wall(), &law_.style, &law_.geometry);
   }
 
-  void postSettings(IContactHistorySetup* hsetup, ContactModelBase* cmb) { law_.post_settings(lmp, hsetup, cmb); }
+  void postSettings(IContactHistorySetup* hsetup, ContactModelBase*) { law_.post_settings(lmp, hsetup); }
 
   void connectToProperties(PropertyRegistry& registry) { law_.connect(lmp, registry); }
 
@@ -50,8 +50,9 @@ class NormalModel<JKR_MARSHALL> : public NormalModelBase {
       law_.pair_contact(lmp, scdata, i_forces, j_forces);
   }
 
-  void beginPass(SurfacesIntersectData&, ForceData&, ForceData&) {}
-  void endPass(SurfacesIntersectData&, ForceData&, ForceData&) {}
+  // Only the pair style calls these (around its loop over the neighbour pairs), walls do not.
+  void beginPass(SurfacesIntersectData&, ForceData&, ForceData&) { law_.begin_pass(lmp); }
+  void endPass(SurfacesIntersectData& sidata, ForceData&, ForceData&) { law_.end_pass(lmp, sidata.computeflag); }
 
  private:
   adpack::liggghts_adapter::JkrMarshall law_;

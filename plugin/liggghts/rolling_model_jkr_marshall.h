@@ -21,13 +21,10 @@ template <>
 class RollingModel<ROLLING_JKR_MARSHALL> : public RollingModelBase {
  public:
   RollingModel(LAMMPS* lmp, IContactHistorySetup* hsetup, class ContactModelBase* c)
-      : RollingModelBase(lmp, hsetup, c) {
-    adpack::liggghts_adapter::mark(c, adpack::liggghts_adapter::rolling_marker);
-  }
+      : RollingModelBase(lmp, hsetup, c) {}
   void registerSettings(Settings&) {}
-  void postSettings(IContactHistorySetup*, ContactModelBase* cmb) {
-    if (!adpack::liggghts_adapter::marked(cmb, adpack::liggghts_adapter::normal_marker))
-      error->all(FLERR, "rolling_friction jkr/marshall needs model jkr/marshall");
+  void postSettings(IContactHistorySetup* hsetup, ContactModelBase*) {
+    adpack::liggghts_adapter::require_normal_model(lmp, hsetup, "rolling_friction");
   }
   void connectToProperties(PropertyRegistry&) {}
   void surfacesIntersect(SurfacesIntersectData&, ForceData&, ForceData&) {}

@@ -1,7 +1,7 @@
 /* adpack: tangential jkr/marshall selects the sliding friction of the Marshall–Li law (Thornton sliding with
    the adhesion-raised limit, physics.md §5). The force itself is computed and added by normal model
    jkr/marshall in the same core::compute_contact call (plugin/liggghts/README.md); this model only declares
-   the effect, and insists on that normal model. */
+   the effect, and insists on that normal model (asked of the pair style or wall fix, contact_match). */
 // Make.sh reads the registration line as it stands (no spaces in the name):
 // clang-format off
 #ifdef TANGENTIAL_MODEL
@@ -21,13 +21,10 @@ template <>
 class TangentialModel<TANGENTIAL_JKR_MARSHALL> : public TangentialModelBase {
  public:
   TangentialModel(LAMMPS* lmp, IContactHistorySetup* hsetup, class ContactModelBase* c)
-      : TangentialModelBase(lmp, hsetup, c) {
-    adpack::liggghts_adapter::mark(c, adpack::liggghts_adapter::tangential_marker);
-  }
+      : TangentialModelBase(lmp, hsetup, c) {}
   void registerSettings(Settings&) {}
-  void postSettings(IContactHistorySetup*, ContactModelBase* cmb) {
-    if (!adpack::liggghts_adapter::marked(cmb, adpack::liggghts_adapter::normal_marker))
-      error->all(FLERR, "tangential jkr/marshall needs model jkr/marshall");
+  void postSettings(IContactHistorySetup* hsetup, ContactModelBase*) {
+    adpack::liggghts_adapter::require_normal_model(lmp, hsetup, "tangential");
   }
   void connectToProperties(PropertyRegistry&) {}
   void surfacesIntersect(const SurfacesIntersectData&, ForceData&, ForceData&) {}

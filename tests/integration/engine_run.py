@@ -16,5 +16,7 @@ def run_engine(cmd: list[str], workdir: Path, timeout: float) -> tuple[int, str]
         OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
         OMPI_MCA_rmaps_base_oversubscribe="1",
     )
-    proc = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=timeout)
+    # errors="replace": LIGGGHTS 3.8.0 adds a "tip of the day" to an error message one time in ten from a string
+    # it has already freed (error_special.h), i.e. arbitrary bytes after the message itself
+    proc = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, errors="replace", timeout=timeout)
     return proc.returncode, proc.stdout + proc.stderr

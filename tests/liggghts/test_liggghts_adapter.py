@@ -2,8 +2,9 @@
 stops on non-finite values and on diverged overlaps with the core's messages, words bad materials as the core
 does, refuses stock sub-models it would feed nothing, applies the curvature rule on cylinder walls as LAMMPS's
 zcylinder wall does, reports the core's contact quantities to compute pair/gran/local as LAMMPS's single()
-does. Every test here fails on the adapter before these changes (no advice, no finite-value guard, snprintf
-messages, R = r_i on a cylinder, no contact quantities, stock sub-models fed per-contact stiffnesses).
+does, and its command jkr/marshall/scales gives the LAMMPS command's numbers. Every test here fails on the
+adapter before these changes (no advice, no finite-value guard, snprintf messages, R = r_i on a cylinder, no
+contact quantities, stock sub-models fed per-contact stiffnesses, no command).
 """
 
 from __future__ import annotations
@@ -333,3 +334,36 @@ def test_a_cylinder_wall_applies_the_curvature_rule_as_lammps(liggghts, tmp_path
         assert worst < 1e-9, name
     # and the curvature matters: R = 1.2 r against r moves the forces by far more than that
     assert np.abs(a[:, :, 7:10] - flat[:, :, 7:10]).max() / np.abs(a[:, :, 7:10]).max() > 1e-3
+
+
+# --- the command jkr/marshall/scales: the LAMMPS command's numbers --------------------------------------------------
+
+SCALES = (
+    "jkr/marshall/scales E 3e8 nu 0.3 w 0.03 e 0.7 mu 0.3 theta 0.1 rolling_damping 1 stiffness_scale auto "
+    "dt_factor auto impact_speed 0.505 pair_radius 5e-7 pair_mass 5.2359877559829887e-15 smallest_radius 1e-6 "
+    "density 2500"
+)
+EXPORTED = ("stiffness_scale", "dt_factor", "dt", "dt_advised", "F_C", "delta_C", "v_star", "t_hertz", "T_jkr",
+            "T_rayleigh", "T_jkr_physical", "V_cr", "E_m", "w_m")  # fmt: skip
+
+
+def exported(output: str) -> dict[str, float]:
+    line = next(x for x in output.splitlines() if x.startswith("exported "))
+    return {w.split("=")[0]: float(w.split("=")[1]) for w in line.split()[1:]}
+
+
+def test_the_command_gives_the_lammps_commands_numbers_and_sets_the_timestep(liggghts, tmp_path):
+    prints = " ".join(f"{name}=$(v_{name})" for name in EXPORTED)
+    body = f'{SCALES}\nprint "exported {prints} timestep=$(dt)"\n'
+    ours = exported(liggghts.run(header(BOX) + body, tmp_path / "liggghts").output)
+    lammps_body = lammps_header(BOX).rstrip() + "\n" + body.replace("timestep=$(dt)", "timestep=$(dt:%.17g)")
+    theirs = exported(run_lammps(tmp_path / "lammps", lammps_body))
+    assert ours["stiffness_scale"] == theirs["stiffness_scale"] == 0.01 and ours["dt_factor"] == 0.02
+    for name in EXPORTED:
+        assert ours[name] == pytest.approx(theirs[name], rel=1e-14), name
+    assert ours["timestep"] == pytest.approx(ours["dt"], rel=1e-15)
+
+
+def test_the_commands_bad_input_is_named(liggghts, tmp_path):
+    result = liggghts.run(header(BOX) + SCALES.replace("density 2500", "density -2500") + "\n", tmp_path, check=False)
+    assert "jkr/marshall/scales: density = -2500 must be > 0 (the particle density)" in result.output

@@ -104,7 +104,7 @@ class Rule:
             raise ParameterError(f"--{name} {text}: must be {self._range_text()}")
         if self.high is not None and (value > self.high or (self.high_open and value == self.high)):
             raise ParameterError(f"--{name} {text}: must be {self._range_text()}")
-        if self.prime and not _is_prime(int(value)):
+        if self.prime and not is_prime(int(value)):
             raise ParameterError(f"--{name} {text}: must be a prime")
 
     def _range_text(self) -> str:
@@ -220,16 +220,15 @@ LIGGGHTS_RULES: dict[str, Rule] = {
     "steps": Rule("int", low=1),
     "delta0": Rule("float"),  # start overlap [m]; negative = a gap
     "v_pull": _positive(),  # no automatic speed in this deck: 0 would never break the contact
-    "stiffness_scale": Rule("float", low=0.0, high=1.0, low_open=True),  # no auto in the LIGGGHTS decks
-    "dt_factor": Rule("float", low=0.0, low_open=True, words=("auto", AUTO_VALUE)),  # auto: the deposition deck
     "seed": Rule("int", low=10001, prime=True),  # LIGGGHTS stops without a readable message otherwise
     "insertion": Rule("choice", choices=("create", "rate")),
-    "model": Rule("text"),
+    "model": Rule("text"),  # the collision and pull-off decks' model string and settings
     "settings": Rule("text"),
 }
 
 
-def _is_prime(n: int) -> bool:
+def is_prime(n: int) -> bool:
+    """Whether ``n`` is a prime (LIGGGHTS's random seeds must be)."""
     if n < 2:
         return False
     k = 2

@@ -58,7 +58,7 @@ def test_collision_restitution_equals_the_lammps_engines(liggghts, tmp_path, cap
 
 def test_tiny_deposition_then_analyze_gives_a_finite_phi(liggghts, tmp_path, capsys):
     # 20 spheres at the reduced stiffness of the LAMMPS deck's auto rule (0.01) and a loose speed criterion:
-    # a few seconds. The deck writes params.json and final_atoms.dump, and no contact dump.
+    # a few seconds. The deck writes params.json, final_atoms.dump and final_contacts.dump, as LAMMPS's.
     out = tmp_path / "deposition"
     assert _run_deposition(liggghts, out, 20, "--settle_speed", "0.5") == 0
     printed = capsys.readouterr().out
@@ -68,13 +68,13 @@ def test_tiny_deposition_then_analyze_gives_a_finite_phi(liggghts, tmp_path, cap
     run = json.loads((out / "run.json").read_text())
     assert run["returncode"] == 0 and run["final_step"] > 0 and run["final_time_s"] > 0
     assert run["particle_steps"] > 0
-    assert (out / "final_atoms.dump").is_file() and not list(out.glob("*contacts*.dump"))
+    assert (out / "final_atoms.dump").is_file() and (out / "final_contacts.dump").is_file()
 
     assert cli.main(["analyze", str(out), "--bootstrap", "10"]) == 0
     result = json.loads((out / "analysis.json").read_text())
     assert math.isfinite(result["phi_slab"]) and 0 < result["phi_slab"] < 0.74
     assert result["Ad"] == pytest.approx(48.0, rel=1e-9)  # the deck's Ad, from its params.json
-    assert result.get("Z_network_mean_all") is None  # no contact dump from LIGGGHTS
+    assert result["Z_network_mean"] > 0  # the contact network, from final_contacts.dump
 
 
 def test_a_deck_error_fails_the_run_though_liggghts_exits_0(liggghts, tmp_path, capsys):
@@ -83,7 +83,7 @@ def test_a_deck_error_fails_the_run_though_liggghts_exits_0(liggghts, tmp_path, 
     # off the wall and are still moving when the first settling window ends, past the limit of 3000 steps, so
     # the run stops there. (At the calibrated defaults they stick at once and settle in the first window.)
     out = tmp_path / "limit"
-    never = ("--E", "1e9", "--theta", "0.01", "--settings", "damping on break neck twisting on")
+    never = ("--E", "1e9", "--theta", "0.01", "--rolling_damping", "0")
     assert _run_deposition(liggghts, out, 3, "--max_steps", "3000", *never) == 1
     err = capsys.readouterr().err
     assert "step limit 3000 reached" in err and "an ERROR line, exit 0" in err

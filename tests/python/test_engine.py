@@ -79,9 +79,17 @@ def test_both_engines_cover_the_same_scenes_and_name_themselves_for_another():
 
 def test_liggghts_parameters_are_its_decks_and_materials_variables():
     deposition = scenes.deck_variables("deposition", LIGGGHTS)
-    assert {"N", "rp", "rho", "U0", "g", "seed", "insertion", "E", "w", "theta", "settings"} <= set(deposition)
-    assert deposition["stiffness_scale"] == "1"
-    assert deposition["settings"] == "damping on break neck twisting on rolling_damping 1"  # the calibrated set
+    assert {"N", "rp", "rho", "U0", "g", "seed", "insertion", "E", "w", "theta"} <= set(deposition)
+    # the LAMMPS deck's settings: auto reduced stiffness and time step, the calibrated material, the network rule
+    assert deposition["stiffness_scale"] == deposition["dt_factor"] == "-1"
+    assert (deposition["E"], deposition["theta"], deposition["rolling_damping"]) == ("3e8", "0.1", "1")
+    assert deposition["settle_network"] == "3" and deposition["flux_side_rp"] == "20"
+    lammps = scenes.deck_variables("deposition", LAMMPS)
+    shared = ("N", "rp", "rho", "U0", "g", "L_rp", "H_L", "insert_clearance", "flux_side_rp", "insert_interval",
+              "settle_periods", "settle_speed", "settle_disp", "settle_network", "settle_mobilisation", "max_steps",
+              "stiffness_scale", "dt_factor", "E", "nu", "e", "mu", "w", "theta", "rolling_damping", "adhesion",
+              "damping", "sliding", "rolling", "twisting", "break", "twist_limit", "skin_factor")  # fmt: skip
+    assert {name: deposition[name] for name in shared} == {name: lammps[name] for name in shared}
     collision = scenes.deck_variables("collision", "liggghts")
     assert {"r", "V", "b", "dt", "steps", "E", "nu", "e", "mu", "w", "theta"} <= set(collision)
     assert "inputs" not in collision  # set by the runner
@@ -92,8 +100,8 @@ def test_liggghts_parameters_are_its_decks_and_materials_variables():
     "argv, message",
     [
         (["collision", "--r1", "2e-6"], "unknown parameter --r1 for scene collision with --engine liggghts"),
-        (["deposition", "--adhesion", "off"], "unknown parameter --adhesion for scene deposition"),
-        (["deposition", "--stiffness_scale", "auto"], "--stiffness_scale auto: must be a number"),
+        (["deposition", "--size_dist", "lognormal"], "unknown parameter --size_dist for scene deposition"),
+        (["deposition", "--stiffness_scale", "2"], "--stiffness_scale 2: must be in (0, 1]"),
         (["deposition", "--seed", "12345"], "--seed 12345: must be a prime"),
         (["deposition", "--seed", "7"], "--seed 7: must be >= 10001"),
         (["deposition", "--insertion", "pour"], "--insertion pour: must be one of create, rate"),
@@ -114,12 +122,13 @@ def test_liggghts_dry_run_maps_the_options_onto_its_deck(capsys, tmp_path, monke
     (tmp_path / "liggghts").write_text("")
     monkeypatch.setenv("ADPACK_LIGGGHTS", str(tmp_path / "liggghts"))
     argv = ["run", "deposition", "--engine", "liggghts", "--N", "50", "--Ad", "10", "--seed", "10007",
-            "--settings", "damping off break neck", "--out", str(tmp_path / "r"), "--dry-run"]  # fmt: skip
+            "--damping", "off", "--stiffness_scale", "auto", "--out", str(tmp_path / "r"), "--dry-run"]  # fmt: skip
     assert cli.main(argv) == 0
     command = shlex.split(capsys.readouterr().out.splitlines()[0])
     assigned = dict(zip(command[7::3], command[8::3]))
     assert command[0] == str(tmp_path / "liggghts") and command[4:6] == ["inputs", str(LIGGGHTS.deck_folder())]
-    assert assigned["N"] == "50" and assigned["seed"] == "10007" and assigned["settings"] == "damping off break neck"
+    assert assigned["N"] == "50" and assigned["seed"] == "10007" and assigned["damping"] == "off"
+    assert assigned["stiffness_scale"] == "-1"  # auto, as the LAMMPS deck spells it
     # U0 from Ad with the deck's w, rho, rp (0.03, 2500, 1e-6): U0 = sqrt(0.03 / (2 * 2500 * 10 * 5e-7))
     assert float(assigned["U0"]) == pytest.approx(math.sqrt(0.03 / (2 * 2500 * 10 * 5e-7)), rel=1e-10)
     assert "plugin" not in assigned and not (tmp_path / "r").exists()

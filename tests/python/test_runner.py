@@ -46,8 +46,7 @@ def test_deposition_defaults_are_the_seed_table_ii_values_and_the_calibrated_set
         assert (float(other["E"]), float(other["theta"]), float(other["rolling_damping"])) == (1e9, 0.01, 0.0), scene
     # and the LIGGGHTS twin of the deposition deck has the same calibrated set
     liggghts = scenes.deck_variables("deposition", "liggghts")
-    assert (float(liggghts["E"]), float(liggghts["theta"])) == (3e8, 0.1)
-    assert "rolling_damping 1" in liggghts["settings"]
+    assert {name: float(liggghts[name]) for name in calibrated} == calibrated
 
 
 def test_every_scene_has_the_shared_model_parameters():

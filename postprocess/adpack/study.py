@@ -43,7 +43,7 @@ from typing import TextIO
 import numpy as np
 
 from . import __version__, formulas, scenes
-from .engine import LAMMPS
+from .engine import LAMMPS, EngineError, engine_named
 from .pipeline import AnalysisOptions, analyse_run, find_dump
 from .report import ANALYSIS_FILE, write_analysis
 from .results_io import write_csv_atomic, write_json_atomic
@@ -307,29 +307,35 @@ class StudySpec:
         Seeds per case.
     params : dict
         Pass-through deck variables (plus a preset's fixed ones), the same for every run.
+    engine : str
+        The DEM program of the runs (``adpack run --engine``): ``lammps`` or ``liggghts``.
     """
 
     name: str
     cases: tuple[Case, ...]
     seeds: int
     params: dict[str, str] = field(default_factory=dict)
+    engine: str = LAMMPS.name
 
     def seed(self, case_index: int, k: int) -> int:
-        """Seed of run ``k`` of case ``case_index`` (see :func:`seed_for`)."""
-        return seed_for(case_index, k)
+        """Seed of run ``k`` of case ``case_index`` (see :func:`seed_for`; LIGGGHTS: :func:`liggghts_seed` of it)."""
+        seed = seed_for(case_index, k)
+        return seed if self.engine == LAMMPS.name else liggghts_seed(seed)
 
     def rho(self) -> float:
         """Particle density of the runs (pass-through or the deck default)."""
-        return float(self.params.get("rho", scenes.deck_variables(SCENE)["rho"]))
+        return float(self.params.get("rho", scenes.deck_variables(SCENE, self.engine)["rho"]))
 
     def N(self) -> int:
         """Number of particles of the runs (pass-through or the deck default)."""
-        return int(self.params.get("N", scenes.deck_variables(SCENE)["N"]))
+        return int(self.params.get("N", scenes.deck_variables(SCENE, self.engine)["N"]))
 
     def identity(self) -> dict:
-        """The comparable part of ``study.json``."""
+        """The comparable part of ``study.json`` (a LAMMPS study's is what it was before engines were chosen)."""
+        engine = {} if self.engine == LAMMPS.name else {"engine": self.engine}
         return {
             "scene": SCENE,
+            **engine,
             "cases": [asdict(c) for c in self.cases],
             "seeds": self.seeds,
             "params": dict(sorted(self.params.items())),
@@ -356,6 +362,15 @@ def seed_for(case_index: int, k: int) -> int:
     if case_index < 0 or k < 0:
         raise ValueError(f"seed_for: indices must be >= 0, got case {case_index}, run {k}")
     return 1000 + 7919 * k + 104729 * case_index
+
+
+def liggghts_seed(seed: int) -> int:
+    """The LIGGGHTS deck's seed for a study seed: the first prime above 10000 + seed (LIGGGHTS's random seeds are
+    primes > 10000; distinct study seeds give distinct primes)."""
+    n = 10001 + seed
+    while not scenes.is_prime(n):
+        n += 1
+    return n
 
 
 def _parse_positive(option: str, text: str) -> float:
@@ -396,12 +411,13 @@ def build_spec(
     case: Sequence[str] | None = None,
     seeds: int = 3,
     extra: Sequence[str] = (),
+    engine: str = LAMMPS.name,
 ) -> StudySpec:
     """Check the command-line input and return the study it describes.
 
     Exactly one source of cases: ``preset``, ``ad`` (a comma-separated Ad list, U0 derived with the runs'
     rp, w, rho) or ``case`` (repeatable ``rp,U0,w``).  ``extra`` holds the pass-through ``--NAME VALUE`` deck
-    parameters, validated against the deposition deck.
+    parameters, validated against ``engine``'s deposition deck.
 
     Raises
     ------
@@ -422,15 +438,16 @@ def build_spec(
     if seeds < 1:
         raise StudyError(f"--seeds {seeds}: must be >= 1")
     try:
+        engine = engine_named(engine).name
         params = parse_scene_parameters(list(extra))
-        scenes.validate(SCENE, params)
-    except (RunError, scenes.ParameterError) as exc:
+        scenes.validate(SCENE, params, engine)
+    except (RunError, scenes.ParameterError, EngineError) as exc:
         raise StudyError(str(exc)) from None
     if "seed" in params:
         raise StudyError("--seed is set by adpack study for every run (use --seeds K for the number of seeds)")
     if "U0" in params:
         raise StudyError(f"--U0 {params['U0']}: the injection speed is set by each case (--Ad, --case or --preset)")
-    defaults = scenes.deck_variables(SCENE)
+    defaults = scenes.deck_variables(SCENE, engine)
     rho = float(params.get("rho", defaults["rho"]))
     if preset:
         if preset not in PRESETS:
@@ -443,7 +460,7 @@ def build_spec(
                 raise StudyError(
                     f"--{name} {params[name]}: preset {preset} fixes {what}; use --case or --Ad for other values"
                 )
-        return StudySpec(preset, chosen.cases, seeds, {**params, **fixed})
+        return StudySpec(preset, chosen.cases, seeds, {**params, **fixed}, engine)
     if ad:
         rp = float(params.pop("rp", defaults["rp"]))
         w = float(params.pop("w", defaults["w"]))
@@ -453,7 +470,7 @@ def build_spec(
                 cases.append(_case_from_ad(_ad_label(value), value, rp, w, rho))
             except scenes.ParameterError as exc:
                 raise StudyError(str(exc)) from None
-        return StudySpec("custom", tuple(cases), seeds, params)
+        return StudySpec("custom", tuple(cases), seeds, params, engine)
     for name in ("rp", "w"):
         if name in params:
             raise StudyError(f"--{name} {params[name]}: each --case sets rp, U0 and w")
@@ -464,7 +481,7 @@ def build_spec(
         if any(c.label == label for c in cases):
             raise StudyError(f"--case {rp:g},{U0:g},{w:g} given twice")
         cases.append(Case(label, rp, U0, w))
-    return StudySpec("custom", tuple(cases), seeds, params)
+    return StudySpec("custom", tuple(cases), seeds, params, engine)
 
 
 # --- jobs and their run folders ------------------------------------------------------------------------------------
@@ -480,6 +497,7 @@ class Job:
     seed: int
     folder: Path
     assignments: dict[str, str] = field(hash=False)
+    engine: str = LAMMPS.name
 
     @property
     def name(self) -> str:
@@ -489,6 +507,8 @@ class Job:
     def run_arguments(self) -> list[str]:
         """The ``adpack run`` arguments after the program name: ``run deposition --out FOLDER --NAME VALUE ...``."""
         argv = ["run", SCENE, "--out", str(self.folder)]
+        if self.engine != LAMMPS.name:
+            argv += ["--engine", self.engine]
         for name, value in self.assignments.items():
             argv += [f"--{name}", value]
         return argv
@@ -502,7 +522,7 @@ def make_jobs(spec: StudySpec, out: Path) -> list[Job]:
         for k in range(spec.seeds):
             seed = spec.seed(i, k)
             assignments = {**spec.params, **case.assignments(), "seed": str(seed)}
-            jobs.append(Job(case, i, k, seed, root / case.label / f"seed-{seed}", assignments))
+            jobs.append(Job(case, i, k, seed, root / case.label / f"seed-{seed}", assignments, spec.engine))
     return jobs
 
 
@@ -569,6 +589,8 @@ class SubprocessLauncher:
     ----------
     lmp, plugin : Path or None
         Passed as ``--lmp`` / ``--plugin`` when given (else ``adpack run`` finds them).
+    liggghts : Path or None
+        Passed as ``--liggghts`` when given (the runs of a LIGGGHTS study).
     log_dir : Path
         The output of each ``adpack run`` goes to ``log_dir/<label>-seed-<seed>.log`` (LAMMPS's own screen
         output is in the run folder's screen.txt).
@@ -577,10 +599,12 @@ class SubprocessLauncher:
     lmp: Path | None
     plugin: Path | None
     log_dir: Path
+    liggghts: Path | None = None
 
     def command(self, job: Job) -> list[str]:
         """The argument vector that runs ``job``."""
-        return [sys.executable, "-m", "adpack.cli", *job.run_arguments(), *_tool_arguments(self.lmp, self.plugin)]
+        tools = _tool_arguments(self.lmp, self.plugin, self.liggghts)
+        return [sys.executable, "-m", "adpack.cli", *job.run_arguments(), *tools]
 
     def __call__(self, job: Job) -> int:
         self.log_dir.mkdir(parents=True, exist_ok=True)
@@ -591,25 +615,32 @@ class SubprocessLauncher:
             ).returncode
 
 
-def _tool_arguments(lmp: Path | None, plugin: Path | None) -> list[str]:
+def _tool_arguments(lmp: Path | None, plugin: Path | None, liggghts: Path | None = None) -> list[str]:
     argv: list[str] = []
-    if lmp is not None:
-        argv += ["--lmp", str(Path(lmp).absolute())]
-    if plugin is not None:
-        argv += ["--plugin", str(Path(plugin).absolute())]
+    for option, path in (("--lmp", lmp), ("--plugin", plugin), ("--liggghts", liggghts)):
+        if path is not None:
+            argv += [option, str(Path(path).absolute())]
     return argv
 
 
-def plan_commands(jobs: Iterable[Job], lmp: Path | None = None, plugin: Path | None = None) -> list[str]:
+def plan_commands(
+    jobs: Iterable[Job], lmp: Path | None = None, plugin: Path | None = None, liggghts: Path | None = None
+) -> list[str]:
     """One shell-quoted ``adpack run deposition ... --out FOLDER`` line per job."""
     program = adpack_executable()
-    return [shlex.join([program, *job.run_arguments(), *_tool_arguments(lmp, plugin)]) for job in jobs]
+    return [shlex.join([program, *job.run_arguments(), *_tool_arguments(lmp, plugin, liggghts)]) for job in jobs]
 
 
-def check_tools(lmp: Path | None, plugin: Path | None) -> None:
-    """Raise :class:`StudyError` unless LAMMPS and the plugin exist (as ``adpack run`` would look them up)."""
-    for what, path in LAMMPS.missing(lmp, plugin):
-        raise StudyError(f"{what} not found at {path}: run `bash scripts/setup.sh` (or pass --lmp/--plugin)")
+def check_tools(lmp: Path | None, plugin: Path | None, engine: str = LAMMPS.name, liggghts: Path | None = None) -> None:
+    """Raise :class:`StudyError` unless the engine's program (and LAMMPS's plugin) exist (as ``adpack run`` would
+    look them up)."""
+    if engine == LAMMPS.name:
+        missing, how = LAMMPS.missing(lmp, plugin), "run `bash scripts/setup.sh` (or pass --lmp/--plugin)"
+    else:
+        missing = engine_named(engine).missing(liggghts)
+        how = "run `bash scripts/setup_liggghts.sh` (or pass --liggghts)"
+    for what, path in missing:
+        raise StudyError(f"{what} not found at {path}: {how}")
 
 
 # --- records and statistics -------------------------------------------------------------------------------------------
@@ -858,8 +889,10 @@ def check_study_folder(out: Path, spec: StudySpec, force: bool) -> None:
         return
     theirs = {key: existing.get(key) for key in spec.identity()}
     mine = json.loads(json.dumps(spec.identity()))
-    if theirs != mine:
-        differences = [key for key in mine if theirs.get(key) != mine[key]]
+    differences = [key for key in mine if theirs.get(key) != mine[key]]
+    if existing.get("engine", LAMMPS.name) != spec.engine and "engine" not in differences:
+        differences.append("engine")  # a LAMMPS study's identity has no engine key
+    if differences:
         raise StudyError(
             f"--out {out} holds a different study (its {', '.join(differences)} differ from this "
             "command's): choose another --out, or --force to reuse the folder"
@@ -914,6 +947,7 @@ def run_study(
     *,
     lmp: Path | None = None,
     plugin: Path | None = None,
+    liggghts: Path | None = None,
     force: bool = False,
     options: AnalysisOptions | None = None,
     figure: bool = True,
@@ -930,8 +964,8 @@ def run_study(
         Concurrent runs (≥ 1).
     launcher : callable, optional
         ``launcher(job) -> exit code``; default :class:`SubprocessLauncher` (``adpack run`` in a subprocess).
-    lmp, plugin : Path, optional
-        LAMMPS and plugin for the default launcher.
+    lmp, plugin, liggghts : Path, optional
+        LAMMPS and plugin, or LIGGGHTS (a study of ``spec.engine`` liggghts), for the default launcher.
     force : bool
         Reuse an ``out`` that holds another study's study.json.
     options : AnalysisOptions, optional
@@ -956,8 +990,8 @@ def run_study(
     pending = [job for job in all_jobs if states[job] in ("absent", "unfinished")]
     if launcher is None:
         if pending:
-            check_tools(lmp, plugin)
-        launcher = SubprocessLauncher(lmp, plugin, out / "logs")
+            check_tools(lmp, plugin, spec.engine, liggghts)
+        launcher = SubprocessLauncher(lmp, plugin, out / "logs", liggghts)
 
     out.mkdir(parents=True, exist_ok=True)
     write_json_atomic(out / STUDY_FILE, spec.description())

@@ -6,6 +6,7 @@ Usage::
     adpack study --Ad 48,9.6,4.8 [--rp 1e-6 --w 0.03] ...      # U0 from Ad with the runs' rp, w, rho
     adpack study --case 1e-6,0.5,0.03 --case 5e-6,0.5,0.03 ...  # explicit rp,U0,w (SI)
     adpack study ... --plan                                     # print the pending `adpack run` commands
+    adpack study ... --engine liggghts                          # the runs in LIGGGHTS (inputs/liggghts/)
     adpack study --collect RUN_DIR [RUN_DIR ...] --out DIR      # summarise run folders made elsewhere
     adpack study --list-presets
 
@@ -66,6 +67,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="summarise finished run folders from anywhere into --out",
     )
     parser.add_argument("--list-presets", action="store_true", help="print the presets and their cases")
+    parser.add_argument(
+        "--engine", default="lammps", metavar="NAME", help="the runs' DEM program: lammps (default) or liggghts"
+    )
+    parser.add_argument(
+        "--liggghts", type=Path, default=None, metavar="PATH", help="LIGGGHTS executable (--engine liggghts)"
+    )
     parser.add_argument("--lmp", type=Path, default=None, metavar="PATH", help="LAMMPS executable for the runs")
     parser.add_argument("--plugin", type=Path, default=None, metavar="PATH", help="adpackplugin.so for the runs")
     parser.add_argument(
@@ -112,7 +119,9 @@ def _run(args: argparse.Namespace) -> int:
         )
         return 1 if outcome.failed else 0
 
-    spec = study.build_spec(preset=args.preset, ad=args.Ad, case=args.case, seeds=args.seeds, extra=extra)
+    spec = study.build_spec(
+        preset=args.preset, ad=args.Ad, case=args.case, seeds=args.seeds, extra=extra, engine=args.engine
+    )
     out = args.out if args.out is not None else study.default_study_folder(spec.name)
     if args.plan:
         study.check_study_folder(Path(out).absolute(), spec, args.force)
@@ -130,7 +139,7 @@ def _run(args: argparse.Namespace) -> int:
             f"run the same adpack study command with --out {Path(out).absolute()} to analyse and summarise them",
             file=sys.stderr,
         )
-        for line in study.plan_commands(jobs, args.lmp, args.plugin):
+        for line in study.plan_commands(jobs, args.lmp, args.plugin, args.liggghts):
             print(line)
         return 0
     outcome = study.run_study(
@@ -139,6 +148,7 @@ def _run(args: argparse.Namespace) -> int:
         args.jobs,
         lmp=args.lmp,
         plugin=args.plugin,
+        liggghts=args.liggghts,
         force=args.force,
         options=options,
         figure=not args.no_figure,

@@ -269,6 +269,42 @@ def test_plan_prints_one_adpack_run_command_per_pending_run(tmp_path, capsys):
     assert not out.exists()
 
 
+def test_a_liggghts_study_runs_its_deck_with_prime_seeds_and_is_another_study(tmp_path, capsys, monkeypatch):
+    # --engine liggghts: the runs take the LIGGGHTS deck's parameters and seeds (primes > 10000, LIGGGHTS's
+    # rule), the plan names the engine and its program, and the study folder records it
+    out = tmp_path / "study"
+    binary = tmp_path / "liggghts"
+    binary.write_text("")
+    argv = ["--Ad", "48", "--N", "12", "--seeds", "2", "--engine", "liggghts", "--liggghts", str(binary)]
+    assert run_cli(*argv, "--plan", "--out", str(out)) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert len(lines) == 2
+    seeds = []
+    for line in lines:
+        words = shlex.split(line)
+        assert words[words.index("--engine") + 1] == "liggghts"
+        assert words[words.index("--liggghts") + 1] == str(binary) and "--lmp" not in words
+        seeds.append(int(words[words.index("--seed") + 1]))
+    assert seeds == [study.liggghts_seed(study.seed_for(0, k)) for k in range(2)]
+    assert all(seed > 10000 and all(seed % p for p in range(2, int(seed**0.5) + 1)) for seed in seeds)
+    assert len(set(seeds)) == 2
+    # a parameter only the LAMMPS deck has is refused for the LIGGGHTS study
+    assert run_cli("--Ad", "48", "--engine", "liggghts", "--size_dist", "lognormal", "--plan") == 2
+    assert "unknown parameter --size_dist" in capsys.readouterr().err
+    assert run_cli("--Ad", "48", "--engine", "abaqus", "--plan") == 2
+    assert "unknown engine" in capsys.readouterr().err
+    # the same cases in LAMMPS are another study: a LIGGGHTS study's folder refuses them
+    spec = study.build_spec(ad="48", seeds=1, extra=["--N", "12"], engine="liggghts")
+    lammps = study.build_spec(ad="48", seeds=1, extra=["--N", "12"])
+    assert spec.identity()["engine"] == "liggghts" and "engine" not in lammps.identity()
+    study.run_study(spec, out, 1, FakeLauncher(), options=FAST, figure=False)
+    with pytest.raises(study.StudyError, match="different study"):
+        study.run_study(lammps, out, 1, FakeLauncher(), options=FAST, figure=False)
+    job = study.make_jobs(spec, out)[0]
+    command = study.SubprocessLauncher(None, None, tmp_path / "logs", binary).command(job)
+    assert command[command.index("--engine") + 1] == "liggghts" and "--liggghts" in command
+
+
 def test_plan_leaves_out_finished_runs(tmp_path, capsys):
     out = tmp_path / "study"
     spec = small_spec()

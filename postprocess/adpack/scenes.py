@@ -59,8 +59,8 @@ LIGGGHTS_SCENE_DECKS: dict[str, str] = {
 #: the material snippet every LIGGGHTS deck includes
 LIGGGHTS_MATERIALS_SNIPPET = "materials.liggghts"
 
-#: deck variables the runner sets itself (paths), not user parameters
-RUNNER_VARIABLES = frozenset({"inputs", "plugin"})
+#: deck variables the runner sets itself (paths, the checkpoint of --resume), not user parameters
+RUNNER_VARIABLES = frozenset({"inputs", "plugin", "resume"})
 
 _INDEX_LINE = re.compile(r'^\s*variable\s+(\w+)\s+index\s+("[^"]*"|\S+)(?:\s*#\s*(.*))?')
 
@@ -164,6 +164,7 @@ RULES: dict[str, Rule] = {
     "dt_factor": Rule("float", low=0.0, low_open=True, words=("auto", AUTO_VALUE)),
     "skin_factor": _positive(),
     "stiffness_scale": Rule("float", low=0.0, high=1.0, low_open=True, words=("auto", AUTO_VALUE)),
+    "stiffness_similarity": Rule("choice", choices=("quasistatic", "impact")),
     # deposition
     "N": Rule("int", low=1),
     "rp": _positive(),
@@ -310,8 +311,8 @@ def validate(scene: str, values: dict[str, str], engine: Engine | str | None = N
         rule = engine.rule(scene, name)
         if rule is not None:
             rule.check(name, text)
-        elif _is_number(known[name]) and not _is_number(text):
-            raise ParameterError(f"--{name} {text}: must be a number")
+        elif _is_number(known[name]) and not (_is_number(text) and math.isfinite(float(text))):
+            raise ParameterError(f"--{name} {text}: must be a finite number")
 
 
 def injection_speed_for(Ad: float, w: float, rho: float, rp: float) -> float:

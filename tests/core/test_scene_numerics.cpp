@@ -298,6 +298,78 @@ TEST(SceneNumbers, DtFactorAutoIsTheRuleWithTheReducedModelAndCoarserWithout) {
   EXPECT_NEAR(given.dt / given.dt_advised, 0.15, 1e-15);
 }
 
+TEST(SceneNumbers, EqualSpheresComeFromTheirRadii) {
+  // without pair_radius and pair_mass the stiffest pair is two spheres of smallest_radius; largest_radius makes
+  // the pair most prone to bounce two of the largest: a deck passes radii, not R and m* (1.3), (1.6)
+  Words radii_only = worked_example_words();
+  radii_only.erase(radii_only.begin() + 6, radii_only.begin() + 8);  // pair_radius, pair_mass
+  const SceneNumerics given = evaluate(worked_example_words());
+  const SceneNumerics from_radius = evaluate(radii_only);
+  EXPECT_EQ(from_radius.pair.radius, 0.5 * worked_example_radius);
+  EXPECT_NEAR(from_radius.pair.mass / (0.5 * sphere_mass(worked_example_radius, worked_example_density)), 1.0, 1e-15);
+  EXPECT_NEAR(from_radius.dt / given.dt, 1.0, 1e-15);
+  EXPECT_NEAR(from_radius.F_C / given.F_C, 1.0, 1e-15);
+  EXPECT_EQ(from_radius.stick.radius, from_radius.pair.radius);  // one pair of both for equal spheres
+  const SceneNumerics sized = evaluate(radii_only, {{"largest_radius", "2e-6"}, {"stiffness_scale", "auto"}});
+  EXPECT_EQ(sized.stick.radius, 1e-6);
+  EXPECT_NEAR(sized.stick.mass / (0.5 * sphere_mass(2e-6, 2500.0)), 1.0, 1e-15);
+  EXPECT_EQ(sized.stiffness_scale, 1.0);  // two 2 um spheres bounce at 0.5 m/s (as with stick_radius above)
+  EXPECT_NEAR(sized.delta_C_stick / sized.delta_C, std::cbrt(2.0), 1e-14);
+  EXPECT_NEAR(sized.dt / given.dt, 1.0, 1e-15);  // the time step stays the smallest spheres'
+  const std::vector<SceneVariable> vars = scene_variables(sized);
+  const auto value = [&vars](const std::string& name) {
+    for (const SceneVariable& v : vars)
+      if (name == v.name) return v.value;
+    ADD_FAILURE() << "no variable " << name;
+    return 0.0;
+  };
+  EXPECT_EQ(value("R_eff"), sized.pair.radius);
+  EXPECT_EQ(value("m_eff"), sized.pair.mass);
+  EXPECT_EQ(value("R_stick"), 1e-6);
+  EXPECT_EQ(value("m_stick"), sized.stick.mass);
+  EXPECT_EQ(problem_of(radii_only, {{"pair_radius", "5e-7"}}),
+            "pair_radius and pair_mass go together (the stiffest pair; both, or neither for two spheres of "
+            "smallest_radius)");
+  EXPECT_EQ(problem_of(radii_only, {{"largest_radius", "5e-7"}}),
+            "largest_radius = 5e-07 is below smallest_radius = 1e-06");
+  EXPECT_EQ(problem_of(radii_only, {{"largest_radius", "-1"}}),
+            "largest_radius = -1 must be > 0 (the largest particle radius, of the pair most prone to bounce)");
+}
+
+TEST(SceneNumbers, TheImpactSimilarityScalesBodyForcesAndTheSettlingPeriod) {
+  const double lambda = 0.01, force = std::pow(lambda, 0.4);
+  const SceneNumerics physical = evaluate(worked_example_words());
+  const SceneNumerics quasistatic = evaluate(worked_example_words(), {{"stiffness_scale", "0.01"}});
+  const SceneNumerics impact =
+      evaluate(worked_example_words(), {{"stiffness_scale", "0.01"}, {"stiffness_similarity", "impact"}});
+  // body forces: 1 (exactly: a deck's gravity stays the given one) or lambda^(2/5), as every contact force
+  EXPECT_EQ(physical.external_force_factor, 1.0);
+  EXPECT_EQ(quasistatic.external_force_factor, 1.0);
+  EXPECT_NEAR(impact.external_force_factor / force, 1.0, 1e-15);
+  EXPECT_NEAR(impact.F_C / physical.F_C, force, 1e-13);
+  // the model material: impact keeps mu and widens theta by lambda^(-2/5); quasistatic the reverse
+  EXPECT_NEAR(impact.model_material.mu / 0.3, 1.0, 1e-15);
+  EXPECT_NEAR(impact.model_material.theta / (0.01 / force), 1.0, 1e-15);
+  EXPECT_NEAR(quasistatic.model_material.mu / (0.3 / force), 1.0, 1e-15);
+  EXPECT_EQ(quasistatic.model_material.theta, 0.01);
+  // the settling hold's period: T0 of the physical material (quasistatic: physical rolling springs), of the
+  // model (impact: every contact time lambda^(-2/5) longer); without adhesion 2 t_c of the same
+  EXPECT_EQ(physical.rocking_period, physical.oscillation_period);
+  EXPECT_EQ(quasistatic.rocking_period, quasistatic.oscillation_period_physical);
+  EXPECT_NEAR(quasistatic.rocking_period / physical.oscillation_period, 1.0, 1e-15);
+  EXPECT_EQ(impact.rocking_period, impact.oscillation_period);
+  EXPECT_NEAR(impact.rocking_period / physical.oscillation_period, 1.0 / force, 1e-13);
+  const SceneNumerics hertz_q = evaluate(worked_example_words(), {{"stiffness_scale", "0.01"}, {"w", "0"}});
+  const SceneNumerics hertz_i =
+      evaluate(worked_example_words(), {{"stiffness_scale", "0.01"}, {"w", "0"}, {"stiffness_similarity", "impact"}});
+  EXPECT_EQ(hertz_q.rocking_period, 2.0 * hertz_q.hertz_time_physical);
+  EXPECT_EQ(hertz_i.rocking_period, 2.0 * hertz_i.hertz_time);
+  // the largest Hertz overlap of the impact, the pair style's guard estimate, of the model material
+  EXPECT_NEAR(impact.hertz_overlap / hertz_max_overlap(impact.E_eff, impact.pair.radius, impact.pair.mass, 0.5), 1.0,
+              1e-15);
+  EXPECT_LT(physical.hertz_overlap, 0.1 * worked_example_radius);
+}
+
 TEST(SceneNumbers, ExportedVariablesCarryTheNumbersAndAPrintableAbsentPeriod) {
   const SceneNumerics n = evaluate(worked_example_words(), {{"stiffness_scale", "auto"}});
   const std::vector<SceneVariable> vars = scene_variables(n);

@@ -1,27 +1,39 @@
-r"""The numbers the LAMMPS decks derive from their variables, computed in Python before anything runs.
+r"""The numbers the LAMMPS decks derive from their variables, known in Python before anything runs.
 
 ``adpack run`` bounds the values it accepts by what the scene makes of them (:mod:`adpack.scene_bounds`):
-the time step, the step counts the deck hands to LAMMPS's commands, the largest overlap of an impact. Those
-follow from the decks' own arithmetic: ``inputs/model.lmp`` (reduced stiffness auto, dt_factor auto, the JKR
-scales of physics.md (2.3), the time scales (9.5), (9.6) and the Rayleigh time of §12.5, the time step) and
-the scene decks (the deposition's injection interval, fall time, settle windows and step limit; the collision's
-check chunks; the pull-off's step count). This module repeats that arithmetic, rounding where the decks round
-(a ``${name}`` of an equal-style variable is its value printed with 15 significant digits, LAMMPS's
-``round()`` rounds halves up, the automatic g is printed with 10 digits).
-
-It is a copy, and :func:`scene_numbers` is its one entry point: when a host command computes these numbers
-(design.md, "Host numerics"), that function reads them from the host instead. Until then
+the time step, the step counts the deck hands to LAMMPS's commands, the largest overlap of an impact. The law's
+numbers (reduced stiffness auto, dt_factor auto, the JKR scales of physics.md (2.3), the time scales (9.5),
+(9.6) and the Rayleigh time of §12.5, the time step, the settling period, the body-force factor, the largest
+Hertz overlap) are the core's: :func:`model_numbers` runs the host command the decks call,
+``jkr/marshall/scales`` (docs/jkr_marshall_scales.md), in a dry LAMMPS run of the checkout's build, with the
+keywords ``inputs/model.lmp`` gives it, and reads the variables it defines (design.md, "Host numerics": one
+source). What stays here is the scenes' own arithmetic, which holds no formula of the law: the deposition's
+gravity rule, injection interval, fall time and step counts, the collision's check chunks, the pull-off's step
+count, rounding where the decks round (a ``${name}`` of an equal-style variable is its value printed with 15
+significant digits, LAMMPS's ``round()`` rounds halves up, the automatic g is printed with 10 digits).
 ``tests/integration/test_deck_numbers.py`` compares every number here with the params.json the decks write.
 """
 
 from __future__ import annotations
 
+import functools
 import math
+import os
+import subprocess
 from collections.abc import Mapping
 from dataclasses import dataclass
+from pathlib import Path
 
 from . import formulas
-from .scenes import AUTO_VALUE, deck_value, deck_variables
+from .scenes import AUTO_VALUE, REPO_ROOT, deck_value, deck_variables
+
+
+class HostUnavailable(RuntimeError):
+    """The LAMMPS build that evaluates the core (``build/lmp`` and the plugin) is missing or failed to start."""
+
+
+class HostRefused(ValueError):
+    """jkr/marshall/scales refused the values (its message names the keyword and the value)."""
 
 
 def _round(x: float) -> float:
@@ -35,32 +47,23 @@ def _r(x: float) -> float:
     return float(f"{x:.15g}")
 
 
-#: the segments of V_cr / v* against e that inputs/model.lmp interpolates for stiffness_scale auto (physics.md
-#: 9.3, break at -delta_C): (e from, V_cr/v* there, segment width as the deck writes it, V_cr/v* at its end)
-_VCR_SEGMENTS = ((0.3, 13.0107, 0.2, 6.0572), (0.5, 6.0572, 0.2, 3.3628), (0.7, 3.3628, 0.1, 2.5457),
-                 (0.8, 2.5457, 0.1, 1.9040), (0.9, 1.9040, 0.05, 1.6264), (0.95, 1.6264, 0.04, 1.4184),
-                 (0.99, 1.4184, 0.01, 1.3678))  # fmt: skip
-
-#: the JKR oscillation period in units of t* (physics.md 9.6)
-_T0_OVER_T_STAR = 6.31300
-#: the Hertz contact time's constant (physics.md 9.5)
-_HERTZ_TIME_CONSTANT = 2.868265699195333
-#: a scene without adhesion has no JKR period: the decks' stand-in
-_NO_PERIOD = 1e300
-
-
-def _critical_speed_ratio(e: float) -> float:
-    e_c = 0.3 if e < 0.3 else e
-    for start, value, width, end in _VCR_SEGMENTS:
-        if e_c < start + width or start == 0.99:
-            return _r(value + (e_c - start) / width * (end - value))
-    raise AssertionError("unreachable")
+#: the variables of jkr/marshall/scales that :class:`ModelNumbers` holds (docs/jkr_marshall_scales.md)
+_HOST_VARIABLES = ("stiffness_scale", "dt_factor", "E_eff", "F_C", "delta_C", "v_star", "t_hertz", "T_jkr",
+                   "T_rayleigh", "dt", "dt_advised", "T_rocking", "force_scale", "delta_hertz", "R_eff",
+                   "m_eff")  # fmt: skip
+#: the prefix of the dry run's output lines
+_MARK = "adpack-deck-numbers"
+#: the model keywords model.lmp passes on as the deck's variables of the same names
+_EFFECT_KEYWORDS = ("adhesion", "damping", "sliding", "rolling", "twisting", "break", "twist_limit",
+                    "stiffness_similarity", "rolling_damping")  # fmt: skip
+_MATERIAL_KEYWORDS = ("E", "nu", "w", "e", "mu", "theta")
 
 
 @dataclass(frozen=True)
 class ModelNumbers:
-    """What ``inputs/model.lmp`` derives (SI): the chosen stiffness scale and dt factor, the model material's
-    JKR scales and time scales, and the time step LAMMPS runs (``timestep``)."""
+    """What ``jkr/marshall/scales`` gives ``inputs/model.lmp`` (SI): the chosen stiffness scale and dt factor,
+    the model material's JKR scales and time scales, the time step LAMMPS runs (``timestep``) and its advice,
+    the settling period, the body-force factor, and the largest Hertz overlap of the stiffest pair's impact."""
 
     stiffness_scale: float
     dt_factor: float
@@ -72,6 +75,12 @@ class ModelNumbers:
     T_jkr: float
     T_rayleigh: float
     dt: float
+    dt_advised: float
+    T_rocking: float
+    force_scale: float
+    delta_hertz: float
+    R_eff: float
+    m_eff: float
 
     @property
     def advice_ratio(self) -> float:
@@ -81,58 +90,101 @@ class ModelNumbers:
         return self.dt_factor / formulas.RESOLVED_DT_FACTOR
 
     def hertz_overlap(self, R: float, m_eff: float, speed: float) -> float:
-        """Largest overlap of an undamped Hertz impact at ``speed``, (15 m* V^2 / (16 E* sqrt R))^(2/5)."""
-        return (15.0 * m_eff * speed**2 / (16.0 * self.E_eff * math.sqrt(R))) ** 0.4
+        """Largest overlap of an undamped Hertz impact of the stiffest pair ``R``, ``m_eff`` at ``speed``: the
+        host's ``delta_hertz`` (core ``hertz_max_overlap``), computed for the scene's own pair and impact speed;
+        ValueError for another pair."""
+        if not (math.isclose(R, self.R_eff, rel_tol=1e-12) and math.isclose(m_eff, self.m_eff, rel_tol=1e-12)):
+            raise ValueError(
+                f"the host computed the overlap of R = {self.R_eff:g}, m* = {self.m_eff:g}, not {R:g}, {m_eff:g}"
+            )
+        del speed  # the scene's impact speed, given to the host
+        return self.delta_hertz
+
+
+def _host_tools() -> tuple[Path, Path]:
+    """The checkout's LAMMPS and plugin (``$ADPACK_LMP``, ``$ADPACK_PLUGIN``, else ``build/``): the core of this
+    checkout, whatever program a run is given."""
+    lmp = Path(os.environ.get("ADPACK_LMP", REPO_ROOT / "build" / "lmp"))
+    plugin = Path(os.environ.get("ADPACK_PLUGIN", REPO_ROOT / "build" / "adpackplugin.so"))
+    for what, path in (("LAMMPS (lmp)", lmp), ("the adpack plugin", plugin)):
+        if not path.exists():
+            raise HostUnavailable(
+                f"{what} not found at {path}: the bounds of adpack run evaluate the core through it "
+                "(run `bash scripts/setup.sh`)"
+            )
+    return lmp, plugin
+
+
+def _number_word(value: float | str) -> str:
+    return f"{value:.17g}" if isinstance(value, float) else str(value)
+
+
+@functools.lru_cache(maxsize=512)
+def _scales(words: tuple[str, ...]) -> tuple[float, ...]:
+    lmp, plugin = _host_tools()
+    script = "\n".join(
+        [
+            "units si",
+            f"plugin load {plugin}",
+            "jkr/marshall/scales " + " ".join(words),
+            *(f'print "{_MARK} {name} $(v_{name}:%.17g)"' for name in _HOST_VARIABLES),
+            "",
+        ]
+    )
+    env = dict(os.environ)
+    if hasattr(os, "geteuid") and os.geteuid() == 0:
+        env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    try:
+        done = subprocess.run(
+            [str(lmp), "-log", "none", "-echo", "none", "-nocite"],
+            input=script, capture_output=True, text=True, env=env, timeout=120, cwd=REPO_ROOT,
+        )  # fmt: skip
+    except (OSError, subprocess.TimeoutExpired) as exc:
+        raise HostUnavailable(f"{lmp} did not run jkr/marshall/scales: {exc}") from None
+    values = {}
+    for line in done.stdout.splitlines():
+        if line.startswith(_MARK + " "):
+            _, name, value = line.split()
+            values[name] = float(value)
+    if len(values) == len(_HOST_VARIABLES):
+        return tuple(values[name] for name in _HOST_VARIABLES)
+    for line in (done.stdout + "\n" + done.stderr).splitlines():
+        if "ERROR" in line and "jkr/marshall/scales" in line:
+            raise HostRefused(line.split("jkr/marshall/scales:", 1)[-1].strip())
+    raise HostUnavailable(f"{lmp} did not run jkr/marshall/scales (exit {done.returncode}): {done.stdout[-500:]}")
 
 
 def model_numbers(
-    v: Mapping[str, float | str], R_eff: float, m_eff: float, r_min: float, V_impact: float
+    v: Mapping[str, float | str],
+    r_min: float,
+    V_impact: float,
+    pair: tuple[float, float] | None = None,
 ) -> ModelNumbers:
-    """The numbers of ``inputs/model.lmp`` for the deck variables ``v`` and the including deck's pair.
+    """What ``inputs/model.lmp``'s call of jkr/marshall/scales gives for the deck variables ``v``.
 
     Parameters
     ----------
     v : mapping
         Every deck variable (name -> number or word), defaults filled in; auto is :data:`adpack.scenes.AUTO_VALUE`.
-    R_eff, m_eff, r_min, V_impact : float
-        The including deck's stiffest pair: effective radius, reduced mass, smallest radius, impact speed (as
-        the deck's variables of those names hold them).
+    r_min, V_impact : float
+        The including deck's smallest radius and impact speed (as its variables of those names hold them).
+    pair : (R_eff, m_eff), optional
+        The stiffest pair where it is not two spheres of radius ``r_min`` (a deck of two given spheres).
+
+    Raises
+    ------
+    HostRefused
+        The command refused the values (ValueError).
+    HostUnavailable
+        No LAMMPS build to ask.
     """
-    E, nu, w, e, rho = (float(v[name]) for name in ("E", "nu", "w", "e", "rho"))
-    adhesive = v["adhesion"] == "on" and w > 0
-    scale = float(v["stiffness_scale"])
-    if scale == float(AUTO_VALUE):
-        if not adhesive:
-            scale = 1.0
-        else:
-            E_phys_eff = _r(E / (2 * (1 - nu**2)))
-            F_C_phys = _r(1.5 * math.pi * w * R_eff)
-            dC_phys = _r((27 * math.pi**2 / 64) ** (1 / 3) * (w**2 * R_eff / E_phys_eff**2) ** (1 / 3))
-            v_star_phys = _r(math.sqrt(F_C_phys * dC_phys / m_eff))
-            V_cr = _r(_critical_speed_ratio(e) * v_star_phys)
-            scale = 0.01 if V_impact <= V_cr else 1.0
-    dt_factor = float(v["dt_factor"])
-    if dt_factor == float(AUTO_VALUE):
-        dt_factor = formulas.auto_dt_factor(scale)
-    E_m = _r(E * scale)
-    w_m = _r(w * scale**0.4)
-    G = _r(E_m / (2 * (1 + nu)))
-    E_eff = _r(E_m / (2 * (1 - nu**2)))
-    F_C = delta_C = v_star = 0.0
-    T_jkr = _NO_PERIOD
-    if adhesive:
-        F_C = _r(1.5 * math.pi * w_m * R_eff)
-        a0 = _r((9 * math.pi * w_m * R_eff**2 / (2 * E_eff)) ** (1 / 3))
-        delta_C = _r(a0**2 / (2 * 6 ** (1 / 3) * R_eff))
-        t_star = _r(math.sqrt(m_eff * delta_C / F_C))
-        v_star = _r(math.sqrt(F_C * delta_C / m_eff))
-        T_jkr = _r(_T0_OVER_T_STAR * t_star)
-    t_hertz = _r(_HERTZ_TIME_CONSTANT * (m_eff**2 / (R_eff * E_eff**2 * V_impact)) ** (1 / 5))
-    T_rayleigh = _r(math.pi * r_min * math.sqrt(rho / G) / (0.1631 * nu + 0.8766))
-    t_normal = _r(t_hertz if t_hertz < T_jkr else T_jkr)
-    t_min = _r(t_normal if t_normal < 10 * T_rayleigh else 10 * T_rayleigh)
-    dt = _r(dt_factor * t_min)  # timestep ${dt}; the thermo keyword dt is this value
-    return ModelNumbers(scale, dt_factor, E_eff, F_C, delta_C, v_star, t_hertz, T_jkr, T_rayleigh, dt)
+    words = [f"{name} {_number_word(v[name])}" for name in (*_MATERIAL_KEYWORDS, *_EFFECT_KEYWORDS)]
+    words += [f"stiffness_scale {_number_word(v['stiffness_scale'])}", f"dt_factor {_number_word(v['dt_factor'])}"]
+    words += [f"impact_speed {V_impact:.17g}", f"smallest_radius {r_min:.17g}", f"density {_number_word(v['rho'])}"]
+    if pair is not None:
+        words += [f"pair_radius {pair[0]:.17g}", f"pair_mass {pair[1]:.17g}"]
+    return ModelNumbers(*_scales(tuple(" ".join(words).split())))
 
 
 @dataclass(frozen=True)
@@ -179,9 +231,8 @@ def _deposition(v: Mapping[str, float | str]) -> SceneNumbers:
         g = float(f"{criteria if criteria > 9.81 else 9.81:.10g}")
     d = _r(2 * rp)
     U = _r(math.sqrt(U0**2 + 2 * g * H))
-    m_p = _r(4 / 3 * math.pi * rp**3 * rho)
-    R_eff, m_eff = _r(0.5 * rp), _r(0.5 * m_p)
-    model = model_numbers(v, R_eff, m_eff, rp, U)
+    model = model_numbers(v, rp, U)
+    R_eff, m_eff = model.R_eff, model.m_eff
     dt = model.dt
     interval = _number(v, "insert_interval")
     if interval == float(AUTO_VALUE):
@@ -191,10 +242,7 @@ def _deposition(v: Mapping[str, float | str]) -> SceneNumbers:
     dt_insert = _r(M_insert * dt)
     t_fall = _r(2 * (H - rp) / (math.sqrt(U0**2 + 2 * g * (H - rp)) + U0))
     t_insert_end = _r((N - 1) * dt_insert)
-    if model.T_jkr > 1e299:
-        t_settle = _r(_number(v, "settle_periods") * 2 * model.t_hertz * model.stiffness_scale**0.4)
-    else:
-        t_settle = _r(_number(v, "settle_periods") * model.T_jkr * model.stiffness_scale**0.4)
+    t_settle = _r(_number(v, "settle_periods") * model.T_rocking)
     sample_steps = math.ceil(t_settle / (200 * dt))
     check_steps = 20 * sample_steps
     window_steps = 200 * sample_steps
@@ -245,7 +293,11 @@ def _collision(v: Mapping[str, float | str]) -> SceneNumbers:
     V, b, gap = (_number(v, name) for name in ("V", "b", "gap"))
     rsum, R_eff, m_eff, r_min = _two_spheres(v)
     V_n = _r(V * _r(math.sqrt(1 - b**2)))
-    model = model_numbers(v, R_eff, m_eff, r_min, V_n)
+    # the deck's rule for its effects' auto: off for a head-on impact without spin, else on
+    spins = ("omega1x", "omega1y", "omega1z", "omega2x", "omega2y", "omega2z")
+    tangential = "off" if b == 0 and all(_number(v, name) == 0 for name in spins) else "on"
+    effects = {name: tangential for name in ("sliding", "rolling", "twisting") if v[name] == float(AUTO_VALUE)}
+    model = model_numbers({**v, **effects}, r_min, V_n, (R_eff, m_eff))
     dt = model.dt
     t_reach = _r(gap * rsum / V)
     t_long = _r(model.t_hertz if model.t_hertz > model.T_jkr else model.T_jkr)
@@ -265,7 +317,7 @@ def _collision(v: Mapping[str, float | str]) -> SceneNumbers:
 
 def _pulloff(v: Mapping[str, float | str]) -> SceneNumbers:
     _, R_eff, m_eff, r_min = _two_spheres(v)
-    model = model_numbers(v, R_eff, m_eff, r_min, 1e-6)
+    model = model_numbers(v, r_min, 1e-6, (R_eff, m_eff))
     v_pull = _number(v, "v_pull")
     speed = v_pull if v_pull != 0 else _r(_number(v, "pull_ratio") * model.v_star)
     delta0 = _r(_number(v, "delta0_ratio") * model.delta_C)
@@ -295,6 +347,6 @@ def deck_values(scene: str, assignments: Mapping[str, str]) -> dict[str, float |
 def scene_numbers(scene: str, assignments: Mapping[str, str]) -> SceneNumbers:
     """The numbers ``scene``'s LAMMPS deck derives from ``assignments`` (the ``-var`` values over the defaults).
 
-    The one place the bounds get the decks' numbers from; a host command that computes them will be read here.
+    The one place the bounds get the decks' numbers from (the law's from the host command, :func:`model_numbers`).
     """
     return _SCENES[scene](deck_values(scene, assignments))

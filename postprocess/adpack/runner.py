@@ -24,7 +24,7 @@ from dataclasses import asdict, dataclass, field
 from datetime import datetime
 from pathlib import Path
 
-from adpack import engine_build, formulas, scene_bounds, scenes
+from adpack import deck_numbers, engine_build, formulas, scene_bounds, scenes
 from adpack.engine import ENGINES, LAMMPS, Engine, EngineError, engine_named
 from adpack.interrupts import Interrupted, SignalForwarder, signal_name
 from adpack.progress import ProgressDisplay, RunProgress
@@ -175,6 +175,8 @@ def _check_bounds(engine: Engine, args: argparse.Namespace, values: dict[str, st
         return scene_bounds.check(args.scene, assignments, given, getattr(args, "force", False)).overridden
     except scene_bounds.BoundError as exc:
         raise RunError(f"{exc}; or --force to run it anyway" if exc.forceable else str(exc)) from None
+    except deck_numbers.HostUnavailable as exc:
+        raise RunError(str(exc)) from None
 
 
 def _tools(engine: Engine, args: argparse.Namespace) -> tuple[Path, Path | None, bool]:

@@ -6,6 +6,7 @@ Usage::
     adpack study --Ad 48,9.6,4.8 [--rp 1e-6 --w 0.03] ...      # U0 from Ad with the runs' rp, w, rho
     adpack study --case 1e-6,0.5,0.03 --case 5e-6,0.5,0.03 ...  # explicit rp,U0,w (SI)
     adpack study ... --plan                                     # print the pending `adpack run` commands
+    adpack study ... --engine liggghts                          # the runs in LIGGGHTS (inputs/liggghts/)
     adpack study --collect RUN_DIR [RUN_DIR ...] --out DIR      # summarise run folders made elsewhere
                                                                 # (merged with an earlier --collect in DIR;
                                                                 # --force replaces it)
@@ -85,6 +86,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="summarise finished run folders from anywhere into --out",
     )
     parser.add_argument("--list-presets", action="store_true", help="print the presets and their cases")
+    parser.add_argument(
+        "--engine", default="lammps", metavar="NAME", help="the runs' DEM program: lammps (default) or liggghts"
+    )
+    parser.add_argument(
+        "--liggghts", type=Path, default=None, metavar="PATH", help="LIGGGHTS executable (--engine liggghts)"
+    )
     parser.add_argument("--lmp", type=Path, default=None, metavar="PATH", help="LAMMPS executable for the runs")
     parser.add_argument("--plugin", type=Path, default=None, metavar="PATH", help="adpackplugin.so for the runs")
     parser.add_argument(
@@ -137,7 +144,9 @@ def _run(args: argparse.Namespace, forwarder: SignalForwarder) -> int:
         )
         return 1 if outcome.failed else 0
 
-    spec = study.build_spec(preset=args.preset, ad=args.Ad, case=args.case, seeds=args.seeds, extra=extra)
+    spec = study.build_spec(
+        preset=args.preset, ad=args.Ad, case=args.case, seeds=args.seeds, extra=extra, engine=args.engine
+    )
     out = args.out if args.out is not None else study.default_study_folder(spec.name)
     if args.plan:
         study.check_study_folder(Path(out).absolute(), spec, args.force)
@@ -162,14 +171,14 @@ def _run(args: argparse.Namespace, forwarder: SignalForwarder) -> int:
             if args.ranks is not None and args.ranks < 1:
                 raise study.StudyError(f"--ranks {args.ranks}: must be >= 1")
             script, ranks = study_plan.write_slurm_plan(
-                study.plan_argument_lists(jobs, args.lmp, args.plugin),
+                study.plan_argument_lists(jobs, args.lmp, args.plugin, args.liggghts),
                 [study.job_spheres(job) for job in jobs],
                 Path(out).absolute() / "plan",
                 args.ranks,
             )
             print(f"adpack study --plan slurm: {len(jobs)} runs on {ranks} rank(s) each; submit with: sbatch {script}")
             return 0
-        for line in study.plan_commands(jobs, args.lmp, args.plugin):
+        for line in study.plan_commands(jobs, args.lmp, args.plugin, args.liggghts):
             print(line)
         return 0
     outcome = study.run_study(
@@ -178,6 +187,7 @@ def _run(args: argparse.Namespace, forwarder: SignalForwarder) -> int:
         args.jobs,
         lmp=args.lmp,
         plugin=args.plugin,
+        liggghts=args.liggghts,
         force=args.force,
         options=options,
         figure=not args.no_figure,

@@ -107,6 +107,43 @@ TEST(TypePairs, ExplicitPairsUseTheirOwnMaterialAndUnlikePairsMix) {
   }
 }
 
+TEST(TypePairs, PerTypeModuliWithPairConstantsMixOnlyTheModuli) {
+  // LIGGGHTS's way: E and nu per type, w, e, mu, theta per pair. Pair 1 2 has constants of its own (not the
+  // geometric means of the types'); its E and G mix the two types' moduli by (1.4) and (1.5).
+  const Material pair_12{0.0, 0.0, 0.017, 0.55, 0.22, 0.004};  // E, nu unused
+  for (double lambda : {1.0, 0.01}) {
+    ModelSettings settings;
+    settings.stiffness_scale = lambda;
+    TypePairTable t(2);
+    t.set_explicit(1, 1, material_1);
+    t.set_explicit(2, 2, material_2);
+    t.set_pair_constants(2, 1, pair_12);
+    t.build(settings);
+    EXPECT_TRUE(t.has_pair_constants(1, 2));
+    EXPECT_FALSE(t.is_explicit(1, 2));
+    const auto model = [lambda](const Material& m) { return reduced_stiffness_material(m, lambda); };
+    Material side_1 = material_1, side_2 = material_2;
+    for (Material* m : {&side_1, &side_2})
+      m->w = pair_12.w, m->e = pair_12.e, m->mu = pair_12.mu, m->theta = pair_12.theta;
+    const PairParameters expected = mix(model(side_1), model(side_2), DampingRule::exact);
+    expect_same(t.parameters(1, 2), expected, "1 2");
+    expect_same(t.parameters(2, 1), expected, "2 1");
+    // the pair's own constants, exactly (D9's mean of a value with itself)
+    EXPECT_EQ(t.parameters(1, 2).e, pair_12.e);
+    EXPECT_EQ(t.parameters(1, 2).theta, pair_12.theta);
+    EXPECT_EQ(t.parameters(1, 2).w, model(pair_12).w);
+    EXPECT_NE(t.parameters(1, 2).w, mix(model(material_1), model(material_2), DampingRule::exact).w);
+    // and the moduli of the two types, not one type's
+    EXPECT_NE(t.parameters(1, 2).E_eff, same_material(model(side_1), DampingRule::exact).E_eff);
+    expect_same(t.parameters(1, 1), same_material(model(material_1), DampingRule::exact), "1 1");
+    // set_explicit afterwards wins over the pair constants
+    t.set_explicit(1, 2, material_13);
+    t.build(settings);
+    EXPECT_FALSE(t.has_pair_constants(1, 2));
+    expect_same(t.parameters(1, 2), same_material(model(material_13), DampingRule::exact), "explicit 1 2");
+  }
+}
+
 TEST(TypePairs, ReducedStiffnessUsesTheModelMaterialForBoth) {
   for (double lambda : {0.1, 0.001}) {
     ModelSettings settings;
@@ -628,6 +665,37 @@ TEST(ContactInputs, PartnerHistoryFlipsOnlyTheSlidingSpring) {
   history_seen_from_partner<All>(source, target);
   const double expected[All::history_size] = {-1, -2, -3, 4, 5, 6, 7};
   for (int k = 0; k < All::history_size; ++k) EXPECT_EQ(target[k], expected[k]) << k;
+}
+
+TEST(ContactInputs, HistoryLayoutNamesEverySlotAndItsFlip) {
+  // The table the hosts register their per-contact values from: Effects' slot order, names, flips.
+  const HistoryLayout all = history_layout(effect_flags<All>());
+  ASSERT_EQ(all.size, All::history_size);
+  const char* names[] = {"slide_x", "slide_y", "slide_z", "roll_x", "roll_y", "roll_z", "twist", "root"};
+  for (int k = 0; k < all.size; ++k) {
+    EXPECT_STREQ(all.slots[k].name, names[k]) << k;
+    EXPECT_EQ(all.slots[k].flips_for_partner, k < 3) << k;
+  }
+  EXPECT_EQ(All::rolling_slot, 3);
+  EXPECT_EQ(All::twisting_slot, 6);
+  EXPECT_EQ(All::root_slot, 7);
+  for (int bits = 0; bits < 32; ++bits) {
+    const EffectFlags f{(bits & 1) != 0, (bits & 2) != 0, (bits & 4) != 0, (bits & 8) != 0, (bits & 16) != 0};
+    dispatch_effects(f, [bits](auto fx) {
+      using Fx = decltype(fx);
+      const HistoryLayout layout = history_layout(effect_flags<Fx>());
+      ASSERT_EQ(layout.size, Fx::history_size) << bits;
+      for (int k = 0; k < layout.size; ++k) {
+        const std::string name = layout.slots[k].name;
+        const bool in_sliding = Fx::sliding && k >= Fx::sliding_slot && k < Fx::sliding_slot + 3;
+        const bool in_rolling = Fx::rolling && k >= Fx::rolling_slot && k < Fx::rolling_slot + 3;
+        EXPECT_EQ(name.rfind("slide_", 0) == 0, in_sliding) << bits << " " << k;
+        EXPECT_EQ(name.rfind("roll_", 0) == 0, in_rolling) << bits << " " << k;
+        EXPECT_EQ(name == "twist", Fx::twisting && k == Fx::twisting_slot) << bits << " " << k;
+        EXPECT_EQ(name == "root", Fx::adhesion && k == Fx::root_slot) << bits << " " << k;
+      }
+    });
+  }
 }
 
 namespace {

@@ -39,6 +39,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "postprocess"))
 
 from adpack.pipeline import AnalysisOptions, analyse_run  # noqa: E402
+from adpack.report import analysis_summary  # noqa: E402
 from adpack.scenes import injection_speed_for  # noqa: E402
 from lammps_timing import git_revision, lammps_version  # noqa: E402
 
@@ -155,7 +156,8 @@ def analyse(folder: Path, case: Case, setting: Setting, seed: int) -> RunRecord:
         params = json.loads((folder / "params.json").read_text())
         result = analyse_run(folder / "final_atoms.dump", folder / "final_contacts.dump", params,
                              AnalysisOptions(n_bootstrap=0))
-        summary = {key: result.summary.get(key) for key in
+        full = analysis_summary(result)
+        summary = {key: full.get(key) for key in
                    ("phi_slab", "Z_geometric_mean", "fn_theta", "fn_beta", "h", "Z_network_mean")}
         cache.write_text(json.dumps(summary, indent=1))
     record.phi, record.Z = summary["phi_slab"], summary["Z_geometric_mean"]

@@ -71,7 +71,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if not args.table.is_file():
         raise SystemExit(f"{args.table}: file not found")
-    save_png_atomic(study_figure(read_cases(args.table), study.seed_table(3), title=args.title), args.figure)
+    save_png_atomic(study_figure(read_cases(args.table), title=args.title), args.figure)
     print(f"{args.figure}: {args.figure.stat().st_size // 1024} kB from {args.table}")
     return 0
 

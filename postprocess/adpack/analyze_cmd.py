@@ -21,10 +21,11 @@ import json
 import math
 import os
 import sys
-from dataclasses import asdict, astuple, dataclass, fields
+from dataclasses import astuple, dataclass, fields
 from pathlib import Path
 
 from .pipeline import AnalysisOptions, analyse_run, find_dump
+from .plotting import adhesion_figure, save_png_atomic
 from .readers.contacts import ContactColumns
 from .readers.lammps_text import DumpFormatError
 from .report import RunRow, summary_line, write_analysis
@@ -184,9 +185,7 @@ def _write_collection(summaries: list[dict], labels: list[str], out_dir: Path, f
     header = [f.name for f in fields(RunRow)]
     write_csv_atomic(out_dir / SUMMARY_FILE, header, [astuple(row) for row in rows])
     if figures:
-        from .plotting import adhesion_figure, save_png_atomic
-
-        points = [dict(asdict(row), label=label) for row, label in zip(rows, labels)]
+        points = [row.point(label) for row, label in zip(rows, labels)]
         save_png_atomic(adhesion_figure(points, title=f"{len(points)} runs"), out_dir / SUMMARY_FIGURE)
 
 
@@ -210,15 +209,15 @@ def main(args: argparse.Namespace) -> int:
     for job in jobs:
         try:
             run = analyse_run(job.atoms, job.contacts, job.params, options)
-            write_analysis(run, job.out, run_dir=job.run_dir, figures=not args.no_figures)
+            summary = write_analysis(run, job.out, run_dir=job.run_dir, figures=not args.no_figures)
         except (DumpFormatError, FileNotFoundError, ValueError, KeyError, OSError) as exc:
             message = str(exc).strip("'\"")
             print(f"adpack analyze: {job.source}: {message}", file=sys.stderr)
             failures += 1
             continue
-        summaries.append(run.summary)
+        summaries.append(summary)
         labels.append(job.label)
-        print(summary_line(job.label, run.summary, job.out))
+        print(summary_line(job.label, summary, job.out))
         for warning in run.warnings:
             print(f"adpack analyze: {job.label}: warning: {warning}", file=sys.stderr)
     if len(jobs) > 1 and summaries:

@@ -25,7 +25,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from . import formulas
-from .scenes import AUTO_VALUE, REPO_ROOT, deck_value, deck_variables
+from .engine import REPO_ROOT, deck_variables
+from .scenes import AUTO_VALUE, deck_value
 
 
 class HostUnavailable(RuntimeError):

@@ -4,11 +4,19 @@ output is read.
 An :class:`Engine` is everything ``adpack run`` needs to know of that program: :data:`LAMMPS` (with the
 adpack plugin, the decks of ``inputs/``) and :data:`LIGGGHTS` (LIGGGHTS 3.8.0 with the jkr/marshall models
 compiled in, the decks of ``inputs/liggghts/``). :func:`engine_named` looks one up by its ``--engine`` name.
+
+This module owns the decks: where they are, the snippets they include, the scene parameters and defaults read
+from their ``variable NAME index VALUE`` lines (:func:`deck_variables`; the deck's own lines first, as the
+program sees them: for LAMMPS ``inputs/`` and ``inputs/model.lmp``, for LIGGGHTS ``inputs/liggghts/`` and
+``inputs/liggghts/materials.liggghts``), and the parameter rules one engine's decks add to or change from
+:data:`adpack.scenes.RULES` (:data:`SCENE_RULES`, :data:`LIGGGHTS_RULES`). It builds on :mod:`adpack.scenes`,
+which imports nothing of it.
 """
 
 from __future__ import annotations
 
 import os
+import re
 import shutil
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -16,6 +24,67 @@ from pathlib import Path
 
 from . import scenes
 from .progress import LiggghtsProgress, RunProgress
+
+#: repository root (postprocess/adpack/engine.py -> ../..)
+REPO_ROOT = Path(__file__).resolve().parents[2]
+
+
+def inputs_dir() -> Path:
+    """Folder of the decks: ``$ADPACK_INPUTS`` or ``inputs/`` of this checkout."""
+    return Path(os.environ.get("ADPACK_INPUTS", REPO_ROOT / "inputs")).resolve()
+
+
+#: scene name -> deck file in inputs/
+SCENE_DECKS: dict[str, str] = {
+    "deposition": "deposition.lmp",
+    "collision": "collision.lmp",
+    "pulloff": "pulloff.lmp",
+}
+
+#: the shared snippet every deck includes
+MODEL_SNIPPET = "model.lmp"
+
+
+def liggghts_inputs_dir() -> Path:
+    """Folder of the LIGGGHTS decks: ``liggghts/`` in :func:`inputs_dir`."""
+    return inputs_dir() / "liggghts"
+
+
+#: scene name -> LIGGGHTS deck file in inputs/liggghts/ (the scenes of SCENE_DECKS, same names)
+LIGGGHTS_SCENE_DECKS: dict[str, str] = {
+    "deposition": "deposition.liggghts",
+    "collision": "collision.liggghts",
+    "pulloff": "pulloff.liggghts",
+}
+
+#: the material snippet every LIGGGHTS deck includes
+LIGGGHTS_MATERIALS_SNIPPET = "materials.liggghts"
+
+#: deck variables the runner sets itself (paths, the checkpoint of --resume), not user parameters
+RUNNER_VARIABLES = frozenset({"inputs", "plugin", "resume"})
+
+_INDEX_LINE = re.compile(r'^\s*variable\s+(\w+)\s+index\s+("[^"]*"|\S+)(?:\s*#\s*(.*))?')
+
+#: rules that differ in one scene: the collision deck chooses the tangential effects itself by default
+SCENE_RULES: dict[str, dict[str, scenes.Rule]] = {
+    "collision": {
+        name: scenes.Rule("choice", choices=("on", "off", "auto")) for name in ("sliding", "rolling", "twisting")
+    },
+}
+
+
+#: rules of the LIGGGHTS decks (inputs/liggghts/) that differ from or add to RULES
+LIGGGHTS_RULES: dict[str, scenes.Rule] = {
+    "r": scenes.positive(),
+    "dt": scenes.positive(),
+    "steps": scenes.Rule("int", low=1),
+    "delta0": scenes.Rule("float"),  # start overlap [m]; negative = a gap
+    "v_pull": scenes.positive(),  # no automatic speed in this deck: 0 would never break the contact
+    "seed": scenes.Rule("int", low=10001, prime=True),  # LIGGGHTS stops without a readable message otherwise
+    "insertion": scenes.Rule("choice", choices=("create", "rate")),
+    "model": scenes.Rule("text"),  # the collision and pull-off decks' model string and settings
+    "settings": scenes.Rule("text"),
+}
 
 
 @dataclass(frozen=True)
@@ -43,7 +112,8 @@ class Engine:
         The contact-law plugin it loads, found like the program; None for a program with the law compiled in
         (then it takes no ``--plugin`` and its command line passes none).
     rules : mapping
-        Parameter rules of this engine's decks that differ from (or add to) :data:`adpack.scenes.RULES`.
+        Parameter rules of this engine's decks that differ from (or add to) :data:`adpack.scenes.RULES`
+        (e.g. :data:`LIGGGHTS_RULES`).
     scene_rules : mapping
         Scene name -> rules that differ in that scene only (they win over ``rules``).
     output_parser : callable
@@ -161,7 +231,7 @@ def _built_engine(name: str, label: str, binary: str, **fields) -> Engine:
         name=name,
         label=f"{label} ({binary})",
         executable_env=f"ADPACK_{binary.upper()}",
-        executable_default=scenes.REPO_ROOT / "build" / binary,
+        executable_default=REPO_ROOT / "build" / binary,
         executable_option=binary,
         **fields,
     )
@@ -173,11 +243,11 @@ LAMMPS = _built_engine(
     "LAMMPS",
     "lmp",
     plugin_env="ADPACK_PLUGIN",
-    plugin_default=scenes.REPO_ROOT / "build" / "adpackplugin.so",
-    deck_folder=scenes.inputs_dir,
-    decks=scenes.SCENE_DECKS,
-    snippets=(scenes.MODEL_SNIPPET,),
-    scene_rules=scenes.SCENE_RULES,
+    plugin_default=REPO_ROOT / "build" / "adpackplugin.so",
+    deck_folder=inputs_dir,
+    decks=SCENE_DECKS,
+    snippets=(MODEL_SNIPPET,),
+    scene_rules=SCENE_RULES,
     summary_prefixes=(
         "adpack deposition: settled",
         "adpack deposition: all",
@@ -193,13 +263,13 @@ LIGGGHTS = _built_engine(
     "liggghts",
     "LIGGGHTS",
     "liggghts",
-    deck_folder=scenes.liggghts_inputs_dir,
-    decks=scenes.LIGGGHTS_SCENE_DECKS,
-    snippets=(scenes.LIGGGHTS_MATERIALS_SNIPPET,),
-    rules=scenes.LIGGGHTS_RULES,
+    deck_folder=liggghts_inputs_dir,
+    decks=LIGGGHTS_SCENE_DECKS,
+    snippets=(LIGGGHTS_MATERIALS_SNIPPET,),
+    rules=LIGGGHTS_RULES,
     output_parser=LiggghtsProgress,
     # scripts/setup.sh builds LAMMPS and the plugin only: the first LIGGGHTS run builds LIGGGHTS
-    builder=scenes.REPO_ROOT / "scripts" / "setup_liggghts.sh",
+    builder=REPO_ROOT / "scripts" / "setup_liggghts.sh",
     builder_time="about 4-6 min, once",
     summary_prefixes=(
         "adpack deposition (LIGGGHTS): N =",
@@ -219,3 +289,64 @@ def engine_named(name: str) -> Engine:
     if name in ENGINES:
         return ENGINES[name]
     raise EngineError(f"--engine {name}: unknown engine (choose one of: {', '.join(ENGINES)})")
+
+
+def _engine(engine: Engine | str | None) -> Engine:
+    if engine is None:
+        return LAMMPS
+    return engine_named(engine) if isinstance(engine, str) else engine
+
+
+def deck_path(scene: str, engine: Engine | str | None = None) -> Path:
+    """Path of the deck of ``scene`` for ``engine`` (default LAMMPS); :class:`adpack.scenes.ParameterError` for a
+    scene it has no deck of."""
+    return _engine(engine).deck(scene)
+
+
+def deck_variables(scene: str, engine: Engine | str | None = None) -> dict[str, str]:
+    """The user parameters of ``scene`` in ``engine``'s deck (default LAMMPS): name -> default text, in the
+    order the program defines them.
+
+    Read from the deck's and its snippets' top-level ``variable NAME index VALUE`` lines; the first
+    definition wins (LAMMPS and LIGGGHTS ignore a later ``index`` definition of a set variable). A quoted
+    default is given without its quotes.
+    """
+    return {name: default for name, (default, _) in _deck_index_lines(scene, _engine(engine)).items()}
+
+
+def deck_variable_notes(scene: str, engine: Engine | str | None = None) -> dict[str, str]:
+    """name -> the deck's comment on that variable (empty if none; a later definition's if the first has none)."""
+    return {name: note for name, (_, note) in _deck_index_lines(scene, _engine(engine)).items()}
+
+
+def _deck_index_lines(scene: str, engine: Engine) -> dict[str, tuple[str, str]]:
+    found: dict[str, tuple[str, str]] = {}
+    for path in engine.parameter_files(scene):
+        for line in path.read_text().splitlines():
+            match = _INDEX_LINE.match(line)
+            if not match:
+                continue
+            name, default, note = match.group(1), match.group(2), (match.group(3) or "").strip()
+            if len(default) >= 2 and default[0] == default[-1] == '"':
+                default = default[1:-1]
+            if name not in found:
+                found[name] = (default, note)
+            elif not found[name][1] and note:
+                found[name] = (found[name][0], note)
+    for name in RUNNER_VARIABLES:
+        found.pop(name, None)
+    return found
+
+
+def validate(scene: str, values: dict[str, str], engine: Engine | str | None = None) -> None:
+    """Raise :class:`adpack.scenes.ParameterError` for the first parameter of ``values`` that ``engine``'s deck of
+    ``scene`` (default LAMMPS) does not have, or that it does not admit (:func:`adpack.scenes.check_value`)."""
+    engine = _engine(engine)
+    known = deck_variables(scene, engine)
+    for name, text in values.items():
+        if name not in known:
+            raise scenes.ParameterError(
+                f"unknown parameter --{name} for scene {scene} with --engine {engine.name} "
+                f"(its parameters: {', '.join(sorted(known))})"
+            )
+        scenes.check_value(name, text, engine.rule(scene, name), known[name])

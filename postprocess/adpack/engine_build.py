@@ -14,9 +14,8 @@ import sys
 from pathlib import Path
 from typing import TextIO
 
-from .engine import Engine, EngineError
+from .engine import REPO_ROOT, Engine, EngineError
 from .interrupts import Interrupted, SignalForwarder, signal_name
-from .scenes import REPO_ROOT
 
 #: lines of the builder's output quoted when it fails
 TAIL_LINES = 20

@@ -4,14 +4,14 @@
 give the history of h and φ during deposition) and optionally the contact dump (the frame with the same
 timestep, else the last), and runs the analyses of :mod:`adpack.analysis`.  It returns a
 :class:`RunAnalysis`; :mod:`adpack.report` turns that into ``analysis.json``, figures and printed lines
-(``RunAnalysis.summary`` is the ``analysis.json`` dictionary, built on first use).
+(:func:`adpack.report.analysis_summary` is the ``analysis.json`` dictionary). This module imports nothing of
+:mod:`adpack.report`: the imports run one way, report -> pipeline.
 """
 
 from __future__ import annotations
 
 import os
 from dataclasses import asdict, dataclass, field
-from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -140,13 +140,6 @@ class RunAnalysis:
                 "area Lx Ly and the neighbour search has no images in the non-periodic directions"
             )
         return found
-
-    @cached_property
-    def summary(self) -> dict:
-        """The ``analysis.json`` dictionary (:func:`adpack.report.analysis_summary`), built once."""
-        from .report import analysis_summary
-
-        return analysis_summary(self)
 
 
 def _last_frame_and_history(atoms_path: str | os.PathLike) -> tuple[AtomFrame, PackingHistory]:

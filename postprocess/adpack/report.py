@@ -2,15 +2,16 @@
 the headline row of the multi-run table.
 
 :func:`adpack.pipeline.analyse_run` computes a :class:`~adpack.pipeline.RunAnalysis`; :func:`analysis_summary`
-is its ``analysis.json`` view (``RunAnalysis.summary``), :func:`write_analysis` writes it with the figures,
+is its ``analysis.json`` view, :func:`write_analysis` writes it with the figures (and returns it),
 :func:`summary_line` is what ``adpack analyze`` prints and :class:`RunRow` is a row of ``runs_summary.csv``.
+The imports run one way: this module builds on :mod:`adpack.pipeline` and :mod:`adpack.plotting`, which import
+nothing of it.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -18,10 +19,9 @@ from . import __version__
 from .analysis.coordination import CoordinationStatistics
 from .analysis.forces import ForceAnalysis
 from .analysis.sizes import sauter_adhesion_number
+from .pipeline import RunAnalysis
+from .plotting import FIGURE_NAMES, AdhesionPoint, run_figures, save_figures
 from .results_io import write_json_atomic
-
-if TYPE_CHECKING:
-    from .pipeline import RunAnalysis
 
 ANALYSIS_FILE = "analysis.json"
 #: the note of ``inputs.contacts_note`` for a run analysed without a contact dump
@@ -230,24 +230,22 @@ def _force_keys(forces: ForceAnalysis) -> dict:
 
 def write_analysis(
     run: RunAnalysis, out: str | Path, *, run_dir: str | Path | None = None, figures: bool = True
-) -> list[Path]:
-    """Write ``analysis.json`` (and with ``figures`` the PNG figures) of ``run`` into ``out``; return the figures.
+) -> dict:
+    """Write ``analysis.json`` (and with ``figures`` the PNG figures) of ``run`` into ``out``; return the summary
+    written (:func:`analysis_summary`, with ``run_dir`` and ``figures``, the figure files by name in ``out``).
 
     ``run_dir`` is recorded in the summary as the run folder.  The figures are rendered in memory first, and
     ``analysis.json`` is written last, atomically: a failure leaves no partial output.
     """
-    summary = run.summary
+    summary = analysis_summary(run)
     if run_dir is not None:
         summary["run_dir"] = str(run_dir)
-    written: list[Path] = []
     if figures:
-        from .plotting import FIGURE_NAMES, run_figures, save_figures
-
         built = run_figures(run)
-        written = save_figures(built, Path(out))
+        save_figures(built, Path(out))
         summary["figures"] = {key: FIGURE_NAMES[key] for key in built}
     write_json_atomic(Path(out) / ANALYSIS_FILE, summary)
-    return written
+    return summary
 
 
 def summary_line(label: str, summary: dict, out: str | Path) -> str:
@@ -286,3 +284,7 @@ class RunRow:
             h=summary.get("h"),
             n_atoms=summary.get("n_atoms"),
         )
+
+    def point(self, label: str = "") -> AdhesionPoint:
+        """This run as a point of the φ(Ad), Z(Ad) figure (:func:`adpack.plotting.adhesion_figure`)."""
+        return AdhesionPoint(self.Ad, self.phi_slab, self.Z_geometric_mean, self.Z_network_mean, label)

@@ -25,7 +25,18 @@ from datetime import datetime
 from pathlib import Path
 
 from adpack import deck_numbers, engine_build, formulas, scene_bounds, scenes
-from adpack.engine import ENGINES, LAMMPS, Engine, EngineError, engine_named
+from adpack.engine import (
+    ENGINES,
+    LAMMPS,
+    RUNNER_VARIABLES,
+    SCENE_DECKS,
+    Engine,
+    EngineError,
+    deck_variable_notes,
+    deck_variables,
+    engine_named,
+    validate,
+)
 from adpack.interrupts import Interrupted, SignalForwarder, signal_name
 from adpack.progress import ProgressDisplay, RunProgress
 from adpack.run_lock import RUN_LOCK, FolderLock, FolderLocked
@@ -37,7 +48,7 @@ ACCEPTS_EXTRA = True
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``adpack run``; scene parameters (``--NAME VALUE``) are taken from the leftovers."""
     parser.allow_abbrev = False  # --N must never be read as an abbreviation of --np
-    parser.add_argument("scene", nargs="?", help=f"one of: {', '.join(scenes.SCENE_DECKS)} (not with --resume)")
+    parser.add_argument("scene", nargs="?", help=f"one of: {', '.join(SCENE_DECKS)} (not with --resume)")
     parser.add_argument(
         "--resume",
         type=Path,
@@ -130,7 +141,7 @@ def parse_scene_parameters(extra: list[str]) -> dict[str, str]:
         i += 1
         if name in values:
             raise RunError(f"--{name} given twice ({values[name]} and {value})")
-        if name in scenes.RUNNER_VARIABLES:
+        if name in RUNNER_VARIABLES:
             raise RunError(f"--{name} is set by adpack run itself (use --plugin PATH for the plugin)")
         values[name] = value
     return values
@@ -139,7 +150,7 @@ def parse_scene_parameters(extra: list[str]) -> dict[str, str]:
 def resolve_parameters(scene: str, values: dict[str, str], Ad: float | None, engine: Engine = LAMMPS) -> dict[str, str]:
     """Validate ``values`` for ``engine``'s deck of ``scene`` and apply ``--Ad``; return the -var assignments."""
     try:
-        scenes.validate(scene, values, engine)
+        validate(scene, values, engine)
     except scenes.ParameterError as exc:
         raise RunError(str(exc)) from None
     values = {name: scenes.deck_value(text) for name, text in values.items()}
@@ -149,7 +160,7 @@ def resolve_parameters(scene: str, values: dict[str, str], Ad: float | None, eng
         raise RunError(f"--Ad applies to the deposition scene only (not {scene})")
     if "U0" in values:
         raise RunError(f"give either --Ad or --U0, not both (--Ad {Ad:g}, --U0 {values['U0']})")
-    defaults = scenes.deck_variables(scene, engine)
+    defaults = deck_variables(scene, engine)
 
     def number(name: str) -> float:
         return float(values.get(name, defaults[name]))
@@ -326,19 +337,19 @@ def run(args: argparse.Namespace, forwarder: SignalForwarder | None = None) -> i
     if getattr(args, "resume", None) is not None:
         return resume(args, forwarder)
     if args.scene is None:
-        raise RunError(f"give a scene ({', '.join(scenes.SCENE_DECKS)}), or --resume RUN_DIR")
+        raise RunError(f"give a scene ({', '.join(SCENE_DECKS)}), or --resume RUN_DIR")
     engine = engine_named(getattr(args, "engine", LAMMPS.name))
     engine.deck(args.scene)  # unknown scene -> ParameterError
     values = parse_scene_parameters(list(getattr(args, "extra", []) or []))
     if args.list_params:
-        notes = scenes.deck_variable_notes(args.scene, engine)
-        defaults = scenes.deck_variables(args.scene, engine)
+        notes = deck_variable_notes(args.scene, engine)
+        defaults = deck_variables(args.scene, engine)
         width = max(17, *(len(name) for name in defaults))  # one column for the values, whatever the names
         for name, default in defaults.items():
             print(f"--{name:<{width}} {default:<20} {notes[name]}".rstrip())
         return 0
     assignments = resolve_parameters(args.scene, values, args.Ad, engine)
-    defaults = scenes.deck_variables(args.scene, engine)
+    defaults = deck_variables(args.scene, engine)
     if getattr(args, "fidelity", "fast") == "physical":
         for name, value in PHYSICAL_FIDELITY.items():
             if name not in defaults:
@@ -452,9 +463,9 @@ def resume(args: argparse.Namespace, forwarder: SignalForwarder) -> int:
     """
     folder = Path(args.resume)
     extra = list(getattr(args, "extra", []) or [])
-    if args.scene is not None and args.scene not in scenes.SCENE_DECKS:
+    if args.scene is not None and args.scene not in SCENE_DECKS:
         extra.append(args.scene)  # argparse gave the value of an unknown --NAME to the optional scene
-    given = [f"the scene {args.scene}"] if args.scene in scenes.SCENE_DECKS else []
+    given = [f"the scene {args.scene}"] if args.scene in SCENE_DECKS else []
     if extra:
         given.append(" ".join(extra))
     for option, value, default in (("--out", args.out, None), ("--Ad", args.Ad, None), ("--np", args.np, 1),
@@ -472,7 +483,7 @@ def resume(args: argparse.Namespace, forwarder: SignalForwarder) -> int:
     folder = folder.resolve()
     command = _recorded_command(folder)
     deck = command[command.index("-in") + 1] if "-in" in command else ""
-    if Path(deck).name != scenes.SCENE_DECKS["deposition"]:
+    if Path(deck).name != SCENE_DECKS["deposition"]:
         raise RunError(f"--resume {folder}: only a deposition continues from a checkpoint (this run's deck: {deck})")
     lock = FolderLock.acquire(folder, RUN_LOCK, sys.stderr)
     try:
@@ -515,7 +526,7 @@ def resume(args: argparse.Namespace, forwarder: SignalForwarder) -> int:
 def _assignments_of(command: list[str]) -> dict[str, str]:
     """The ``-var NAME VALUE`` pairs of a command that are scene parameters."""
     pairs = {command[i + 1]: command[i + 2] for i, word in enumerate(command[:-2]) if word == "-var"}
-    return {name: value for name, value in pairs.items() if name not in scenes.RUNNER_VARIABLES}
+    return {name: value for name, value in pairs.items() if name not in RUNNER_VARIABLES}
 
 
 def _check_signal(forwarder: SignalForwarder, scene: str, folder: Path | None) -> None:

@@ -44,7 +44,7 @@ import numpy as np
 
 from . import __version__, formulas, scene_bounds, scenes
 from .deck_numbers import HostUnavailable
-from .engine import LAMMPS, EngineError, engine_named
+from .engine import LAMMPS, EngineError, deck_variables, engine_named, validate
 from .interrupts import Interrupted, SignalForwarder, signal_name
 from .pipeline import AnalysisOptions, analyse_run, find_dump
 from .report import ANALYSIS_FILE, write_analysis
@@ -327,11 +327,11 @@ class StudySpec:
 
     def rho(self) -> float:
         """Particle density of the runs (pass-through or the deck default)."""
-        return float(self.params.get("rho", scenes.deck_variables(SCENE, self.engine)["rho"]))
+        return float(self.params.get("rho", deck_variables(SCENE, self.engine)["rho"]))
 
     def N(self) -> int:
         """Number of particles of the runs (pass-through or the deck default)."""
-        return int(self.params.get("N", scenes.deck_variables(SCENE, self.engine)["N"]))
+        return int(self.params.get("N", deck_variables(SCENE, self.engine)["N"]))
 
     def identity(self) -> dict:
         """The comparable part of ``study.json`` (a LAMMPS study's is what it was before engines were chosen)."""
@@ -443,14 +443,14 @@ def build_spec(
     try:
         engine = engine_named(engine).name
         params = parse_scene_parameters(list(extra))
-        scenes.validate(SCENE, params, engine)
+        validate(SCENE, params, engine)
     except (RunError, scenes.ParameterError, EngineError) as exc:
         raise StudyError(str(exc)) from None
     if "seed" in params:
         raise StudyError("--seed is set by adpack study for every run (use --seeds K for the number of seeds)")
     if "U0" in params:
         raise StudyError(f"--U0 {params['U0']}: the injection speed is set by each case (--Ad, --case or --preset)")
-    defaults = scenes.deck_variables(SCENE, engine)
+    defaults = deck_variables(SCENE, engine)
     rho = float(params.get("rho", defaults["rho"]))
     if preset:
         if preset not in PRESETS:
@@ -656,7 +656,7 @@ def plan_commands(
 
 def job_spheres(job: Job) -> int:
     """N of a job's deposition (its own value, else the deck's default)."""
-    return int(job.assignments.get("N", scenes.deck_variables(SCENE)["N"]))
+    return int(job.assignments.get("N", deck_variables(SCENE)["N"]))
 
 
 def check_bounds(jobs: Iterable[Job]) -> None:
@@ -836,7 +836,7 @@ def record_from_folder(folder: Path, label: str, case: Case | None = None, statu
         for q in QUANTITIES:
             setattr(record, q, _finite_or_none(analysis.get(q)))
     if record.Ad is None and all(math.isfinite(x) for x in (rp, U0, w)):
-        rho = _finite_or_none(params.get("rho")) or float(scenes.deck_variables(SCENE)["rho"])
+        rho = _finite_or_none(params.get("rho")) or float(deck_variables(SCENE)["rho"])
         try:
             record.Ad = formulas.adhesion_number(w, rho, U0, rp)
         except ValueError:  # parameters of no adhesion number (e.g. U0 = 0): the row has none
@@ -864,8 +864,7 @@ def analyse_folder(folder: Path, options: AnalysisOptions | None = None) -> dict
     if atoms is None:
         raise FileNotFoundError(f"{folder}: no final_atoms.dump")
     run = analyse_run(atoms, contacts, params, options)
-    write_analysis(run, folder, run_dir=folder, figures=False)
-    return run.summary
+    return write_analysis(run, folder, run_dir=folder, figures=False)
 
 
 def write_outputs(
@@ -885,7 +884,7 @@ def write_outputs(
     if figure:
         from .plotting.adhesion_map import study_figure
 
-        figures[FIGURE_FILE] = study_figure(cases, seed_table(3), title=title)
+        figures[FIGURE_FILE] = study_figure(cases, title=title)
         if groups:
             from .plotting.collapse import collapse_figure
 
@@ -1248,7 +1247,7 @@ def collected_labels(folders: Sequence[Path]) -> list[str]:
     e.g. runs of one (rp, U0, w) with E = 1.5e8 and 6e8 become ``..._E1.5e+08`` and ``..._E6e+08``. A
     parameter missing from a params.json reads ``unset``.
     """
-    names = [n for n in scenes.deck_variables(SCENE) if n not in NOT_PHYSICS and n not in ("rp", "U0", "w")]
+    names = [n for n in deck_variables(SCENE) if n not in NOT_PHYSICS and n not in ("rp", "U0", "w")]
     bases = [collected_label(folder) for folder in folders]
     values = []
     for folder in folders:

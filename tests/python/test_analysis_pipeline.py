@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from adpack.cli import main
 from adpack.pipeline import AnalysisOptions, analyse_run
+from adpack.report import analysis_summary
 from dump_text_writer import atoms_frame_text, local_frame_text, sphere_columns
 from packings import simple_cubic
 
@@ -29,15 +30,15 @@ def _growing_stack(path, layer_counts=(2, 4, 8)):
 def test_history_of_a_deposition_dump(tmp_path):
     _growing_stack(tmp_path / "atoms.dump")
     run = analyse_run(tmp_path / "atoms.dump", options=AnalysisOptions(n_bootstrap=0))
-    history = run.summary["history"]
+    history = analysis_summary(run)["history"]
     assert history["timestep"] == [200, 400, 800]
     assert history["n_atoms"] == [72, 144, 288]
     np.testing.assert_allclose(history["h"], [2 * D, 4 * D, 8 * D], rtol=1e-5)
     # the last frame is the packing: 8 layers, slab 2.4 d .. 6.4 d holds whole layers 3..6 -> Z = 6
-    assert run.summary["h"] == pytest.approx(8 * D, rel=1e-5)
-    assert run.summary["Z_geometric_mean"] == 6.0
-    assert run.summary["phi_slab"] == pytest.approx(np.pi / 6, abs=1e-5)
-    assert run.summary["dump_column_means"]["c_contact"] == 6.0
+    assert analysis_summary(run)["h"] == pytest.approx(8 * D, rel=1e-5)
+    assert analysis_summary(run)["Z_geometric_mean"] == 6.0
+    assert analysis_summary(run)["phi_slab"] == pytest.approx(np.pi / 6, abs=1e-5)
+    assert analysis_summary(run)["dump_column_means"]["c_contact"] == 6.0
 
 
 def test_contacts_without_live_pairs(tmp_path):
@@ -50,8 +51,8 @@ def test_contacts_without_live_pairs(tmp_path):
     }
     (tmp_path / "contacts.dump").write_text(local_frame_text(600, lo, hi, table))
     run = analyse_run(tmp_path / "atoms.dump", tmp_path / "contacts.dump", options=AnalysisOptions(n_bootstrap=0))
-    assert run.summary["Z_network_mean"] == 0.0 and run.summary["n_contacts"] == 0
-    assert run.summary["fn_theta"] is None and run.summary["ft_theta"] is None
+    assert analysis_summary(run)["Z_network_mean"] == 0.0 and analysis_summary(run)["n_contacts"] == 0
+    assert analysis_summary(run)["fn_theta"] is None and analysis_summary(run)["ft_theta"] is None
     assert run.network.rattler_fraction == 1.0
 
 
@@ -70,7 +71,7 @@ def test_run_folder_without_contact_dump(tmp_path):
 def test_params_without_ad_keys_are_reported(tmp_path):
     _growing_stack(tmp_path / "atoms.dump", (6,))
     run = analyse_run(tmp_path / "atoms.dump", params={"rp": 1e-6, "N": 216}, options=AnalysisOptions(n_bootstrap=0))
-    assert run.summary["Ad"] is None and "rho, w, U0" in run.summary["Ad_note"]
+    assert analysis_summary(run)["Ad"] is None and "rho, w, U0" in analysis_summary(run)["Ad_note"]
 
 
 def test_non_periodic_box_is_flagged(tmp_path):
@@ -78,10 +79,10 @@ def test_non_periodic_box_is_flagged(tmp_path):
     columns = sphere_columns(positions, np.full(len(positions), 0.5 * D * (1 + 1e-6)))
     (tmp_path / "atoms.dump").write_text(atoms_frame_text(0, lo, hi, columns, boundary="ff ff ff"))
     run = analyse_run(tmp_path / "atoms.dump", options=AnalysisOptions(n_bootstrap=0))
-    assert any("not periodic in x and y" in warning for warning in run.summary["warnings"])
+    assert any("not periodic in x and y" in warning for warning in analysis_summary(run)["warnings"])
     # without images: 4 layers of 2 * 4 * 3 in-plane bonds and 3 * 16 vertical ones, 144 bonds on 64 spheres
     # (5.5 with the periodic images)
-    assert run.summary["Z_geometric_mean_all"] == pytest.approx(2 * 144 / 64)
+    assert analysis_summary(run)["Z_geometric_mean_all"] == pytest.approx(2 * 144 / 64)
 
 
 def test_height_as_the_highest_top_is_reported_beside_the_exposed_mean(tmp_path):
@@ -97,9 +98,9 @@ def test_height_as_the_highest_top_is_reported_beside_the_exposed_mean(tmp_path)
     hi[2] = top + 3 * D
     (tmp_path / "atoms.dump").write_text(atoms_frame_text(100, lo, hi, sphere_columns(positions, radii)))
     run = analyse_run(tmp_path / "atoms.dump", options=AnalysisOptions(n_bootstrap=0))
-    floor = run.summary["floor"]
-    assert run.summary["h_max"] == pytest.approx(top + 2.5 * D - floor, rel=1e-9)  # = 10 d
-    assert run.summary["h"] < 8.1 * D < run.summary["h_max"]
+    floor = analysis_summary(run)["floor"]
+    assert analysis_summary(run)["h_max"] == pytest.approx(top + 2.5 * D - floor, rel=1e-9)  # = 10 d
+    assert analysis_summary(run)["h"] < 8.1 * D < analysis_summary(run)["h_max"]
     # slab 0.3 * 10 d .. 0.8 * 10 d = 3 d .. 8 d holds layers 4..8 whole: phi = pi/6; with h (8 d) the
     # slab 2.4 d .. 6.4 d, also pi/6 to the caps' symmetry
-    assert run.summary["phi_slab_hmax"] == pytest.approx(np.pi / 6, rel=1e-3)
+    assert analysis_summary(run)["phi_slab_hmax"] == pytest.approx(np.pi / 6, rel=1e-3)

@@ -7,14 +7,14 @@ import shlex
 from pathlib import Path
 
 import pytest
-from adpack import cli, scenes
+from adpack import cli, engine, scenes
 from adpack.engine import LAMMPS, LIGGGHTS, EngineError, engine_named
 
 
 def test_lammps_is_the_default_engine_and_finds_its_tools_like_adpack_run(monkeypatch, tmp_path):
     assert engine_named("lammps") is LAMMPS
     monkeypatch.delenv("ADPACK_LMP", raising=False)
-    assert LAMMPS.executable() == scenes.REPO_ROOT / "build" / "lmp"
+    assert LAMMPS.executable() == engine.REPO_ROOT / "build" / "lmp"
     monkeypatch.setenv("ADPACK_LMP", str(tmp_path / "lmp"))
     assert LAMMPS.executable() == tmp_path / "lmp" and LAMMPS.executable(Path("x")) == Path("x")
     monkeypatch.setenv("ADPACK_PLUGIN", str(tmp_path / "p.so"))
@@ -24,8 +24,8 @@ def test_lammps_is_the_default_engine_and_finds_its_tools_like_adpack_run(monkey
 
 def test_the_command_runs_the_scenes_deck_with_every_assignment():
     command = LAMMPS.command("pulloff", {"w": "0.05", "r1": "2e-6"}, Path("/x/lmp"), Path("/x/p.so"), 1)
-    assert command[:3] == ["/x/lmp", "-in", str(scenes.inputs_dir() / "pulloff.lmp")]
-    assert command[3:] == ["-var", "inputs", str(scenes.inputs_dir()), "-var", "plugin", "/x/p.so",
+    assert command[:3] == ["/x/lmp", "-in", str(engine.inputs_dir() / "pulloff.lmp")]
+    assert command[3:] == ["-var", "inputs", str(engine.inputs_dir()), "-var", "plugin", "/x/p.so",
                            "-var", "w", "0.05", "-var", "r1", "2e-6"]  # fmt: skip
 
 
@@ -47,7 +47,7 @@ def test_an_unknown_engine_stops_with_a_clear_message(capsys, tmp_path):
 def test_liggghts_finds_its_program_and_has_no_plugin(monkeypatch, tmp_path):
     assert engine_named("liggghts") is LIGGGHTS
     monkeypatch.delenv("ADPACK_LIGGGHTS", raising=False)
-    assert LIGGGHTS.executable() == scenes.REPO_ROOT / "build" / "liggghts"
+    assert LIGGGHTS.executable() == engine.REPO_ROOT / "build" / "liggghts"
     monkeypatch.setenv("ADPACK_LIGGGHTS", str(tmp_path / "liggghts"))
     assert LIGGGHTS.plugin() is None and not LIGGGHTS.has_plugin
     assert LIGGGHTS.missing() == [("LIGGGHTS (liggghts)", tmp_path / "liggghts")]  # no plugin looked for
@@ -58,7 +58,7 @@ def test_liggghts_finds_its_program_and_has_no_plugin(monkeypatch, tmp_path):
 
 
 def test_the_liggghts_command_runs_its_deck_without_a_plugin(monkeypatch):
-    folder = scenes.inputs_dir() / "liggghts"
+    folder = engine.inputs_dir() / "liggghts"
     command = LIGGGHTS.command("collision", {"V": "0.3", "e": "0.5"}, Path("/x/liggghts"), None, 1)
     assert command == ["/x/liggghts", "-in", str(folder / "collision.liggghts"), "-var", "inputs", str(folder),
                        "-var", "V", "0.3", "-var", "e", "0.5"]  # fmt: skip
@@ -78,22 +78,22 @@ def test_both_engines_cover_the_same_scenes_and_name_themselves_for_another():
 
 
 def test_liggghts_parameters_are_its_decks_and_materials_variables():
-    deposition = scenes.deck_variables("deposition", LIGGGHTS)
+    deposition = engine.deck_variables("deposition", LIGGGHTS)
     assert {"N", "rp", "rho", "U0", "g", "seed", "insertion", "E", "w", "theta"} <= set(deposition)
     # the LAMMPS deck's settings: auto reduced stiffness and time step, the calibrated material, the network rule
     assert deposition["stiffness_scale"] == deposition["dt_factor"] == "-1"
     assert (deposition["E"], deposition["theta"], deposition["rolling_damping"]) == ("3e8", "0.1", "1")
     assert deposition["settle_network"] == "3" and deposition["flux_side_rp"] == "20"
-    lammps = scenes.deck_variables("deposition", LAMMPS)
+    lammps = engine.deck_variables("deposition", LAMMPS)
     shared = ("N", "rp", "rho", "U0", "g", "L_rp", "H_L", "insert_clearance", "flux_side_rp", "insert_interval",
               "settle_periods", "settle_speed", "settle_disp", "settle_network", "settle_mobilisation", "max_steps",
               "stiffness_scale", "dt_factor", "E", "nu", "e", "mu", "w", "theta", "rolling_damping", "adhesion",
               "damping", "sliding", "rolling", "twisting", "break", "twist_limit", "skin_factor")  # fmt: skip
     assert {name: deposition[name] for name in shared} == {name: lammps[name] for name in shared}
-    collision = scenes.deck_variables("collision", "liggghts")
+    collision = engine.deck_variables("collision", "liggghts")
     assert {"r", "V", "b", "dt", "steps", "E", "nu", "e", "mu", "w", "theta"} <= set(collision)
     assert "inputs" not in collision  # set by the runner
-    assert scenes.deck_variable_notes("collision", LIGGGHTS)["E"].startswith("Young")  # from materials.liggghts
+    assert engine.deck_variable_notes("collision", LIGGGHTS)["E"].startswith("Young")  # from materials.liggghts
 
 
 @pytest.mark.parametrize(

@@ -15,7 +15,7 @@ from adpack import formulas, study
 from adpack.analysis.collapse import collapse_groups
 from adpack.pipeline import AnalysisOptions, analyse_run
 from adpack.plotting import run_figures
-from adpack.plotting.adhesion_map import adhesion_figure, study_figure
+from adpack.plotting.adhesion_map import AdhesionPoint, adhesion_figure, study_figure
 from adpack.plotting.collapse import collapse_figure
 from matplotlib.colors import to_rgba
 from matplotlib.container import ErrorbarContainer
@@ -125,7 +125,7 @@ CASES = [
 
 
 def test_study_and_collapse_figures_explain_every_line():
-    check_figure(study_figure(CASES, study.seed_table(3), title="4 cases"))
+    check_figure(study_figure(CASES, title="4 cases"))
     groups = collapse_groups(CASES)
     assert len(groups) == 1 and math.isclose(groups[0].Ad, 48.0, rel_tol=1e-6)
     check_figure(collapse_figure(groups))
@@ -133,9 +133,7 @@ def test_study_and_collapse_figures_explain_every_line():
 
 @pytest.mark.parametrize("runs", [3, 12])
 def test_many_runs_share_one_legend_entry(runs):
-    points = [
-        {"Ad": 10.0 ** (k / 4), "phi_slab": 0.3, "Z_geometric_mean": 3.0, "Z_network_mean": 3.1} for k in range(runs)
-    ]
+    points = [AdhesionPoint(10.0 ** (k / 4), 0.3, 3.0, 3.1) for k in range(runs)]
     figure = adhesion_figure(points, title=f"{runs} runs")
     check_figure(figure)
     labels = figure.axes[0].get_legend_handles_labels()[1]

@@ -11,7 +11,7 @@ import shlex
 from pathlib import Path
 
 import pytest
-from adpack import cli, scenes
+from adpack import cli, engine, scenes
 from adpack.progress import RunProgress
 
 
@@ -23,7 +23,7 @@ def run_cli(*argv: str) -> int:
 
 
 def test_deposition_defaults_are_the_seed_table_ii_values_and_the_calibrated_set():
-    defaults = scenes.deck_variables("deposition")
+    defaults = engine.deck_variables("deposition")
     seed_table = {
         "N": 1000,
         "rp": 1e-6,
@@ -42,16 +42,16 @@ def test_deposition_defaults_are_the_seed_table_ii_values_and_the_calibrated_set
     assert "inputs" not in defaults and "plugin" not in defaults  # set by the runner itself
     # the two-sphere scenes keep the worked-example material their oracles are written for
     for scene in ("collision", "pulloff"):
-        other = scenes.deck_variables(scene)
+        other = engine.deck_variables(scene)
         assert (float(other["E"]), float(other["theta"]), float(other["rolling_damping"])) == (1e9, 0.01, 0.0), scene
     # and the LIGGGHTS twin of the deposition deck has the same calibrated set
-    liggghts = scenes.deck_variables("deposition", "liggghts")
+    liggghts = engine.deck_variables("deposition", "liggghts")
     assert {name: float(liggghts[name]) for name in calibrated} == calibrated
 
 
 def test_every_scene_has_the_shared_model_parameters():
-    for scene in scenes.SCENE_DECKS:
-        names = scenes.deck_variables(scene)
+    for scene in engine.SCENE_DECKS:
+        names = engine.deck_variables(scene)
         for shared in ("E", "nu", "w", "e", "mu", "theta", "adhesion", "damping", "dt_factor", "skin_factor"):
             assert shared in names, (scene, shared)
 
@@ -206,8 +206,8 @@ def test_command_passes_each_parameter_as_a_deck_variable(capsys, tmp_path):
     command = shlex.split(capsys.readouterr().out.splitlines()[0])
     pairs = {command[i + 1]: command[i + 2] for i, word in enumerate(command[:-2]) if word == "-var"}
     assert pairs["V"] == "1.5" and pairs["omega1z"] == "-1e5"
-    assert Path(pairs["inputs"]) == scenes.inputs_dir()
-    assert Path(command[command.index("-in") + 1]) == scenes.inputs_dir() / "collision.lmp"
+    assert Path(pairs["inputs"]) == engine.inputs_dir()
+    assert Path(command[command.index("-in") + 1]) == engine.inputs_dir() / "collision.lmp"
 
 
 # --- progress from the thermo stream -------------------------------------------------------------------------
@@ -280,8 +280,8 @@ def test_fidelity_physical_runs_the_unscaled_material(capsys, tmp_path):
     assert run_cli("deposition", "--dry-run", "--out", str(out), *tools) == 0
     shown = capsys.readouterr().out
     assert "stiffness_scale" not in shown and "dt_factor" not in shown  # fast: the deck's own defaults (auto)
-    assert scenes.deck_variables("deposition")["stiffness_scale"] == scenes.AUTO_VALUE
-    assert scenes.deck_variables("deposition")["dt_factor"] == scenes.AUTO_VALUE
+    assert engine.deck_variables("deposition")["stiffness_scale"] == scenes.AUTO_VALUE
+    assert engine.deck_variables("deposition")["dt_factor"] == scenes.AUTO_VALUE
     # --g auto and --stiffness_scale auto reach the deck as its spelling of auto
     assert (
         run_cli("deposition", "--g", "auto", "--stiffness_scale", "auto", "--dry-run", "--out", str(out), *tools) == 0
@@ -294,7 +294,7 @@ def test_fidelity_physical_runs_the_unscaled_material(capsys, tmp_path):
 def test_list_params_puts_every_default_in_one_column(scene, capsys):
     assert run_cli(scene, "--list-params") == 0
     lines = [line for line in capsys.readouterr().out.splitlines() if line.startswith("--")]
-    assert len(lines) == len(scenes.deck_variables(scene))
+    assert len(lines) == len(engine.deck_variables(scene))
     # the default of each parameter starts at the same column, also after the longest name
     starts = {len(line) - len(line[len(line.split()[0]) :].lstrip()) for line in lines}
     assert len(starts) == 1, lines

@@ -14,6 +14,7 @@ import pytest
 from adpack.analysis.forces import fit_exponents
 from adpack.analysis.rdf_features import features_of_gr
 from adpack.pipeline import AnalysisOptions, analyse_run
+from adpack.report import analysis_summary
 from adpack.reproduction.runs import CaseKey
 from dump_text_writer import atoms_frame_text, local_frame_text, sphere_columns, synthetic_contacts
 from packings import random_sequential_addition
@@ -66,8 +67,8 @@ def table3_study(tmp_path_factory):
 
 def _expected(folders):
     return [
-        analyse_run(f / "final_atoms.dump", f / "final_contacts.dump", json.loads((f / "params.json").read_text()),
-                    AnalysisOptions(n_bootstrap=0)).summary
+        analysis_summary(analyse_run(f / "final_atoms.dump", f / "final_contacts.dump",
+                                     json.loads((f / "params.json").read_text()), AnalysisOptions(n_bootstrap=0)))
         for f in folders
     ]  # fmt: skip
 

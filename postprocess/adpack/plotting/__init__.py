@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .adhesion_map import adhesion_figure
+from ..pipeline import RunAnalysis
+from .adhesion_map import AdhesionPoint, adhesion_figure
 from .distributions import coordination_figure, force_figure, force_logbin_counts_figure, rdf_figure
 from .packing_view import packing_figure
 from .style import save_png_atomic, save_pngs_atomic
@@ -20,9 +21,10 @@ FIGURE_NAMES = {
 }
 
 
-def run_figures(run) -> dict:
+def run_figures(run: RunAnalysis) -> dict:
     """Build (not save) the figures of one :class:`adpack.pipeline.RunAnalysis`: name -> Figure."""
-    summary = run.summary
+    network = run.network.mean if run.network is not None and run.forces is not None else None
+    point = AdhesionPoint(run.adhesion.get("Ad"), run.packing.phi_slab, run.geometric.mean, network, "this run")
     figures = {
         "packing": packing_figure(
             run.frame,
@@ -31,17 +33,7 @@ def run_figures(run) -> dict:
             title=f"φ_slab = {run.packing.phi_slab:.3f}, <Z> = {run.geometric.mean:.2f}",
         ),
         "coordination": coordination_figure(run.geometric, run.network),
-        "adhesion": adhesion_figure(
-            [
-                {
-                    "Ad": summary.get("Ad"),
-                    "phi_slab": summary["phi_slab"],
-                    "Z_geometric_mean": summary["Z_geometric_mean"],
-                    "Z_network_mean": summary.get("Z_network_mean"),
-                    "label": "this run",
-                }
-            ]
-        ),
+        "adhesion": adhesion_figure([point]),
     }
     if run.rdf is not None:
         figures["rdf"] = rdf_figure(run.rdf)
@@ -60,6 +52,7 @@ def save_figures(figures: dict, out_dir: Path, names: dict | None = None) -> lis
 
 __all__ = [
     "FIGURE_NAMES",
+    "AdhesionPoint",
     "adhesion_figure",
     "coordination_figure",
     "force_figure",

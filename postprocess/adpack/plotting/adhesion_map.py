@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -14,35 +16,63 @@ from .style import new_figure
 MAX_LABELLED_RUNS = 8
 
 
-def adhesion_figure(points: Sequence[dict], title: str = "") -> Figure:
+@dataclass(frozen=True)
+class AdhesionPoint:
+    """One run in the φ(Ad), Z(Ad) figure (:meth:`adpack.report.RunRow.point` makes one from a run's row).
+
+    Attributes
+    ----------
+    Ad : float or None
+        Adhesion number; a point without a positive one is not drawn.
+    phi_slab, Z_geometric_mean : float or None
+        Slab packing fraction and mean geometric Z.
+    Z_network_mean : float or None
+        Mean force-network Z (None without a contact dump).
+    label : str
+        Legend text (empty: ``run <k>``).
+    """
+
+    Ad: float | None
+    phi_slab: float | None
+    Z_geometric_mean: float | None
+    Z_network_mean: float | None = None
+    label: str = ""
+
+
+class CaseStatistics(Protocol):
+    """What :func:`study_figure` reads of a study's case (:class:`adpack.study.CaseSummary` is one)."""
+
+    Ad: float | None
+    means: Mapping[str, float]
+    sems: Mapping[str, float]
+
+
+def adhesion_figure(points: Sequence[AdhesionPoint], title: str = "") -> Figure:
     """Two panels, φ(Ad) and Z(Ad), with seed eq. 10 and the Z fit as reference curves.
 
     Parameters
     ----------
-    points : sequence of dict
-        Each with ``Ad``, ``phi_slab``, ``Z_geometric_mean`` and optionally
-        ``Z_network_mean`` and ``label``; points without Ad are skipped.
+    points : sequence of AdhesionPoint
+        The runs; points without a positive Ad are skipped.
     """
     figure = new_figure(11.0, 4.6)
     phi_axes = figure.add_subplot(1, 2, 1)
     z_axes = figure.add_subplot(1, 2, 2)
-    known = [p for p in points if p.get("Ad") is not None and p["Ad"] > 0]
-    _draw_references(phi_axes, z_axes, [p["Ad"] for p in known], SEED_TABLE_III)
+    known = [p for p in points if p.Ad is not None and p.Ad > 0]
+    _draw_references(phi_axes, z_axes, [p.Ad for p in known], SEED_TABLE_III)
     # up to MAX_LABELLED_RUNS runs get a legend entry each; more are one colour and one entry ("N runs")
     each = len(known) <= MAX_LABELLED_RUNS
     for k, p in enumerate(known):
-        label = p.get("label") or f"run {k + 1}"
+        label = p.label or f"run {k + 1}"
         colour = f"C{k % 10}" if each else "C0"
         first = each or k == 0
         name = label if each else f"{len(known)} runs"
-        phi_axes.plot(p["Ad"], p["phi_slab"], "o", ms=6, color=colour, label=name if first else None)
-        z_axes.plot(
-            p["Ad"], p["Z_geometric_mean"], "o", ms=6, color=colour, label=f"{name}, geometric" if first else None
-        )
-        if p.get("Z_network_mean") is not None:
+        phi_axes.plot(p.Ad, p.phi_slab, "o", ms=6, color=colour, label=name if first else None)
+        z_axes.plot(p.Ad, p.Z_geometric_mean, "o", ms=6, color=colour, label=f"{name}, geometric" if first else None)
+        if p.Z_network_mean is not None:
             z_axes.plot(
-                p["Ad"],
-                p["Z_network_mean"],
+                p.Ad,
+                p.Z_network_mean,
                 "s",
                 ms=5,
                 mfc="none",
@@ -103,27 +133,28 @@ def _finish_axes(phi_axes, z_axes) -> None:
     z_axes.legend(fontsize=7)
 
 
-def study_figure(cases: Sequence, table: Sequence[dict] | None = None, title: str = "") -> Figure:
+def study_figure(
+    cases: Sequence[CaseStatistics], table: Sequence[Sequence[float]] | None = None, title: str = ""
+) -> Figure:
     """φ(Ad) and Z(Ad) of a study's cases, mean ± standard error over the seeds, with the seed's fits and Table III.
 
     Parameters
     ----------
-    cases : sequence of adpack.study.CaseSummary
+    cases : sequence of adpack.study.CaseSummary (or any :class:`CaseStatistics`)
         ``Ad``, ``means`` and ``sems`` (keys ``phi_slab``, ``Z_geometric_mean``, ``Z_network_mean``); cases
         without a positive Ad or without a mean φ are skipped.
-    table : sequence of dict, optional
-        Rows of seed Table III (keys ``Ad``, ``phi``, ``Z``); default the values in
-        :data:`adpack.analysis.adhesion.SEED_TABLE_III`.
+    table : sequence of (Ad, phi, Z, ...), optional
+        Rows of seed Table III; default :data:`adpack.analysis.adhesion.SEED_TABLE_III`.
     title : str
     """
     figure = new_figure(11.0, 4.6)
     phi_axes = figure.add_subplot(1, 2, 1)
     z_axes = figure.add_subplot(1, 2, 2)
     known = [c for c in cases if c.Ad is not None and c.Ad > 0 and np.isfinite(c.means.get("phi_slab", np.nan))]
-    rows = SEED_TABLE_III if table is None else [(float(r["Ad"]), float(r["phi"]), float(r["Z"])) for r in table]
+    rows = SEED_TABLE_III if table is None else table
     _draw_references(phi_axes, z_axes, [c.Ad for c in known], rows)
 
-    def error(case, key: str) -> float:
+    def error(case: CaseStatistics, key: str) -> float:
         value = case.sems.get(key)
         return 0.0 if value is None or not np.isfinite(value) else float(value)
 

@@ -30,11 +30,13 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import formulas, scenes, study
+from .. import formulas, study
 from ..analysis.logbin_counts import normalised_magnitudes
 from ..analysis.rdf_features import RDFFeatures, features_of_gr
+from ..engine import deck_variables
 from ..pipeline import AnalysisOptions, analyse_run, find_dump
 from ..readers.contacts import read_last_contact_frame
+from ..report import analysis_summary
 
 SCENE = "deposition"
 #: the keys an analysis.json must hold to be used as it is (written by this version of the analysis)
@@ -109,7 +111,7 @@ class CaseKey:
         InputError
             If rp, U0 or w is missing or not a number.
         """
-        defaults = scenes.deck_variables(SCENE)
+        defaults = deck_variables(SCENE)
         values = {}
         for name in ("rp", "U0", "w", "N", "L_rp"):
             raw = params.get(name, defaults.get(name) if name in ("N", "L_rp") else None)
@@ -202,7 +204,7 @@ def load_run(folder: Path, reanalyse: bool = False, options: AnalysisOptions | N
         run = analyse_run(atoms, contacts, params, options or AnalysisOptions(n_bootstrap=0))
     except (FileNotFoundError, ValueError, KeyError, OSError) as exc:
         raise InputError(f"{folder}: analysis failed: {exc}") from None
-    return RunData(folder, params, run.summary, analysed_now=True)
+    return RunData(folder, params, analysis_summary(run), analysed_now=True)
 
 
 def _parameter_text(value) -> str:
@@ -217,7 +219,7 @@ def _parameter_text(value) -> str:
 
 def physics_signature(params: dict) -> tuple[tuple[str, str], ...]:
     """(name, value) of every deck variable that is physics (not in :data:`adpack.study.NOT_PHYSICS`)."""
-    names = [name for name in scenes.deck_variables(SCENE) if name not in study.NOT_PHYSICS]
+    names = [name for name in deck_variables(SCENE) if name not in study.NOT_PHYSICS]
     return tuple((name, _parameter_text(params.get(name))) for name in names)
 
 

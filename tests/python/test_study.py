@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from adpack import cli, study, study_plan
+from adpack import cli, study
 from adpack.analysis.adhesion import SEED_TABLE_III
 from adpack.pipeline import AnalysisOptions
 from dump_text_writer import atoms_frame_text, local_frame_text, sphere_columns, synthetic_contacts
@@ -147,7 +147,7 @@ def test_fig3_preset_spans_the_adhesion_numbers_with_U0_between_0p2_and_the_ad1_
 def test_shipped_table_iii_is_the_analysis_reference():
     rows = study.seed_table(3)
     assert [(float(r["Ad"]), float(r["phi"]), float(r["Z"])) for r in rows] == [t[:3] for t in SEED_TABLE_III]
-    source = (Path(study.__file__).parent / "data" / "seed_table3.csv").read_text().splitlines()[0]
+    source = (Path(study.__file__).parents[1] / "data" / "seed_table3.csv").read_text().splitlines()[0]
     assert source.startswith("#") and "Liu, Li & Chen" in source and "Table III" in source
 
 
@@ -732,9 +732,9 @@ def test_a_signal_stops_the_study_after_its_running_runs_and_starts_no_new_one(t
 
 
 def test_ranks_follow_the_size_of_the_deposition():
-    assert study_plan.ranks_for(1000) == 1 and study_plan.ranks_for(16000) == 1
-    assert study_plan.ranks_for(64000) == 4 and study_plan.ranks_for(100000) == 6
-    assert study_plan.ranks_for(10**9, most=8) == 8
+    assert study.ranks_for(1000) == 1 and study.ranks_for(16000) == 1
+    assert study.ranks_for(64000) == 4 and study.ranks_for(100000) == 6
+    assert study.ranks_for(10**9, most=8) == 8
 
 
 def test_plan_slurm_writes_a_job_array_of_the_pending_runs(tmp_path, capsys):

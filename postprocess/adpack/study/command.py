@@ -15,7 +15,8 @@ Usage::
 Exactly one of ``--preset``, ``--Ad`` and ``--case`` gives the cases.  Any other ``--NAME VALUE`` is a deck
 variable passed to every run (``adpack run deposition --list-params``).  Running the same command again with
 the same ``--out`` continues the study: finished runs are skipped, unfinished ones are moved to
-``DIR/failed/`` and run again.  See :mod:`adpack.study` for the layout and the outputs.
+``DIR/failed/`` and run again.  See :mod:`adpack.study` for the layout and the outputs; this module is the
+command line only, a thin layer over that package.
 """
 
 from __future__ import annotations
@@ -25,9 +26,13 @@ import os
 import sys
 from pathlib import Path
 
-from . import study, study_plan
-from .interrupts import Interrupted, SignalForwarder
-from .pipeline import AnalysisOptions
+from ..interrupts import Interrupted, SignalForwarder
+from ..pipeline import AnalysisOptions
+from .collect import check_run_folder, collect
+from .launch import run_study
+from .layout import CASES_CSV, StudyError, check_study_folder, default_study_folder, folder_state, make_jobs
+from .plan import build_spec, job_spheres, plan_argument_lists, plan_commands, write_slurm_plan
+from .presets import PRESETS, preset_listing
 
 #: cli.py hands the unparsed ``--NAME VALUE`` pairs (deck variables) to this module in ``args.extra``
 ACCEPTS_EXTRA = True
@@ -37,7 +42,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``adpack study``; deck parameters (``--NAME VALUE``) are taken from the leftovers."""
     parser.allow_abbrev = False  # --N must never be read as an abbreviation of a study option
     cases = parser.add_argument_group("cases (give exactly one)")
-    cases.add_argument("--preset", metavar="NAME", help=f"a named case list: {', '.join(study.PRESETS)}")
+    cases.add_argument("--preset", metavar="NAME", help=f"a named case list: {', '.join(PRESETS)}")
     cases.add_argument("--Ad", metavar="A1,A2,...", help="adhesion numbers; U0 from Ad with the runs' rp, w, rho")
     cases.add_argument("--case", action="append", metavar="rp,U0,w", help="an explicit case (SI); repeatable")
     parser.add_argument("--seeds", type=int, default=3, metavar="K", help="seeds per case (default 3)")
@@ -107,12 +112,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def _run(args: argparse.Namespace, forwarder: SignalForwarder) -> int:
     if args.list_presets:
-        print(study.preset_listing())
+        print(preset_listing())
         return 0
     if args.bootstrap < 0:
-        raise study.StudyError(f"--bootstrap {args.bootstrap}: must be >= 0")
+        raise StudyError(f"--bootstrap {args.bootstrap}: must be >= 0")
     if args.jobs < 1:
-        raise study.StudyError(f"--jobs {args.jobs}: must be >= 1")
+        raise StudyError(f"--jobs {args.jobs}: must be >= 1")
     options = AnalysisOptions(n_bootstrap=args.bootstrap)
     extra = list(getattr(args, "extra", []) or [])
     if args.collect is not None:
@@ -127,11 +132,11 @@ def _run(args: argparse.Namespace, forwarder: SignalForwarder) -> int:
             if value
         ]
         if given or extra:
-            raise study.StudyError(f"--collect takes run folders and --out only, not {' '.join(given + extra)}")
+            raise StudyError(f"--collect takes run folders and --out only, not {' '.join(given + extra)}")
         for folder in args.collect:
-            study.check_run_folder(folder)
-        out = args.out if args.out is not None else study.default_study_folder("collect")
-        outcome = study.collect(args.collect, out, options, figure=not args.no_figure, force=args.force)
+            check_run_folder(folder)
+        out = args.out if args.out is not None else default_study_folder("collect")
+        outcome = collect(args.collect, out, options, figure=not args.no_figure, force=args.force)
         if outcome.merged:
             how = f"merged with the {outcome.merged} runs collected there before"
         elif outcome.replaced:
@@ -140,17 +145,15 @@ def _run(args: argparse.Namespace, forwarder: SignalForwarder) -> int:
             how = "a new summary"
         print(
             f"{len(outcome.records)} runs in {len(outcome.cases)} cases ({outcome.analysed_only} analysed now; "
-            f"{how}): {Path(out).absolute() / study.CASES_CSV}"
+            f"{how}): {Path(out).absolute() / CASES_CSV}"
         )
         return 1 if outcome.failed else 0
 
-    spec = study.build_spec(
-        preset=args.preset, ad=args.Ad, case=args.case, seeds=args.seeds, extra=extra, engine=args.engine
-    )
-    out = args.out if args.out is not None else study.default_study_folder(spec.name)
+    spec = build_spec(preset=args.preset, ad=args.Ad, case=args.case, seeds=args.seeds, extra=extra, engine=args.engine)
+    out = args.out if args.out is not None else default_study_folder(spec.name)
     if args.plan:
-        study.check_study_folder(Path(out).absolute(), spec, args.force)
-        states = {job: study.folder_state(job) for job in study.make_jobs(spec, out)}
+        check_study_folder(Path(out).absolute(), spec, args.force)
+        states = {job: folder_state(job) for job in make_jobs(spec, out)}
         jobs = [job for job, state in states.items() if state in ("absent", "unfinished")]
         for job in jobs:
             if states[job] == "unfinished":
@@ -169,19 +172,19 @@ def _run(args: argparse.Namespace, forwarder: SignalForwarder) -> int:
                 print("adpack study --plan slurm: no pending runs", file=sys.stderr)
                 return 0
             if args.ranks is not None and args.ranks < 1:
-                raise study.StudyError(f"--ranks {args.ranks}: must be >= 1")
-            script, ranks = study_plan.write_slurm_plan(
-                study.plan_argument_lists(jobs, args.lmp, args.plugin, args.liggghts),
-                [study.job_spheres(job) for job in jobs],
+                raise StudyError(f"--ranks {args.ranks}: must be >= 1")
+            script, ranks = write_slurm_plan(
+                plan_argument_lists(jobs, args.lmp, args.plugin, args.liggghts),
+                [job_spheres(job) for job in jobs],
                 Path(out).absolute() / "plan",
                 args.ranks,
             )
             print(f"adpack study --plan slurm: {len(jobs)} runs on {ranks} rank(s) each; submit with: sbatch {script}")
             return 0
-        for line in study.plan_commands(jobs, args.lmp, args.plugin, args.liggghts):
+        for line in plan_commands(jobs, args.lmp, args.plugin, args.liggghts):
             print(line)
         return 0
-    outcome = study.run_study(
+    outcome = run_study(
         spec,
         out,
         args.jobs,
@@ -196,7 +199,7 @@ def _run(args: argparse.Namespace, forwarder: SignalForwarder) -> int:
     print(
         f"study {spec.name}: {len(outcome.records)} runs ({outcome.skipped} skipped, {outcome.analysed_only} "
         f"analysed only, {len(outcome.moved_aside)} moved aside, {outcome.launched} run, {outcome.failed} not ok): "
-        f"{Path(out).absolute() / study.CASES_CSV}"
+        f"{Path(out).absolute() / CASES_CSV}"
     )
     return 1 if outcome.failed else 0
 
@@ -207,7 +210,7 @@ def main(args: argparse.Namespace) -> int:
     with SignalForwarder() as forwarder:
         try:
             return _run(args, forwarder)
-        except study.StudyError as exc:
+        except StudyError as exc:
             print(f"adpack study: {exc}", file=sys.stderr)
             return 2
         except Interrupted as exc:

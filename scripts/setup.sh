@@ -87,30 +87,9 @@ else
   lammps_src=$lammps_root/src
   if [ ! -f "$lammps_root/.complete" ]; then
     tarball=$cache/$lammps_tarball
-    if [ ! -f "$tarball" ] || ! echo "$lammps_sha256  $tarball" | sha256sum -c --status; then
-      rm -f "$tarball"
-      # Debian's source index of $deb_suite, reached through the mirror this machine already uses.
-      uri=$(awk '/^URIs:/{print $2; exit}' /etc/apt/sources.list.d/debian.sources 2>/dev/null || true)
-      [ -n "$uri" ] || uri=$(awk '$1=="deb"{print $2; exit}' /etc/apt/sources.list 2>/dev/null || true)
-      [ -n "$uri" ] || { echo "no Debian mirror found in the apt sources" >&2; false; }
-      src_list=/etc/apt/sources.list.d/adpack-$deb_suite-src.list
-      if [ ! -f "$src_list" ]; then
-        echo "deb-src $uri $deb_suite main" > "$src_list"
-        apt-get update -qq
-      fi
-      dl=$(mktemp -d "$cache/download.XXXX")
-      # Only the orig tarball is needed; the .debian.tar.xz may be missing, so tolerate the failure.
-      # The Debian revision is whatever the suite carries for this upstream version.
-      deb_version=$(apt-cache showsrc lammps 2>/dev/null | awk -v v="${deb_upstream}-" \
-                    '$1=="Version:" && index($2, v)==1 {print $2; exit}')
-      [ -n "$deb_version" ] || { echo "Debian's source index has no lammps ${deb_upstream}" >&2; rm -rf "$dl"; false; }
-      (cd "$dl" && apt-get source --download-only "lammps=$deb_version" >/dev/null 2>&1 || true)
-      [ -f "$dl/$lammps_tarball" ] || { echo "apt-get source did not deliver $lammps_tarball" >&2; rm -rf "$dl"; false; }
-      echo "$lammps_sha256  $dl/$lammps_tarball" | sha256sum -c --status \
-        || { echo "sha256 mismatch for $lammps_tarball" >&2; rm -rf "$dl"; false; }
-      mv "$dl/$lammps_tarball" "$tarball"
-      rm -rf "$dl"
-    fi
+    # Debian's source package, through the mirror this machine already uses (sha256 checked; cached)
+    bash "$here/scripts/fetch_debian_source.sh" lammps "$deb_upstream" "$deb_suite" "$lammps_tarball" \
+      "$lammps_sha256" "$cache"
     rm -rf "$lammps_root" "$lammps_root.tmp"
     mkdir -p "$lammps_root.tmp"
     tar -xf "$tarball" -C "$lammps_root.tmp"

@@ -34,7 +34,7 @@ done
 case "$build_dir" in /*) build=$build_dir ;; *) build=$here/$build_dir ;; esac
 
 version=3.8.0
-deb_version=3.8.0+repack1-16
+deb_upstream=3.8.0+repack1   # Debian revision: whichever the suite carries (3.8.0+repack1-16 when written)
 deb_suite=unstable
 tarball_name=liggghts_3.8.0+repack1.orig.tar.xz
 tarball_sha256=c18721d9a870c5170f03b91e4f1ffe13335c66ed1f0ff2c64ebd3be91c37867a
@@ -80,27 +80,9 @@ else
   source_id="debian:$tarball_sha256"
   if [ ! -f "$pristine/.complete" ]; then
     tarball=$cache/$tarball_name
-    if [ ! -f "$tarball" ] || ! echo "$tarball_sha256  $tarball" | sha256sum -c --status; then
-      rm -f "$tarball"
-      # Debian's source index of $deb_suite, through the mirror this machine already uses (as for LAMMPS).
-      uri=$(awk '/^URIs:/{print $2; exit}' /etc/apt/sources.list.d/debian.sources 2>/dev/null || true)
-      [ -n "$uri" ] || uri=$(awk '$1=="deb"{print $2; exit}' /etc/apt/sources.list 2>/dev/null || true)
-      [ -n "$uri" ] || { echo "no Debian mirror found in the apt sources" >&2; false; }
-      src_list=/etc/apt/sources.list.d/adpack-$deb_suite-src.list
-      if [ ! -f "$src_list" ]; then
-        echo "deb-src $uri $deb_suite main" > "$src_list"
-        apt-get update -qq
-      fi
-      dl=$(mktemp -d "$cache/download.XXXX")
-      # Only the orig tarball exists upstream: the .dsc and .debian.tar.xz answer 404, so the command
-      # fails after fetching it; the checksum below is what counts.
-      (cd "$dl" && apt-get source --download-only "liggghts=$deb_version" >/dev/null 2>&1 || true)
-      [ -f "$dl/$tarball_name" ] || { echo "apt-get source did not deliver $tarball_name" >&2; rm -rf "$dl"; false; }
-      echo "$tarball_sha256  $dl/$tarball_name" | sha256sum -c --status \
-        || { echo "sha256 mismatch for $tarball_name" >&2; rm -rf "$dl"; false; }
-      mv "$dl/$tarball_name" "$tarball"
-      rm -rf "$dl"
-    fi
+    # Debian's source package, through the mirror this machine already uses, as for LAMMPS (sha256 checked)
+    bash "$here/scripts/fetch_debian_source.sh" liggghts "$deb_upstream" "$deb_suite" "$tarball_name" \
+      "$tarball_sha256" "$cache"
     rm -rf "$pristine" "$pristine.tmp"
     mkdir -p "$pristine.tmp"
     tar -xf "$tarball" -C "$pristine.tmp"

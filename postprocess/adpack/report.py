@@ -192,7 +192,7 @@ def _add_seed_conventions(summary: dict, run: RunAnalysis) -> None:
         "normal": counts.normal.as_dict(),
         "tangential": counts.tangential.as_dict() if counts.tangential else None,
     }
-    summary["force_distributions_logbin_counts"] = counts.histograms
+    summary["force_distributions_logbin_counts"] = {key: h.as_dict() for key, h in counts.histograms.items()}
 
 
 def _best_error(bootstrap: float | None, fisher: float | None) -> float | None:
@@ -224,7 +224,8 @@ def _force_keys(forces: ForceAnalysis) -> dict:
         "attractive": forces.attractive.as_dict(),
         "repulsive": forces.repulsive.as_dict(),
     }
-    out["force_distributions"] = {**forces.histograms, "signed_normal": forces.signed_normal}
+    histograms = {key: histogram.as_dict() for key, histogram in forces.histograms.items()}
+    out["force_distributions"] = {**histograms, "signed_normal": forces.signed_normal}
     return out
 
 

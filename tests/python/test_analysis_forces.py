@@ -53,7 +53,7 @@ def test_too_few_forces_give_no_fit():
 
 def test_binned_density_integrates_to_one(gamma_forces):
     hist = binned_density(gamma_forces / gamma_forces.mean())
-    assert np.sum(np.asarray(hist["P"]) * np.diff(hist["edges"])) == pytest.approx(1.0, rel=1e-12)
+    assert np.sum(np.asarray(hist.P) * np.diff(hist.edges)) == pytest.approx(1.0, rel=1e-12)
 
 
 def test_attractive_and_repulsive_are_separated(tmp_path):
@@ -87,7 +87,7 @@ def test_attractive_and_repulsive_are_separated(tmp_path):
     assert forces.tangential.theta == pytest.approx(0.848, rel=0.1)
     # the attractive and repulsive histograms add up to the unsigned one
     total = sum(
-        np.sum(np.asarray(forces.histograms[k]["P"]) * np.diff(forces.histograms[k]["edges"]))
+        np.sum(np.asarray(forces.histograms[k].P) * np.diff(forces.histograms[k].edges))
         for k in ("attractive", "repulsive")
     )
     assert total == pytest.approx(1.0, rel=1e-9)

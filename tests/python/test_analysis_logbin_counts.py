@@ -104,8 +104,8 @@ def test_bins_are_fixed_decade_tenths_holding_every_force():
     assert edges[0] == pytest.approx(10**-1.9) and edges[-1] == pytest.approx(10**0.9)
     assert np.allclose(np.diff(np.log10(edges)), 0.1)
     histogram = logbin_counts(values)
-    assert sum(histogram["count"]) == 5  # the zero is not a magnitude on a log axis
-    assert sum(histogram["fraction"]) == pytest.approx(1.0)
+    assert sum(histogram.count) == 5  # the zero is not a magnitude on a log axis
+    assert sum(histogram.fraction) == pytest.approx(1.0)
 
 
 def test_too_few_forces_give_no_fit_and_say_why():

@@ -244,7 +244,33 @@ def fitted_density(fit: ExponentFit, f: np.ndarray, which: str, n_total: int | N
     return (n / total) * np.exp(fit.theta * np.log(f) - fit.beta * f - log_norm)
 
 
-def binned_density(values: np.ndarray, n_bins: int = 30, total: int | None = None) -> dict:
+@dataclass(frozen=True)
+class DensityHistogram:
+    """P(f) on log-spaced bins (:func:`binned_density`); every list empty for fewer than two positive values.
+
+    Attributes
+    ----------
+    f : list of float
+        Geometric bin centres.
+    P : list of float
+        Density per unit f.
+    count : list of int
+        Values per bin.
+    edges : list of float
+        Bin edges (one more than the bins).
+    """
+
+    f: list[float]
+    P: list[float]
+    count: list[int]
+    edges: list[float]
+
+    def as_dict(self) -> dict:
+        """The ``analysis.json`` form (keys f, P, count, edges)."""
+        return asdict(self)
+
+
+def binned_density(values: np.ndarray, n_bins: int = 30, total: int | None = None) -> DensityHistogram:
     """P(f) on log-spaced bins between the smallest and largest positive value.
 
     Density per unit f, normalised by ``total`` values (default: all given),
@@ -254,16 +280,11 @@ def binned_density(values: np.ndarray, n_bins: int = 30, total: int | None = Non
     values = values[values > 0.0]
     total = values.size if total is None else total
     if values.size < 2:
-        return {"f": [], "P": [], "count": [], "edges": []}
+        return DensityHistogram([], [], [], [])
     edges = np.geomspace(values.min(), values.max() * (1 + 1e-12), n_bins + 1)
     counts, _ = np.histogram(values, bins=edges)
     density = counts / (total * np.diff(edges))
-    return {
-        "f": np.sqrt(edges[1:] * edges[:-1]).tolist(),
-        "P": density.tolist(),
-        "count": counts.tolist(),
-        "edges": edges.tolist(),
-    }
+    return DensityHistogram(np.sqrt(edges[1:] * edges[:-1]).tolist(), density.tolist(), counts.tolist(), edges.tolist())
 
 
 @dataclass
@@ -279,7 +300,7 @@ class ForceAnalysis:
     tangential: ExponentFit | None
     attractive: ExponentFit
     repulsive: ExponentFit
-    histograms: dict = field(default_factory=dict)
+    histograms: dict[str, DensityHistogram] = field(default_factory=dict)  # normal, attractive, repulsive, tangential
     signed_normal: dict = field(default_factory=dict)
 
 
@@ -310,7 +331,7 @@ def analyse_contact_forces(
     fit_repulsive = fit_exponents(repulsive, mean_force=mean_fn, **common)
     tangential_fit = None
     mean_ft = float("nan")
-    histograms = {}
+    histograms: dict[str, DensityHistogram] = {}
     if fn.size:
         histograms["normal"] = binned_density(np.abs(fn) / mean_fn)
         histograms["attractive"] = binned_density(np.abs(attractive) / mean_fn, total=fn.size)

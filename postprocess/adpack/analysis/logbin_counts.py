@@ -77,7 +77,33 @@ def logarithmic_bins(values: np.ndarray, bins_per_decade: int = BINS_PER_DECADE)
     return 10.0 ** (np.arange(low, high + 1) / bins_per_decade)
 
 
-def logbin_counts(values: np.ndarray, bins_per_decade: int = BINS_PER_DECADE) -> dict:
+@dataclass(frozen=True)
+class LogBinHistogram:
+    """Counts per logarithmic bin (:func:`logbin_counts`); the lists are empty for no positive value.
+
+    Attributes
+    ----------
+    f : list of float
+        Geometric bin centres.
+    count : list of int
+    fraction : list of float
+        count / (number of positive values).
+    edges : list of float
+    bins_per_decade : int
+    """
+
+    f: list[float]
+    count: list[int]
+    fraction: list[float]
+    edges: list[float]
+    bins_per_decade: int
+
+    def as_dict(self) -> dict:
+        """The ``analysis.json`` form (keys f, count, fraction, edges, bins_per_decade)."""
+        return asdict(self)
+
+
+def logbin_counts(values: np.ndarray, bins_per_decade: int = BINS_PER_DECADE) -> LogBinHistogram:
     """Counts per logarithmic bin of the positive ``values``: edges, geometric centres, counts, fractions.
 
     The fraction is count / (number of positive values); an empty input gives empty lists.
@@ -85,16 +111,16 @@ def logbin_counts(values: np.ndarray, bins_per_decade: int = BINS_PER_DECADE) ->
     positive = np.asarray(values, dtype=float)
     positive = positive[positive > 0.0]
     if positive.size == 0:
-        return {"f": [], "count": [], "fraction": [], "edges": [], "bins_per_decade": bins_per_decade}
+        return LogBinHistogram([], [], [], [], bins_per_decade)
     edges = logarithmic_bins(positive, bins_per_decade)
     counts, _ = np.histogram(positive, bins=edges)
-    return {
-        "f": np.sqrt(edges[1:] * edges[:-1]).tolist(),
-        "count": counts.tolist(),
-        "fraction": (counts / positive.size).tolist(),
-        "edges": edges.tolist(),
-        "bins_per_decade": bins_per_decade,
-    }
+    return LogBinHistogram(
+        np.sqrt(edges[1:] * edges[:-1]).tolist(),
+        counts.tolist(),
+        (counts / positive.size).tolist(),
+        edges.tolist(),
+        bins_per_decade,
+    )
 
 
 def poisson_log_linear_fit(x: np.ndarray, counts: np.ndarray) -> tuple[float, float, float, float]:
@@ -198,7 +224,7 @@ def fit_logbin_count_exponents(
         result.reason = "no non-zero forces"
         return result
     histogram = logbin_counts(values, bins_per_decade)
-    centres, counts = np.asarray(histogram["f"]), np.asarray(histogram["count"])
+    centres, counts = np.asarray(histogram.f), np.asarray(histogram.count)
     small = (centres > small_range[0]) & (centres <= small_range[1])
     large = (centres >= large_range[0]) & (centres <= large_range[1])
     result.n_bins_small, result.n_bins_large = int(small.sum()), int(large.sum())
@@ -230,7 +256,7 @@ class LogBinCountAnalysis:
 
     normal: LogBinCountFit
     tangential: LogBinCountFit | None
-    histograms: dict
+    histograms: dict[str, LogBinHistogram]  # normal, and tangential with a tangential-force column
 
 
 def analyse_logbin_counts(

@@ -7,7 +7,7 @@ from matplotlib.figure import Figure
 
 from ..analysis.coordination import CoordinationStatistics
 from ..analysis.forces import ExponentFit, ForceAnalysis, fitted_density
-from ..analysis.logbin_counts import LogBinCountAnalysis, LogBinCountFit
+from ..analysis.logbin_counts import LogBinCountAnalysis, LogBinCountFit, LogBinHistogram
 from ..analysis.rdf import RDFResult
 from .style import new_figure
 
@@ -110,18 +110,18 @@ def force_figure(forces: ForceAnalysis) -> Figure:
         ("attractive", "tab:red", "v", f"attractive ({forces.n_attractive})"),
     ):
         data = hist.get(key)
-        if data and data["f"]:
-            P = np.asarray(data["P"])
+        if data and data.f:
+            P = np.asarray(data.P)
             keep = P > 0
-            normal_axes.plot(np.asarray(data["f"])[keep], P[keep], marker, color=colour, ms=4, mfc="none", label=label)
+            normal_axes.plot(np.asarray(data.f)[keep], P[keep], marker, color=colour, ms=4, mfc="none", label=label)
     _draw_fit(normal_axes, forces.normal, "k", "normal")
     normal_axes.set_title("density per unit f: normal force, f = |F_n| / <|F_n|>")
     data = hist.get("tangential")
-    if data and data["f"]:
-        P = np.asarray(data["P"])
+    if data and data.f:
+        P = np.asarray(data.P)
         keep = P > 0
         tangential_axes.plot(
-            np.asarray(data["f"])[keep], P[keep], "s", color="tab:green", ms=4, mfc="none", label="tangential"
+            np.asarray(data.f)[keep], P[keep], "s", color="tab:green", ms=4, mfc="none", label="tangential"
         )
     _draw_fit(tangential_axes, forces.tangential, "tab:green", "tangential")
     tangential_axes.set_title("density per unit f: tangential force, f = |F_t| / <|F_t|>")
@@ -135,14 +135,16 @@ def force_figure(forces: ForceAnalysis) -> Figure:
     return figure
 
 
-def _draw_logbin_panel(axes, histogram: dict | None, fit: LogBinCountFit | None, colour: str, name: str) -> None:
-    if not histogram or not histogram["f"]:
+def _draw_logbin_panel(
+    axes, histogram: LogBinHistogram | None, fit: LogBinCountFit | None, colour: str, name: str
+) -> None:
+    if not histogram or not histogram.f:
         return
-    n = int(np.sum(histogram["count"]))
-    f = np.asarray(histogram["f"])
-    fraction = np.asarray(histogram["fraction"])
+    n = int(np.sum(histogram.count))
+    f = np.asarray(histogram.f)
+    fraction = np.asarray(histogram.fraction)
     keep = fraction > 0
-    per_decade = histogram["bins_per_decade"]
+    per_decade = histogram.bins_per_decade
     axes.plot(f[keep], fraction[keep], "o", color=colour, ms=4, mfc="none", label=f"{name} ({n} forces)")
     axes.axhline(1.0 / n, color="grey", lw=0.6, ls=":", label="one force in a bin (1/n)")
     if fit is not None and fit.theta is not None:

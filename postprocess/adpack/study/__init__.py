@@ -35,73 +35,156 @@ This package re-exports their public names: ``adpack.study.run_study`` is ``adpa
 
 from __future__ import annotations
 
-from .collect import NOT_PHYSICS as NOT_PHYSICS
-from .collect import CaseSummary as CaseSummary
-from .collect import RunRecord as RunRecord
-from .collect import StudyOutcome as StudyOutcome
-from .collect import analyse_folder as analyse_folder
-from .collect import check_run_folder as check_run_folder
-from .collect import collect as collect
-from .collect import collected_label as collected_label
-from .collect import collected_labels as collected_labels
-from .collect import earlier_collect as earlier_collect
-from .collect import mean_and_sem as mean_and_sem
-from .collect import record_from_folder as record_from_folder
-from .collect import summarise_cases as summarise_cases
-from .collect import write_outputs as write_outputs
-from .launch import Launcher as Launcher
-from .launch import SubprocessLauncher as SubprocessLauncher
-from .launch import run_study as run_study
-from .layout import CASE_STEMS as CASE_STEMS
-from .layout import CASES_CSV as CASES_CSV
-from .layout import COLLAPSE_CSV as COLLAPSE_CSV
-from .layout import COLLAPSE_FIGURE as COLLAPSE_FIGURE
-from .layout import COLLECT_FILE as COLLECT_FILE
-from .layout import FIGURE_FILE as FIGURE_FILE
-from .layout import QUANTITIES as QUANTITIES
-from .layout import RUNS_CSV as RUNS_CSV
-from .layout import SCENE as SCENE
-from .layout import STUDY_FILE as STUDY_FILE
-from .layout import STUDY_VARIABLES as STUDY_VARIABLES
-from .layout import Case as Case
-from .layout import Job as Job
-from .layout import StudyError as StudyError
-from .layout import StudySpec as StudySpec
-from .layout import check_study_folder as check_study_folder
-from .layout import default_study_folder as default_study_folder
-from .layout import folder_state as folder_state
-from .layout import liggghts_seed as liggghts_seed
-from .layout import make_jobs as make_jobs
-from .layout import move_aside as move_aside
-from .layout import read_json as read_json
-from .layout import seed_for as seed_for
-from .plan import DEFAULT_HOURS as DEFAULT_HOURS
-from .plan import SPHERES_PER_RANK as SPHERES_PER_RANK
-from .plan import adpack_executable as adpack_executable
-from .plan import array_script as array_script
-from .plan import build_spec as build_spec
-from .plan import check_bounds as check_bounds
-from .plan import check_tools as check_tools
-from .plan import job_spheres as job_spheres
-from .plan import parse_ad_list as parse_ad_list
-from .plan import parse_case as parse_case
-from .plan import plan_argument_lists as plan_argument_lists
-from .plan import plan_commands as plan_commands
-from .plan import ranks_for as ranks_for
-from .plan import tool_arguments as tool_arguments
-from .plan import write_slurm_plan as write_slurm_plan
-from .presets import FIG3_AD as FIG3_AD
-from .presets import FIG3_MAX_U0_AD as FIG3_MAX_U0_AD
-from .presets import FIG3_MIN_U0 as FIG3_MIN_U0
-from .presets import GRID_RP as GRID_RP
-from .presets import GRID_U0 as GRID_U0
-from .presets import GRID_W as GRID_W
-from .presets import PRESETS as PRESETS
-from .presets import SEED_RHO as SEED_RHO
-from .presets import Preset as Preset
-from .presets import ad_label as ad_label
-from .presets import case_from_ad as case_from_ad
-from .presets import fig3_case as fig3_case
-from .presets import preset_listing as preset_listing
-from .presets import seed_table as seed_table
-from .presets import triple_label as triple_label
+from .collect import (
+    NOT_PHYSICS,
+    CaseSummary,
+    RunRecord,
+    StudyOutcome,
+    analyse_folder,
+    check_run_folder,
+    collect,
+    collected_label,
+    collected_labels,
+    earlier_collect,
+    mean_and_sem,
+    record_from_folder,
+    summarise_cases,
+    write_outputs,
+)
+from .launch import (
+    Launcher,
+    SubprocessLauncher,
+    run_study,
+)
+from .layout import (
+    CASE_STEMS,
+    CASES_CSV,
+    COLLAPSE_CSV,
+    COLLAPSE_FIGURE,
+    COLLECT_FILE,
+    FIGURE_FILE,
+    QUANTITIES,
+    RUNS_CSV,
+    SCENE,
+    STUDY_FILE,
+    STUDY_VARIABLES,
+    Case,
+    Job,
+    StudyError,
+    StudySpec,
+    check_study_folder,
+    default_study_folder,
+    folder_state,
+    liggghts_seed,
+    make_jobs,
+    move_aside,
+    read_json,
+    seed_for,
+)
+from .plan import (
+    DEFAULT_HOURS,
+    SPHERES_PER_RANK,
+    adpack_executable,
+    array_script,
+    build_spec,
+    check_bounds,
+    check_tools,
+    job_spheres,
+    parse_ad_list,
+    parse_case,
+    plan_argument_lists,
+    plan_commands,
+    ranks_for,
+    tool_arguments,
+    write_slurm_plan,
+)
+from .presets import (
+    FIG3_AD,
+    FIG3_MAX_U0_AD,
+    FIG3_MIN_U0,
+    GRID_RP,
+    GRID_U0,
+    GRID_W,
+    PRESETS,
+    SEED_RHO,
+    Preset,
+    ad_label,
+    case_from_ad,
+    fig3_case,
+    preset_listing,
+    seed_table,
+    triple_label,
+)
+
+__all__ = [
+    "CASES_CSV",
+    "CASE_STEMS",
+    "COLLAPSE_CSV",
+    "COLLAPSE_FIGURE",
+    "COLLECT_FILE",
+    "Case",
+    "CaseSummary",
+    "DEFAULT_HOURS",
+    "FIG3_AD",
+    "FIG3_MAX_U0_AD",
+    "FIG3_MIN_U0",
+    "FIGURE_FILE",
+    "GRID_RP",
+    "GRID_U0",
+    "GRID_W",
+    "Job",
+    "Launcher",
+    "NOT_PHYSICS",
+    "PRESETS",
+    "Preset",
+    "QUANTITIES",
+    "RUNS_CSV",
+    "RunRecord",
+    "SCENE",
+    "SEED_RHO",
+    "SPHERES_PER_RANK",
+    "STUDY_FILE",
+    "STUDY_VARIABLES",
+    "StudyError",
+    "StudyOutcome",
+    "StudySpec",
+    "SubprocessLauncher",
+    "ad_label",
+    "adpack_executable",
+    "analyse_folder",
+    "array_script",
+    "build_spec",
+    "case_from_ad",
+    "check_bounds",
+    "check_run_folder",
+    "check_study_folder",
+    "check_tools",
+    "collect",
+    "collected_label",
+    "collected_labels",
+    "default_study_folder",
+    "earlier_collect",
+    "fig3_case",
+    "folder_state",
+    "job_spheres",
+    "liggghts_seed",
+    "make_jobs",
+    "mean_and_sem",
+    "move_aside",
+    "parse_ad_list",
+    "parse_case",
+    "plan_argument_lists",
+    "plan_commands",
+    "preset_listing",
+    "ranks_for",
+    "read_json",
+    "record_from_folder",
+    "run_study",
+    "seed_for",
+    "seed_table",
+    "summarise_cases",
+    "tool_arguments",
+    "triple_label",
+    "write_outputs",
+    "write_slurm_plan",
+]

@@ -66,7 +66,7 @@ inline ContactInput wall_input(const SphereState& i, const Vec3& normal, double 
 // NEIGH_HISTORY across ranks): each value flips as history_layout says (only the sliding spring does, 5.1).
 template <class Fx>
 void history_seen_from_partner(const double* source, double* target) {
-  constexpr HistoryLayout layout = history_layout(effect_flags<Fx>());
+  constexpr HistoryLayout layout = history_layout(effect_flags<Fx>(), Fx::events);
   static_assert(layout.size == Fx::history_size, "the history table follows Effects' slots");
   for (int k = 0; k < Fx::history_size; ++k) target[k] = layout.slots[k].flips_for_partner ? -source[k] : source[k];
 }

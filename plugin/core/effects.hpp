@@ -65,8 +65,6 @@ struct HistorySlot {
   bool flips_for_partner;
 };
 
-constexpr int max_history_size = 8;  // every effect on
-
 // The history of an effect set, in Effects<>'s slot order: the one table both hosts build their per-contact
 // storage from (LAMMPS's fix NEIGH_HISTORY through history_seen_from_partner, LIGGGHTS's add_history_value
 // with its newton flag "1" for a value that flips).
@@ -75,13 +73,14 @@ struct HistoryLayout {
   int size = 0;
 };
 
-constexpr HistoryLayout history_layout(EffectFlags f) {
+constexpr HistoryLayout history_layout(EffectFlags f, bool events = false) {
   HistoryLayout layout;
   const auto add = [&layout](const char* name, bool flips) { layout.slots[layout.size++] = HistorySlot{name, flips}; };
   if (f.sliding) add("slide_x", true), add("slide_y", true), add("slide_z", true);  // sliding_slot, ξ_S
   if (f.rolling) add("roll_x", false), add("roll_y", false), add("roll_z", false);  // rolling_slot, ξ_R
   if (f.twisting) add("twist", false);                                              // twisting_slot, ξ_Q
   if (f.adhesion) add("root", false);                                               // root_slot, u of (2.8)
+  if (events && f.damping) add("rate", false);                                      // rate_slot, (4.5)
   return layout;
 }
 

@@ -679,6 +679,13 @@ TEST(ContactInputs, HistoryLayoutNamesEverySlotAndItsFlip) {
   EXPECT_EQ(All::rolling_slot, 3);
   EXPECT_EQ(All::twisting_slot, 6);
   EXPECT_EQ(All::root_slot, 7);
+  // events exact with damping adds the rate of (4.5) last, a property of the pair (it does not flip)
+  using AllExact = Effects<true, true, true, true, true, false, true>;
+  const HistoryLayout exact = history_layout(effect_flags<AllExact>(), AllExact::events);
+  ASSERT_EQ(exact.size, AllExact::history_size);
+  EXPECT_EQ(AllExact::rate_slot, 8);
+  EXPECT_STREQ(exact.slots[8].name, "rate");
+  EXPECT_FALSE(exact.slots[8].flips_for_partner);
   for (int bits = 0; bits < 32; ++bits) {
     const EffectFlags f{(bits & 1) != 0, (bits & 2) != 0, (bits & 4) != 0, (bits & 8) != 0, (bits & 16) != 0};
     dispatch_effects(f, [bits](auto fx) {

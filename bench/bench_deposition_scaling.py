@@ -12,7 +12,7 @@ H = 4 L the fall, and its share of the time, would grow like sqrt(N)). Two model
   "MPI task timing breakdown", summed over the runs), and the settling rule that ended the run;
 - with --fraction F < 1 the run stops (step limit) once a fraction F of the spheres is in, for sizes too
   large to run whole: its time per sphere is compared with the smaller sizes' at the same fraction (the
-  insertion-phase loop time up to F N spheres, also recorded for the full runs).
+  loop time until F N spheres are in, from the loop times of the insertion's chunks, for every size).
 Runs of one repeat are interleaved, each repeat starting at a different configuration (lammps_timing.rotated);
 the machine's load is recorded. Writes --json and --figure, prints the table of docs/performance.md.
 
@@ -88,6 +88,14 @@ def parse_run(folder: Path) -> dict:
             if name in sections:
                 sections[name] += float(value)
     settled = _SETTLED.search(log)
+    # The insertion runs in chunks (about 1/20 of it each): the loop line at each chunk's end gives the spheres
+    # in by then, so the cumulative loop time against the spheres in is known at 20 points of the insertion.
+    curve, total = [], 0.0
+    for at, seconds, _ in loops:
+        total += seconds
+        if at < cut or not injected:
+            atoms = int(_LOOP.search(log, at).group(4))
+            curve.append((atoms, total))
     return {
         "wall_s": run["wall_time_s"],
         "returncode": run["returncode"],
@@ -96,7 +104,8 @@ def parse_run(folder: Path) -> dict:
         "settling_loop_s": sum(t for at, t, _ in loops if at >= cut),
         "steps": sum(s for _, _, s in loops),
         "sections_s": sections,
-        "inserted": int(injected.group(1)) if injected else None,
+        "inserted": int(injected.group(1)) if injected else (curve[-1][0] if curve else 0),
+        "insertion_curve": curve,
         "settle_rule": settled.group(1) if settled else ("step limit" if run["returncode"] == 3 else None),
         "simulated_s": float(settled.group(3)) if settled else run.get("final_time_s"),
     }
@@ -150,15 +159,29 @@ def main() -> None:
             if args.keep is None:
                 shutil.rmtree(folder, ignore_errors=True)
     meta = finish_metadata(meta)
-    summary = summarise(results, configs)
+    summary = summarise(results, configs, args.fraction)
     write_json(args.json, meta, {"runs": results, "summary": summary})
     print(table(summary, args.N))
     print(load_summary(meta))
     figure(summary, args.figure)
 
 
-def summarise(results: dict[str, list[dict]], configs) -> dict[str, dict]:
-    """Medians over the repeats of each configuration."""
+def loop_time_at(curve: list[tuple[int, float]], spheres: float) -> float | None:
+    """Loop time until a number of spheres is in, interpolated linearly between the chunk ends of the insertion."""
+    previous = (0, 0.0)
+    for atoms, seconds in curve:
+        if atoms >= spheres:
+            span = atoms - previous[0]
+            weight = (spheres - previous[0]) / span if span > 0 else 1.0
+            return previous[1] + weight * (seconds - previous[1])
+        previous = (atoms, seconds)
+    return None
+
+
+def summarise(results: dict[str, list[dict]], configs, fraction: float = 1.0) -> dict[str, dict]:
+    """Medians over the repeats of each configuration; with fraction < 1 also the loop time per sphere until
+    that fraction of the spheres is in (every size, full runs included, so that the sizes compare at the same
+    stage of the bed)."""
     out = {}
     for n, model, p in configs:
         rows = results[f"N{n}-{model}-np{p}"]
@@ -168,10 +191,14 @@ def summarise(results: dict[str, list[dict]], configs) -> dict[str, dict]:
 
         sections = {s: statistics.median(r["sections_s"][s] for r in rows) for s in SECTIONS}
         loop = median("loop_s")
+        at_fraction = [loop_time_at(r["insertion_curve"], fraction * n) for r in rows]
+        known = [t for t in at_fraction if t is not None]
+        fraction_ms = statistics.median(known) / (fraction * n) * 1e3 if fraction < 1.0 and known else None
         out[f"N{n}-{model}-np{p}"] = {
             "N": n, "model": model, "ranks": p, "repeats": len(rows), "partial": rows[0]["partial"],
             "wall_s": median("wall_s"), "wall_ms_per_sphere": median("wall_s") / n * 1e3,
             "insertion_ms_per_sphere": median("insertion_loop_s") / (rows[0]["inserted"] or n) * 1e3,
+            "fraction": fraction if fraction < 1.0 else None, "fraction_ms_per_sphere": fraction_ms,
             "settling_s": median("settling_loop_s"), "steps": median("steps"),
             "shares": {s: sections[s] / loop if loop > 0 else None for s in SECTIONS},
             "settle_rules": [r["settle_rule"] for r in rows],
@@ -183,16 +210,20 @@ def summarise(results: dict[str, list[dict]], configs) -> dict[str, dict]:
 
 
 def table(summary: dict[str, dict], sizes: list[int]) -> str:
-    lines = ["| N | L/r_p | model | ranks | wall time | ms per sphere | insertion ms/sphere | settling | "
+    fractions = {row["fraction"] for row in summary.values() if row["fraction"]}
+    head = f"ms/sphere to {fractions.pop():g} N" if fractions else "ms/sphere to F N"
+    lines = ["| N | L/r_p | model | ranks | wall time | ms per sphere | insertion ms/sphere | " + head + " | settling | "
              "2-rank speed-up | Pair / Neigh / Comm / Modify / Other | ended by |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
     for row in sorted(summary.values(), key=lambda r: (r["model"], r["ranks"], r["N"])):
         shares = " / ".join(f"{100 * (row['shares'][s] or 0):.0f}" for s in ("Pair", "Neigh", "Comm", "Modify", "Other"))
         speedup = f"{row['speedup_vs_1_rank']:.2f}" if row["speedup_vs_1_rank"] else "–"
         wall = f"{row['wall_s']:.0f} s" + (" (partial)" if row["partial"] else "")
+        to_fraction = f"{row['fraction_ms_per_sphere']:.2f}" if row["fraction_ms_per_sphere"] else "–"
+        per_sphere = "–" if row["partial"] else f"{row['wall_ms_per_sphere']:.2f}"
         lines.append(
             f"| {row['N']} | {side_rp(row['N']):.0f} | {row['model']} | {row['ranks']} | {wall} | "
-            f"{row['wall_ms_per_sphere']:.2f} | {row['insertion_ms_per_sphere']:.2f} | {row['settling_s']:.0f} s | "
+            f"{per_sphere} | {row['insertion_ms_per_sphere']:.2f} | {to_fraction} | {row['settling_s']:.0f} s | "
             f"{speedup} | {shares} % | {', '.join(str(r) for r in row['settle_rules'])} |"
         )
     return "\n".join(lines)
@@ -212,10 +243,15 @@ def figure(summary: dict[str, dict], path: Path) -> None:
         rows.sort(key=lambda r: r["N"])
         ns = [r["N"] for r in rows]
         whole = [r["wall_ms_per_sphere"] if not r["partial"] else math.nan for r in rows]
-        insertion = [r["insertion_ms_per_sphere"] for r in rows]
-        line = ax.plot(ns, whole, "o-", label=f"{model}, {ranks} rank{'s' if ranks > 1 else ''}: whole run")[0]
-        ax.plot(ns, insertion, "s--", color=line.get_color(), mfc="none",
-                label=f"{model}, {ranks} rank{'s' if ranks > 1 else ''}: insertion phase")  # fmt: skip
+        staged = [r["fraction_ms_per_sphere"] for r in rows]
+        label = f"{model}, {ranks} rank{'s' if ranks > 1 else ''}"
+        line = ax.plot(ns, whole, "o-", label=f"{label}: whole run")[0]
+        if all(v is not None for v in staged):
+            ax.plot(ns, staged, "s--", color=line.get_color(), mfc="none",
+                    label=f"{label}: insertion up to {rows[0]['fraction']:g} N")  # fmt: skip
+        else:
+            insertion = [r["insertion_ms_per_sphere"] for r in rows]
+            ax.plot(ns, insertion, "s--", color=line.get_color(), mfc="none", label=f"{label}: insertion phase")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("spheres N (plane side L = 20 r_p (N/1000)^1/2, bed height fixed)")

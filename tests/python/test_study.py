@@ -732,8 +732,8 @@ def test_a_signal_stops_the_study_after_its_running_runs_and_starts_no_new_one(t
 
 
 def test_ranks_follow_the_size_of_the_deposition():
-    assert study.ranks_for(1000) == 1 and study.ranks_for(16000) == 1
-    assert study.ranks_for(64000) == 4 and study.ranks_for(100000) == 6
+    assert study.ranks_for(1000) == 1 and study.ranks_for(3999) == 1 and study.ranks_for(4000) == 2
+    assert study.ranks_for(64000) == 32 and study.ranks_for(100000) == 50
     assert study.ranks_for(10**9, most=8) == 8
 
 
@@ -743,8 +743,8 @@ def test_plan_slurm_writes_a_job_array_of_the_pending_runs(tmp_path, capsys):
                    "--L_rp", "160", "--plan", "slurm", "--out", str(out)) == 0  # fmt: skip
     script = (out / "plan" / "study.slurm").read_text()
     jobs = (out / "plan" / "jobs.txt").read_text().splitlines()
-    assert len(jobs) == 4 and all(line.endswith("--np 4") for line in jobs)  # 64 000 spheres: 4 ranks
-    assert "#SBATCH --array=1-4" in script and "#SBATCH --ntasks=4" in script
+    assert len(jobs) == 4 and all(line.endswith("--np 32") for line in jobs)  # 64 000 spheres: 32 ranks
+    assert "#SBATCH --array=1-4" in script and "#SBATCH --ntasks=32" in script
     assert all("--N 64000" in line and "run deposition --out" in line for line in jobs)
     assert "sbatch" in capsys.readouterr().out
     assert not (out / "runs").exists()  # nothing run

@@ -80,7 +80,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         type=int,
         default=None,
         metavar="K",
-        help="--plan slurm: MPI ranks per run (default: one per 16 000 spheres, at least 1; docs/performance.md)",
+        help="--plan slurm: MPI ranks per run (default: one per 2000 spheres, at least 1; docs/performance.md)",
     )
     parser.add_argument(
         "--collect",

@@ -208,8 +208,10 @@ def plan_commands(
     return [shlex.join(argv) for argv in plan_argument_lists(jobs, lmp, plugin, liggghts)]
 
 
-#: spheres per MPI rank from which splitting a deposition's plane pays (docs/performance.md)
-SPHERES_PER_RANK = 16000
+#: spheres per MPI rank down to which splitting a deposition's plane pays: 2000 per rank ran at 0.94
+#: parallel efficiency (N = 4000 on 2 ranks, 1.89x), 500 per rank at 0.59 (docs/performance.md, "Deposition
+#: cost against N")
+SPHERES_PER_RANK = 2000
 #: the array script's default wall-time limit per run [hours]
 DEFAULT_HOURS = 24
 

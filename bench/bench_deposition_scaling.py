@@ -19,6 +19,8 @@ the machine's load is recorded. Writes --json and --figure, prints the table of 
     .venv/bin/python bench/bench_deposition_scaling.py [--N 1000 4000 16000 64000] [--ranks 1 2]
         [--models reduced physical] [--repeats 1] [--fraction 1.0] [--fraction-from 64000]
         [--json bench/results_deposition_scaling.json] [--figure docs/figures/deposition_scaling.png]
+        [--keep DIR]
+    .venv/bin/python bench/bench_deposition_scaling.py --collect DIR [DIR ...] [--fraction F]   (no runs)
 """
 
 from __future__ import annotations
@@ -106,8 +108,11 @@ def parse_run(folder: Path) -> dict:
         "sections_s": sections,
         "inserted": int(injected.group(1)) if injected else (curve[-1][0] if curve else 0),
         "insertion_curve": curve,
-        "settle_rule": settled.group(1) if settled else ("step limit" if run["returncode"] == 3 else None),
+        "settle_rule": settled.group(1) if settled else (
+            "step limit" if run["returncode"] == 3 else run.get("status", "unknown")  # e.g. interrupted
+        ),
         "simulated_s": float(settled.group(3)) if settled else run.get("final_time_s"),
+        "settled": bool(settled),
     }
 
 
@@ -122,6 +127,9 @@ def main() -> None:
                         help="stop once this fraction of the spheres is in, for N >= --fraction-from")
     parser.add_argument("--fraction-from", type=int, default=0, help="N from which --fraction applies (0: all)")
     parser.add_argument("--keep", type=Path, default=None, help="keep the run folders under this folder")
+    parser.add_argument("--collect", type=Path, nargs="+", default=None, metavar="DIR",
+                        help="run nothing: summarise the run folders N<n>-<model>-np<p>-r<k> under these folders "
+                             "(what --keep leaves, or an adpack run folder renamed so)")  # fmt: skip
     parser.add_argument("--json", type=Path, default=REPO / "bench" / "results_deposition_scaling.json")
     parser.add_argument("--figure", type=Path, default=REPO / "docs" / "figures" / "deposition_scaling.png")
     args = parser.parse_args()
@@ -129,6 +137,9 @@ def main() -> None:
         raise SystemExit(f"{ADPACK} missing: run bash scripts/setup.sh first")
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
+    if args.collect:
+        collect(args)
+        return
     meta = metadata(args.repeats, H_rp=args.H_rp, fraction=args.fraction, fraction_from=args.fraction_from)
     configs = [(n, model, p) for n in args.N for model in args.models for p in args.ranks]
     work = Path(tempfile.mkdtemp(prefix="adpack-scaling-")) if args.keep is None else args.keep
@@ -178,6 +189,35 @@ def loop_time_at(curve: list[tuple[int, float]], spheres: float) -> float | None
     return None
 
 
+_FOLDER = re.compile(r"^N(\d+)-(\w+)-np(\d+)-r(\d+)$")
+
+
+def collect(args: argparse.Namespace) -> None:
+    """Summarise kept run folders (several benchmark invocations, or a run made by hand) into one table."""
+    meta = metadata(0, H_rp=args.H_rp, fraction=args.fraction, collected=[str(d.name) for d in args.collect])
+    results: dict[str, list[dict]] = {}
+    configs = []
+    for parent in args.collect:
+        for folder in sorted(parent.iterdir()):
+            match = _FOLDER.match(folder.name)
+            if not match or not (folder / "run.json").exists():
+                continue
+            n, model, p = int(match.group(1)), match.group(2), int(match.group(3))
+            row = parse_run(folder)
+            row["partial"] = row["settled"] is False
+            results.setdefault(f"N{n}-{model}-np{p}", []).append(row)
+            if (n, model, p) not in configs:
+                configs.append((n, model, p))
+    if not configs:
+        raise SystemExit(f"no run folders N<n>-<model>-np<p>-r<k> under {', '.join(map(str, args.collect))}")
+    configs.sort()
+    meta = finish_metadata(meta)
+    summary = summarise(results, configs, args.fraction)
+    write_json(args.json, meta, {"runs": results, "summary": summary})
+    print(table(summary, sorted({n for n, _, _ in configs})))
+    figure(summary, args.figure)
+
+
 def summarise(results: dict[str, list[dict]], configs, fraction: float = 1.0) -> dict[str, dict]:
     """Medians over the repeats of each configuration; with fraction < 1 also the loop time per sphere until
     that fraction of the spheres is in (every size, full runs included, so that the sizes compare at the same
@@ -199,6 +239,7 @@ def summarise(results: dict[str, list[dict]], configs, fraction: float = 1.0) ->
             "wall_s": median("wall_s"), "wall_ms_per_sphere": median("wall_s") / n * 1e3,
             "insertion_ms_per_sphere": median("insertion_loop_s") / (rows[0]["inserted"] or n) * 1e3,
             "fraction": fraction if fraction < 1.0 else None, "fraction_ms_per_sphere": fraction_ms,
+            "insertion_complete": rows[0]["inserted"] == n,
             "settling_s": median("settling_loop_s"), "steps": median("steps"),
             "shares": {s: sections[s] / loop if loop > 0 else None for s in SECTIONS},
             "settle_rules": [r["settle_rule"] for r in rows],
@@ -244,8 +285,15 @@ def figure(summary: dict[str, dict], path: Path) -> None:
         ns = [r["N"] for r in rows]
         whole = [r["wall_ms_per_sphere"] if not r["partial"] else math.nan for r in rows]
         staged = [r["fraction_ms_per_sphere"] for r in rows]
+        complete = [r for r in rows if r.get("insertion_complete")]
         label = f"{model}, {ranks} rank{'s' if ranks > 1 else ''}"
-        line = ax.plot(ns, whole, "o-", label=f"{label}: whole run")[0]
+        if all(math.isnan(v) for v in whole):  # only partial runs: no whole-run line, the colour still set
+            line = ax.plot([], [], "o-")[0]
+        else:
+            line = ax.plot(ns, whole, "o-", label=f"{label}: whole run")[0]
+        if complete:
+            ax.plot([r["N"] for r in complete], [r["insertion_ms_per_sphere"] for r in complete], "^:",
+                    color=line.get_color(), label=f"{label}: whole insertion")  # fmt: skip
         if all(v is not None for v in staged):
             ax.plot(ns, staged, "s--", color=line.get_color(), mfc="none",
                     label=f"{label}: insertion up to {rows[0]['fraction']:g} N")  # fmt: skip
@@ -262,7 +310,7 @@ def figure(summary: dict[str, dict], path: Path) -> None:
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=120)
-    print(f"wrote {path.relative_to(REPO) if path.resolve().is_relative_to(REPO) else path}")
+    print(f"wrote {path.resolve().relative_to(REPO) if path.resolve().is_relative_to(REPO) else path}")
 
 
 if __name__ == "__main__":

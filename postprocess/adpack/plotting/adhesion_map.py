@@ -189,3 +189,56 @@ def study_figure(
     if title:
         figure.suptitle(title)
     return figure
+
+
+class SizedCaseStatistics(CaseStatistics, Protocol):
+    """A case of :func:`grid_figure`: a :class:`CaseStatistics` with its particle radius."""
+
+    rp: float
+
+
+def grid_figure(cases: Sequence[SizedCaseStatistics], scatter_lines: Sequence[str] = (), title: str = "") -> Figure:
+    """φ(Ad) and Z(Ad) of every case, one colour per particle radius, against the seed's fits and Table III.
+
+    This is the seed's collapse figure (its Figs. 3 and 4 over the Table II grid): if φ and Z depend on the
+    particles and the injection only through Ad, the colours lie on one curve.
+
+    Parameters
+    ----------
+    cases : sequence of adpack.study.CaseSummary
+        ``rp``, ``Ad``, ``means`` and ``sems`` (keys ``phi_slab``, ``Z_geometric_mean``); cases without a
+        positive Ad or a mean φ are skipped. Error bars are standard errors over seeds (none for one seed).
+    scatter_lines : sequence of str
+        Text under the panels, e.g. :func:`adpack.analysis.fit_scatter.describe_scatter` per regime.
+    title : str
+    """
+    figure = new_figure(11.0, 5.2 if scatter_lines else 4.6)
+    phi_axes = figure.add_subplot(1, 2, 1)
+    z_axes = figure.add_subplot(1, 2, 2)
+    known = [c for c in cases if c.Ad is not None and c.Ad > 0 and np.isfinite(c.means.get("phi_slab", np.nan))]
+    _draw_references(phi_axes, z_axes, [c.Ad for c in known], SEED_TABLE_III)
+
+    def error(case: CaseStatistics, key: str) -> float:
+        value = case.sems.get(key)
+        return 0.0 if value is None or not np.isfinite(value) else float(value)
+
+    for k, rp in enumerate(sorted({float(c.rp) for c in known})):
+        members = sorted((c for c in known if float(c.rp) == rp), key=lambda c: c.Ad)
+        ad = [c.Ad for c in members]
+        style = {"fmt": "o", "ms": 6, "capsize": 3, "color": f"C{k % 10}", "label": f"r_p = {rp * 1e6:.3g} µm"}
+        phi_axes.errorbar(ad, [c.means["phi_slab"] for c in members], [error(c, "phi_slab") for c in members], **style)
+        z_axes.errorbar(
+            ad,
+            [c.means.get("Z_geometric_mean", np.nan) for c in members],
+            [error(c, "Z_geometric_mean") for c in members],
+            **style,
+        )
+    if not known:
+        phi_axes.set_title("no analysed case with a known Ad")
+    _finish_axes(phi_axes, z_axes)
+    if scatter_lines:
+        figure.subplots_adjust(bottom=0.26)
+        figure.text(0.01, 0.01, "\n".join(scatter_lines), fontsize=6.5, va="bottom", ha="left")
+    if title:
+        figure.suptitle(title)
+    return figure

@@ -15,7 +15,9 @@ pass-through deck parameters for every run.  Every (case, seed) pair is a :class
    -> ``analysis.json``);
 5. writes ``study_runs.csv`` (one row per run), ``study.csv`` (one row per case: mean and standard error over
    the seeds) and the figure ``study_phi_Z_vs_Ad.png``, all atomically; where one Ad is reached by several
-   (rp, U0, w), also the collapse table and figure (:mod:`adpack.analysis.collapse`).
+   (rp, U0, w), also the collapse table and figure (:mod:`adpack.analysis.collapse`); where the cases hold
+   two or more particle radii, the scatter about the seed's fits per regime and φ, Z against Ad coloured by
+   r_p (:mod:`adpack.analysis.fit_scatter`).
 
 The adhesion number is Ad = w / (2 rho U0^2 R), R = rp / 2 (:func:`adpack.formulas.adhesion_number`).
 
@@ -63,8 +65,10 @@ from .layout import (
     COLLAPSE_FIGURE,
     COLLECT_FILE,
     FIGURE_FILE,
+    GRID_FIGURE,
     QUANTITIES,
     RUNS_CSV,
+    SCATTER_CSV,
     SCENE,
     STUDY_FILE,
     STUDY_VARIABLES,
@@ -121,6 +125,8 @@ __all__ = [
     "CASE_STEMS",
     "COLLAPSE_CSV",
     "COLLAPSE_FIGURE",
+    "GRID_FIGURE",
+    "SCATTER_CSV",
     "COLLECT_FILE",
     "Case",
     "CaseSummary",

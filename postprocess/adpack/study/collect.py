@@ -16,10 +16,11 @@ import numpy as np
 
 from .. import __version__, formulas
 from ..analysis.collapse import collapse_groups, collapse_rows, describe
+from ..analysis.fit_scatter import describe_scatter, regime_scatter, scatter_rows
 from ..engine import deck_variables
 from ..pipeline import AnalysisOptions, analyse_run, find_dump
 from ..plotting import save_png_atomic
-from ..plotting.adhesion_map import study_figure
+from ..plotting.adhesion_map import grid_figure, study_figure
 from ..plotting.collapse import collapse_figure
 from ..report import ANALYSIS_FILE, write_analysis
 from ..results_io import write_csv_atomic, write_json_atomic
@@ -30,8 +31,10 @@ from .layout import (
     COLLAPSE_FIGURE,
     COLLECT_FILE,
     FIGURE_FILE,
+    GRID_FIGURE,
     QUANTITIES,
     RUNS_CSV,
+    SCATTER_CSV,
     SCENE,
     STUDY_FILE,
     Case,
@@ -230,21 +233,34 @@ def write_outputs(
 
     When some Ad is reached by two or more different (rp, U0, w), the study is also a test of the seed's Ad
     collapse (:mod:`adpack.analysis.collapse`): ``study_collapse.csv`` and (``figure``) ``study_collapse.png``
-    are written too, and one line per such Ad goes to ``stream`` (default stdout).
+    are written too, and one line per such Ad goes to ``stream`` (default stdout). When the cases hold two or
+    more particle radii, the study is the seed's grid: ``study_fit_scatter.csv`` (the RMS about the seed's
+    fits per regime, :mod:`adpack.analysis.fit_scatter`), ``study_grid.png`` (``figure``; φ and Z against Ad
+    coloured by r_p) and one line per regime to ``stream``.
     """
     cases = summarise_cases(records)
     groups = collapse_groups(cases)
+    # a study over several particle sizes is the seed's grid: its scatter about the seed's fits, per regime
+    sizes = {c.rp for c in cases if c.n_ok > 0 and math.isfinite(c.rp)}
+    scatter = regime_scatter(cases) if len(sizes) >= 2 else []
+    scatter_lines = [describe_scatter(row) for row in scatter]
     figures = {}
     if figure:
         figures[FIGURE_FILE] = study_figure(cases, title=title)
         if groups:
             figures[COLLAPSE_FIGURE] = collapse_figure(groups, title=f"Ad collapse: {title}")
+        if scatter:
+            figures[GRID_FIGURE] = grid_figure(cases, scatter_lines, title=f"φ(Ad), Z(Ad) by particle size: {title}")
     write_csv_atomic(out / RUNS_CSV, RunRecord.COLUMNS, [r.row() for r in records])
     write_csv_atomic(out / CASES_CSV, CaseSummary.columns(), [c.row() for c in cases])
     if groups:
         write_csv_atomic(out / COLLAPSE_CSV, *collapse_rows(groups))
         for group in groups:
             print(describe(group), file=stream or sys.stdout, flush=True)
+    if scatter:
+        write_csv_atomic(out / SCATTER_CSV, *scatter_rows(scatter))
+        for line in scatter_lines:
+            print(line, file=stream or sys.stdout, flush=True)
     if figures:
         for name, figure_object in figures.items():
             save_png_atomic(figure_object, out / name)

@@ -24,6 +24,8 @@ CASES_CSV = "study.csv"
 FIGURE_FILE = "study_phi_Z_vs_Ad.png"
 COLLAPSE_CSV = "study_collapse.csv"
 COLLAPSE_FIGURE = "study_collapse.png"
+SCATTER_CSV = "study_fit_scatter.csv"
+GRID_FIGURE = "study_grid.png"
 COLLECT_FILE = "collected.json"
 
 #: per-run quantities taken from analysis.json (CSV columns, and averaged per case)

@@ -1,23 +1,27 @@
 """What accuracy costs in time at the scale of a packing: the levers of a deposition, alone and combined.
 
-For each case (the seed's Ad = 48 default and Ad = 0.96, Table III a and e) and each setting (the physical
-model; reduced stiffness λ; faster injection; a larger time-step factor; combinations) it runs the deposition
-deck over the same seeds, analyses every packing (φ in the slab, geometric Z in the slab, P(f) exponents θ
-and β of the normal forces) and reports mean ± standard error over seeds, the median wall time and the
-speed-up against the physical model of the same case, measured in the same invocation with the runs of all
-settings interleaved (seed by seed), ``--jobs`` single-rank runs at a time.
+For each case (Table I's rows a, b, c and Table III e on their triples; the Ad = 48 and Ad = 0.96 scenes of
+the N = 300 table of 16 Dec 2026) and each setting (the physical model; the shipped defaults; reduced
+stiffness λ, with either similarity; faster injection; a larger time-step factor, with either contact
+integrator; combinations) it runs the deposition deck over the same seeds, analyses every packing (φ in the
+slab, geometric Z in the slab, P(f) exponents θ and β of the normal forces) and reports mean ± standard error
+over seeds, the median wall time and the speed-up against the physical model of the same case, measured in
+the same invocation with the runs of all settings interleaved (seed by seed), ``--jobs`` single-rank runs at
+a time.
 
 A setting is called *safe* when both its mean φ and its mean Z differ from the physical model's by no more
-than the physical model's seed-to-seed standard deviation.
+than the physical model's seed-to-seed standard deviation. ``shipped`` passes no parameter: the deck's own
+rules (``stiffness_scale auto``, ``dt_factor auto``, ``events step``, clearance 1) decide, as for a user.
 
-    .venv/bin/python bench/bench_scene.py [--N 300] [--seeds 3] [--jobs 2] [--out bench/scene-runs]
-        [--cases ad48 ad096] [--settings physical lambda0.01 ...] [--report docs/accuracy_cost.md]
+    .venv/bin/python bench/bench_scene.py [--N 1000] [--seeds 3] [--jobs 2] [--out bench/scene-runs]
+        [--cases a b c e] [--settings physical shipped lambda0.01 ...] [--report docs/accuracy_cost.md]
 
 Runs already finished in ``--out`` are reused (their wall time too), so an interrupted benchmark resumes.
 It writes ``<out>/bench_scene.json`` and ``--json`` (default ``bench/results_scene_N<N>.json``; every run,
 with git revision, host, load, LAMMPS version and date), the table between the markers of ``--report``, and
-the figure ``docs/figures/accuracy_cost.png``. ``--from-json FILE`` runs nothing and redraws the table and the
-figure from such a results file (``bench/results_scene_N300.json`` is the one of docs/accuracy_cost.md).
+the figure ``docs/figures/accuracy_cost.png`` (error in units of the physical model's sd against wall time,
+one point per setting, the shipped defaults marked). ``--from-json FILE`` runs nothing and redraws the table
+and the figure from such a results file (``bench/results_scene_N300.json`` is the one of 16 Dec 2026).
 """
 
 from __future__ import annotations
@@ -55,10 +59,11 @@ class Case:
     rp: float
     w: float
     Ad: float
+    speed: float | None = None  # the case's U0 where it is given as a triple (else from Ad, w and rp)
 
     @property
     def U0(self) -> float:
-        return injection_speed_for(self.Ad, self.w, 2500.0, self.rp)
+        return self.speed if self.speed is not None else injection_speed_for(self.Ad, self.w, 2500.0, self.rp)
 
 
 @dataclass(frozen=True)
@@ -71,11 +76,21 @@ class Setting:
 
 
 CASES = {
-    "ad48": Case("ad48", 1e-6, 0.03, 48.0),   # Table III a: rp 1 µm, U0 0.5 m/s, w 30 mJ/m^2
-    "ad096": Case("ad096", 1e-6, 0.03, 0.96),  # Table III e: U0 = 3.536 m/s
+    # Table I's rows (= Table III a, b, c) and Table III e on the likely triples (docs/reproduction.md):
+    # U0 0.5 m/s, w 30 mJ/m^2, rp 1, 5, 10, 50 µm
+    "a": Case("a", 1e-6, 0.03, 48.0, 0.5),
+    "b": Case("b", 5e-6, 0.03, 9.6, 0.5),
+    "c": Case("c", 10e-6, 0.03, 4.8, 0.5),
+    "e": Case("e", 50e-6, 0.03, 0.96, 0.5),
+    # the N = 300 table of 16 Dec 2026 (bench/results_scene_N300.json): Ad 48 and 0.96 at rp 1 µm by the speed
+    "ad48": Case("ad48", 1e-6, 0.03, 48.0),   # rp 1 µm, U0 0.5 m/s, w 30 mJ/m^2
+    "ad096": Case("ad096", 1e-6, 0.03, 0.96),  # U0 = 3.536 m/s
 }
+DEFAULT_CASES = ("a", "b", "c", "e")
+#: the levers one at a time and the shipped combination (issue 28 item 4)
+DEFAULT_SETTINGS = ("physical", "shipped", "lambda0.01", "lambda0.1imp", "dt0.05", "dt0.1exact", "clear0.5")
 
-PHYSICAL = {"stiffness_scale": "1", "insert_clearance": "1", "dt_factor": "0.02"}
+PHYSICAL = {"stiffness_scale": "1", "insert_clearance": "1", "dt_factor": "0.02", "events": "step"}
 
 
 def _setting(name: str, label: str, **changes: str) -> Setting:
@@ -84,6 +99,13 @@ def _setting(name: str, label: str, **changes: str) -> Setting:
 
 SETTINGS = {s.name: s for s in [
     _setting("physical", "physical model (λ = 1, clearance 1, dt_factor 0.02)"),
+    # the deck's own rules decide: what a user gets
+    Setting("shipped", {}, "shipped defaults (auto λ and dt_factor)"),
+    # the impact similarity (docs/reduced_stiffness.md): the reduced model meant for bouncing impacts
+    _setting("lambda0.1imp", "λ = 0.1, impact similarity", stiffness_scale="0.1", stiffness_similarity="impact"),
+    # events exact buys a longer step at equal accuracy (docs/accuracy_cost.md): its lever is dt_factor
+    _setting("dt0.1exact", "dt_factor 0.1, events exact", dt_factor="0.1", events="exact"),
+    _setting("dt0.1", "dt_factor 0.1", dt_factor="0.1"),
     _setting("lambda0.1", "λ = 0.1", stiffness_scale="0.1"),
     _setting("lambda0.01", "λ = 0.01", stiffness_scale="0.01"),
     _setting("lambda0.001", "λ = 0.001", stiffness_scale="0.001"),
@@ -169,6 +191,13 @@ def analyse(folder: Path, case: Case, setting: Setting, seed: int) -> RunRecord:
     return record
 
 
+def case_title(case: Case) -> str:
+    """The table's and the figure's name of a case: its letter, Ad and radius (the N = 300 cases: Ad only)."""
+    if case.speed is None:
+        return f"Ad = {case.Ad:g}"
+    return f"{case.name}: Ad = {case.Ad:g}, r_p = {case.rp * 1e6:g} µm"
+
+
 def mean_se(values: list[float | None]) -> tuple[float, float, float]:
     """Mean, standard error and sample standard deviation (NaN where undefined)."""
     data = [v for v in values if v is not None and math.isfinite(v)]
@@ -207,49 +236,53 @@ def table(records: list[RunRecord], cases: list[Case], settings: list[Setting], 
             safe = "yes" if abs(dphi) <= 1 and abs(dz) <= 1 else "no"
             if s.name == "physical":
                 safe = "—"
-            lines.append(f"| Ad = {case.Ad:g} | {s.label} | {phi:.4f} ± {phi_se:.4f} | {z:.3f} ± {z_se:.3f} | "
+            lines.append(f"| {case_title(case)} | {s.label} | {phi:.4f} ± {phi_se:.4f} | {z:.3f} ± {z_se:.3f} | "
                          f"{th:.2f} ± {th_se:.2f} | {be:.2f} ± {be_se:.2f} | {wall:.1f} | {wall0 / wall:.2f} | "
                          f"{dphi:+.2f} | {dz:+.2f} | {safe} |")
     return "\n".join(lines)
 
 
 def figure(records: list[RunRecord], cases: list[Case], settings: list[Setting], path: Path) -> None:
-    """Speed-up against the deviation from the physical model (in units of its seed-to-seed sd)."""
+    """Error against cost: max(|Δφ|, |ΔZ|) in units of the physical model's seed-to-seed sd against the median
+    wall time of a run, one point per setting (the physical model at zero), the shipped defaults marked."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import matplotlib.ticker
 
-    fig, axes = plt.subplots(1, len(cases), figsize=(5.5 * len(cases), 4.2), squeeze=False)
+    fig, axes = plt.subplots(1, len(cases), figsize=(4.6 * len(cases), 4.2), squeeze=False)
     for ax, case in zip(axes[0], cases):
         phys = [r for r in records if r.case == case.name and r.setting == "physical" and r.returncode == 0]
         if not phys:
             continue
         phi0, _, phi_sd = mean_se([r.phi for r in phys])
         z0, _, z_sd = mean_se([r.Z for r in phys])
-        wall0 = statistics.median([r.wall_s for r in phys])
         for s in settings:
             rs = [r for r in records if r.case == case.name and r.setting == s.name and r.returncode == 0]
-            if not rs or s.name == "physical":
+            if not rs:
                 continue
             phi, _, _ = mean_se([r.phi for r in rs])
             z, _, _ = mean_se([r.Z for r in rs])
             dev = max(abs(phi - phi0) / phi_sd, abs(z - z0) / z_sd)
-            speed = wall0 / statistics.median([r.wall_s for r in rs])
-            ax.scatter(speed, dev, s=30)  # each point is named by its annotation (the setting's label)
-            ax.annotate(s.label, (speed, dev), fontsize=6, xytext=(3, 3), textcoords="offset points")
+            wall = statistics.median([r.wall_s for r in rs])
+            shipped = s.name == "shipped"
+            ax.scatter(wall, dev, s=90 if shipped else 30, marker="*" if shipped else "o",
+                       color="C3" if shipped else "C0", zorder=3,
+                       label="shipped defaults" if shipped else None)
+            ax.annotate(s.label, (wall, dev), fontsize=6, xytext=(3, 3), textcoords="offset points")
         ax.axhline(1.0, color="k", lw=0.8, ls="--", label="1 sd: safe at or below")
-        ax.legend(fontsize=7, loc="upper left")
-        ax.margins(x=0.2, y=0.08)  # room for the annotations of the outer points
+        ax.legend(fontsize=7, loc="best")
+        ax.margins(x=0.25, y=0.08)  # room for the annotations of the outer points
         ax.set_xscale("log")
         ax.xaxis.set_major_locator(matplotlib.ticker.LogLocator(subs=(1.0, 2.0, 5.0)))
         ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
-        ax.set_xlabel("speed-up against the physical model")
+        ax.set_xlabel("median wall time of one run [s] (1 rank)")
         ax.set_ylabel("max(|Δφ|, |ΔZ|) / physical seed-to-seed sd")
-        ax.set_title(f"Ad = {case.Ad:g} (N = {phys[0].extra.get('N', '')})".replace(" (N = )", "")
-                     + f": physical model φ {phi0:.3f}, Z {z0:.2f}")
+        n = phys[0].extra.get("N", "")
+        ax.set_title(f"{case_title(case)}" + (f", N = {n}" if n else "") + f"\nphysical: φ {phi0:.3f}, Z {z0:.2f}",
+                     fontsize=8)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(".tmp.png")
@@ -293,12 +326,12 @@ def redraw(results: Path, figure_path: Path, report: Path | None) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--N", type=int, default=300)
+    parser.add_argument("--N", type=int, default=1000)
     parser.add_argument("--seeds", type=int, default=3)
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--out", type=Path, default=REPO / "bench" / "scene-runs")
-    parser.add_argument("--cases", nargs="+", default=list(CASES), choices=list(CASES))
-    parser.add_argument("--settings", nargs="+", default=list(SETTINGS), choices=list(SETTINGS))
+    parser.add_argument("--cases", nargs="+", default=list(DEFAULT_CASES), choices=list(CASES))
+    parser.add_argument("--settings", nargs="+", default=list(DEFAULT_SETTINGS), choices=list(SETTINGS))
     parser.add_argument("--report", type=Path, default=None, help="markdown file whose marked block gets the table")
     parser.add_argument("--figure", type=Path, default=REPO / "docs" / "figures" / "accuracy_cost.png")
     parser.add_argument("--json", type=Path, default=None,

@@ -140,6 +140,8 @@ RULES: dict[str, Rule] = {
     "settle_speed": positive(),
     "settle_periods": positive(),
     "settle_disp": positive(),
+    # the displacement rule's share of admitted movers: above 1 % the rule would stop watching the packing
+    "settle_quantile": Rule("float", low=0.0, high=0.01),
     "settle_network": nonnegative("int"),  # windows of the network criterion; 0 = off
     "settle_mobilisation": Rule("float", low=0.0, high=1.0, low_open=True),
     "max_steps": nonnegative("int"),

@@ -157,6 +157,39 @@ def test_small_deposition_met_its_settle_criterion(small_deposition):
     assert t_settled > (N_SMALL - 1) * p["dt_insert"] + p["t_fall"]
 
 
+WINDOW_LINE = re.compile(
+    r"window (\d+) ends at t = \S+ s: largest window-mean move (\S+) rp, (\d+) of (\d+) moved more than (\S+) rp"
+)
+SETTLED_STEP = re.compile(r"settled \((\w+) criterion\) at step (\d+)")
+
+
+def test_the_displacement_rule_counts_its_movers_and_admits_settle_quantile_of_n(small_deposition, lammps, tmp_path):
+    _, out = small_deposition
+    p = read_json(out / "params.json")
+    assert p["settle_quantile"] == 1e-4 and p["movers_admitted"] == 0  # floor(1e-4 * 100): the largest-move rule
+    windows = WINDOW_LINE.findall((out / "log.lammps").read_text())
+    assert windows
+    for _, largest, movers, n, limit in windows:
+        # the window's two reductions agree: nobody moved beyond the limit exactly when the largest move is below
+        assert int(n) == N_SMALL and float(limit) == p["settle_disp"]
+        assert (int(movers) == 0) == (float(largest) < p["settle_disp"])
+    # the first window is compared with the positions at its start: spheres still landing move beyond the limit
+    assert int(windows[0][2]) > 0
+    reason, step = SETTLED_STEP.search((out / "log.lammps").read_text()).groups()
+    # the same bed with one mover in a hundred admitted: the rule is weaker, so it settles no later, and if by
+    # displacement then with at most that one mover in its last window
+    loose = tmp_path / "loose"
+    tools = ["--lmp", str(lammps.lmp), "--plugin", str(lammps.plugin)]
+    args = ["run", "deposition", "--N", str(N_SMALL), "--H_L", "1", "--settle_quantile", "0.01", "--out", str(loose)]
+    assert cli.main([*args, *tools]) == 0
+    assert read_json(loose / "params.json")["movers_admitted"] == 1
+    log = (loose / "log.lammps").read_text()
+    loose_reason, loose_step = SETTLED_STEP.search(log).groups()
+    assert int(loose_step) <= int(step)
+    if loose_reason == "displacement":
+        assert "(1 admitted)" in log and int(WINDOW_LINE.findall(log)[-1][2]) <= 1
+
+
 @pytest.mark.parametrize("L_rp", [20, 40, 57])
 def test_insertion_keeps_a_constant_flux_per_area_whatever_the_box(lammps, tmp_path, capsys, L_rp):
     # auto: one particle per (20 rp)^2 of plane per 2 rp / U0, so a plane (L_rp/20)^2 times larger gets as

@@ -57,6 +57,14 @@ def test_small_deposition_settles_and_is_analysed(liggghts, tmp_path):
     params = json.loads((tmp_path / "params.json").read_text())
     assert (params["N"], params["rp"], params["engine"]) == (n, 1e-6, "liggghts")
     assert params["L"] == pytest.approx(20e-6, rel=1e-12) and params["H"] == pytest.approx(20e-6, rel=1e-12)
+    # the displacement rule admits floor(settle_quantile N) movers (none here) and counts them every window,
+    # in agreement with the window's largest move (as inputs/deposition.lmp)
+    assert (params["settle_quantile"], params["movers_admitted"]) == (1e-4, 0)
+    windows = re.findall(r"largest window-mean move (\S+) rp, (\d+) of (\d+) moved more than (\S+) rp", result.output)
+    assert windows and int(windows[0][1]) > 0  # the first window: spheres still landing
+    for largest, movers, total, limit in windows:
+        assert int(total) == n and float(limit) == params["settle_disp"]
+        assert (int(movers) == 0) == (float(largest) < params["settle_disp"])
     from scene import read_last_dump
 
     atoms = read_last_dump(tmp_path / "final_atoms.dump")  # id type x y z radius vx vy vz

@@ -86,9 +86,10 @@ def test_liggghts_parameters_are_its_decks_and_materials_variables():
     assert deposition["settle_network"] == "3" and deposition["flux_side_rp"] == "20"
     lammps = engine.deck_variables("deposition", LAMMPS)
     shared = ("N", "rp", "rho", "U0", "g", "L_rp", "H_L", "insert_clearance", "flux_side_rp", "insert_interval",
-              "settle_periods", "settle_speed", "settle_disp", "settle_network", "settle_mobilisation", "max_steps",
-              "stiffness_scale", "dt_factor", "E", "nu", "e", "mu", "w", "theta", "rolling_damping", "adhesion",
-              "damping", "sliding", "rolling", "twisting", "break", "twist_limit", "skin_factor")  # fmt: skip
+              "settle_periods", "settle_speed", "settle_disp", "settle_quantile", "settle_network",
+              "settle_mobilisation", "max_steps", "stiffness_scale", "dt_factor", "E", "nu", "e", "mu", "w", "theta",
+              "rolling_damping", "adhesion", "damping", "sliding", "rolling", "twisting", "break", "twist_limit",
+              "skin_factor")  # fmt: skip
     assert {name: deposition[name] for name in shared} == {name: lammps[name] for name in shared}
     collision = engine.deck_variables("collision", "liggghts")
     assert {"r", "V", "b", "dt", "steps", "E", "nu", "e", "mu", "w", "theta"} <= set(collision)

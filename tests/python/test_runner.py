@@ -120,6 +120,7 @@ def test_Ad_flag_derives_U0_from_the_runs_own_rp_w_rho(capsys, tmp_path):
         (["deposition", "--g", "0"], "--g 0: must be > 0"),  # the deck divides by g (the Froude number)
         (["deposition", "--stiffness_scale", "0"], "--stiffness_scale 0: must be in (0, 1]"),
         (["deposition", "--settle_mobilisation", "1.5"], "--settle_mobilisation 1.5: must be in (0, 1]"),
+        (["deposition", "--settle_quantile", "0.5"], "--settle_quantile 0.5: must be in [0, 0.01]"),
         (["deposition", "--settle_network", "-1"], "--settle_network -1: must be >= 0"),
         (["deposition", "--settle_network", "2.5"], "--settle_network 2.5: must be an integer"),
         (["collision", "--stiffness_scale", "2"], "--stiffness_scale 2: must be in (0, 1]"),

@@ -119,6 +119,12 @@ def _draw_references(phi_axes, z_axes, ads: Sequence[float], table: Sequence[Seq
             axes.text(x, 0.02, name, ha="center", fontsize=7, color="grey", transform=axes.get_xaxis_transform())
 
 
+def error_bar(case: CaseStatistics, key: str) -> float:
+    """The error bar of ``key``: the case's standard error, 0 where it has none (one seed)."""
+    value = case.sems.get(key)
+    return 0.0 if value is None or not np.isfinite(value) else float(value)
+
+
 def _finish_axes(phi_axes, z_axes) -> None:
     """Log Ad axes, the fixed φ and Z ranges, labels and legends."""
     phi_axes.set_xscale("log")
@@ -154,10 +160,6 @@ def study_figure(
     rows = SEED_TABLE_III if table is None else table
     _draw_references(phi_axes, z_axes, [c.Ad for c in known], rows)
 
-    def error(case: CaseStatistics, key: str) -> float:
-        value = case.sems.get(key)
-        return 0.0 if value is None or not np.isfinite(value) else float(value)
-
     if known:
         ad = np.array([c.Ad for c in known])
         order = np.argsort(ad)
@@ -165,16 +167,18 @@ def study_figure(
         ordered = [known[i] for i in order]
         style = {"fmt": "o-", "ms": 5, "lw": 0.8, "capsize": 3, "color": "C0"}
         phi = [c.means["phi_slab"] for c in ordered]
-        phi_axes.errorbar(ad, phi, [error(c, "phi_slab") for c in ordered], label="this study (mean ± s.e.)", **style)
+        phi_axes.errorbar(
+            ad, phi, [error_bar(c, "phi_slab") for c in ordered], label="this study (mean ± s.e.)", **style
+        )
         z = [c.means.get("Z_geometric_mean", np.nan) for c in ordered]
-        z_errors = [error(c, "Z_geometric_mean") for c in ordered]
+        z_errors = [error_bar(c, "Z_geometric_mean") for c in ordered]
         z_axes.errorbar(ad, z, z_errors, label="this study, geometric (mean ± s.e.)", **style)
         network = [c.means.get("Z_network_mean", np.nan) for c in ordered]
         if np.isfinite(network).any():
             z_axes.errorbar(
                 ad,
                 network,
-                yerr=[error(c, "Z_network_mean") for c in ordered],
+                yerr=[error_bar(c, "Z_network_mean") for c in ordered],
                 fmt="s--",
                 ms=5,
                 mfc="none",
@@ -218,19 +222,17 @@ def grid_figure(cases: Sequence[SizedCaseStatistics], scatter_lines: Sequence[st
     known = [c for c in cases if c.Ad is not None and c.Ad > 0 and np.isfinite(c.means.get("phi_slab", np.nan))]
     _draw_references(phi_axes, z_axes, [c.Ad for c in known], SEED_TABLE_III)
 
-    def error(case: CaseStatistics, key: str) -> float:
-        value = case.sems.get(key)
-        return 0.0 if value is None or not np.isfinite(value) else float(value)
-
     for k, rp in enumerate(sorted({float(c.rp) for c in known})):
         members = sorted((c for c in known if float(c.rp) == rp), key=lambda c: c.Ad)
         ad = [c.Ad for c in members]
         style = {"fmt": "o", "ms": 6, "capsize": 3, "color": f"C{k % 10}", "label": f"r_p = {rp * 1e6:.3g} µm"}
-        phi_axes.errorbar(ad, [c.means["phi_slab"] for c in members], [error(c, "phi_slab") for c in members], **style)
+        phi_axes.errorbar(
+            ad, [c.means["phi_slab"] for c in members], [error_bar(c, "phi_slab") for c in members], **style
+        )
         z_axes.errorbar(
             ad,
             [c.means.get("Z_geometric_mean", np.nan) for c in members],
-            [error(c, "Z_geometric_mean") for c in members],
+            [error_bar(c, "Z_geometric_mean") for c in members],
             **style,
         )
     if not known:
